@@ -1,0 +1,56 @@
+cmake_minimum_required(VERSION 3.25)
+project(vesseltune VERSION 0.1.0 LANGUAGES CXX)
+
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+find_program(CCACHE_PROGRAM ccache)
+if(CCACHE_PROGRAM)
+  set(CMAKE_CXX_COMPILER_LAUNCHER ${CCACHE_PROGRAM})
+endif()
+
+add_compile_options(-Wall -Wextra -Wpedantic)
+
+# The engine version stamped on every stored run (git describe when available).
+execute_process(COMMAND git describe --always --dirty --tags
+                WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
+                OUTPUT_VARIABLE VESSELTUNE_GIT_DESCRIBE
+                OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
+if(NOT VESSELTUNE_GIT_DESCRIBE)
+  set(VESSELTUNE_GIT_DESCRIBE "${PROJECT_VERSION}")
+endif()
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(nlohmann_json 3.11 REQUIRED)
+find_package(SQLite3 REQUIRED)
+find_package(NLopt REQUIRED)
+find_package(Threads REQUIRED)
+
+include(CTest)
+
+add_subdirectory(engine)
+add_subdirectory(tuning)
+add_subdirectory(db)
+add_subdirectory(server)
+
+if(BUILD_TESTING)
+  find_package(GTest REQUIRED)
+  include(GoogleTest)
+  add_subdirectory(tests)
+endif()
+
+option(VESSELTUNE_BUILD_BENCH "Build the benchmarks in bench/" ON)
+if(VESSELTUNE_BUILD_BENCH)
+  find_package(benchmark REQUIRED)
+  add_subdirectory(bench)
+endif()
+
+install(TARGETS vesseltune RUNTIME DESTINATION bin)
+install(DIRECTORY web/ DESTINATION share/vesseltune/web
+        PATTERN "node_modules" EXCLUDE PATTERN "tests" EXCLUDE)

@@ -1,0 +1,7 @@
+# Benchmarks (Google Benchmark): figures are measured here, never in unit tests.
+file(GLOB BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_bench.cpp)
+foreach(src ${BENCH_SOURCES})
+  get_filename_component(name ${src} NAME_WE)
+  add_executable(${name} ${src})
+  target_link_libraries(${name} PRIVATE vesseltune::server benchmark::benchmark)
+endforeach()

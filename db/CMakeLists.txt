@@ -1,0 +1,12 @@
+# SQLite storage of runs, series, comparisons and tuning jobs.
+file(GLOB_RECURSE DB_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+if(DB_SOURCES)
+  add_library(vesseltune_db STATIC ${DB_SOURCES})
+else()
+  add_library(vesseltune_db INTERFACE)
+endif()
+add_library(vesseltune::db ALIAS vesseltune_db)
+if(DB_SOURCES)
+  target_include_directories(vesseltune_db PUBLIC ${CMAKE_SOURCE_DIR})
+  target_link_libraries(vesseltune_db PUBLIC SQLite::SQLite3 Threads::Threads)
+endif()

@@ -1,0 +1,38 @@
+#include "controller_registry.h"
+
+#include "config_error.h"
+#include "controllers/open_loop.h"
+#include "controllers/pid.h"
+
+namespace vt {
+
+const std::vector<ControllerInfo>& Controllers() {
+  static const std::vector<ControllerInfo> table = {
+      {"pid", "PID per body axis with clamping anti-windup", PidController::Schema(),
+       [](const ParamValues& p, const ControllerConfig&) { return std::make_unique<PidController>(p); }},
+      {"open_loop", "Given tau(t): constant or a linearly interpolated table", OpenLoopController::Schema(),
+       [](const ParamValues& p, const ControllerConfig& c) {
+         return std::make_unique<OpenLoopController>(p, c.tau_table);
+       }},
+  };
+  return table;
+}
+
+const ControllerInfo& FindController(const std::string& name) {
+  std::string known;
+  for (const ControllerInfo& info : Controllers()) {
+    if (info.name == name) return info;
+    known += (known.empty() ? "" : ", ") + info.name;
+  }
+  throw ConfigError("controller", "unknown controller '" + name + "' (known: " + known + ")");
+}
+
+std::unique_ptr<Controller> MakeController(const ControllerConfig& config) {
+  const ControllerInfo& info = FindController(config.name);
+  if (!config.tau_table.empty() && info.name != "open_loop") {
+    throw ConfigError("tau_table", "only the open_loop controller takes a table");
+  }
+  return info.make(ParamValues::Resolve(info.schema, config.params), config);
+}
+
+}  // namespace vt

@@ -1,0 +1,74 @@
+#include "pid.h"
+
+#include <cmath>
+
+#include "../angle.h"
+
+namespace vt {
+namespace {
+
+// Default pole placement (s + w)^3 on CyberShip II with w = 0.5 rad/s.
+constexpr double kW = 0.5;
+const VesselParams kModel{};
+double Kp(double m) { return 3.0 * m * kW * kW; }
+double Ki(double m) { return m * kW * kW * kW; }
+double Kd(double m, double d) { return 3.0 * m * kW - d; }
+
+}  // namespace
+
+ParamSchema PidController::Schema() {
+  const double m[3] = {kModel.m11, kModel.m22, kModel.m33};
+  const double d[3] = {kModel.d11, kModel.d22, kModel.d33};
+  const char* axis[3] = {"surge", "sway", "yaw"};
+  const char* unit_p[3] = {"N/m", "N/m", "N m/rad"};
+  const char* unit_i[3] = {"N/(m s)", "N/(m s)", "N m/(rad s)"};
+  const char* unit_d[3] = {"N s/m", "N s/m", "N m s/rad"};
+  ParamSchema s;
+  for (int j = 0; j < 3; ++j) {
+    const std::string n = std::to_string(j + 1);
+    s.push_back({"kp_" + n, Kp(m[j]), 0.0, 1e4, unit_p[j], std::string("proportional gain, ") + axis[j], true, false});
+    s.push_back({"ki_" + n, Ki(m[j]), 0.0, 1e4, unit_i[j], std::string("integral gain, ") + axis[j], true, false});
+    s.push_back({"kd_" + n, Kd(m[j], d[j]), 0.0, 1e4, unit_d[j], std::string("derivative gain, ") + axis[j], true, false});
+  }
+  return s;
+}
+
+PidController::PidController(const ParamValues& params) {
+  for (int j = 0; j < 3; ++j) {
+    const std::string n = std::to_string(j + 1);
+    kp_(j) = params.Get("kp_" + n);
+    ki_(j) = params.Get("ki_" + n);
+    kd_(j) = params.Get("kd_" + n);
+  }
+}
+
+void PidController::Reset(const ControllerContext& ctx) {
+  telemetry_ = {};
+  telemetry_.eta_d_filtered = ctx.ref0.eta;
+  integral_.setZero();
+  error_.setZero();
+  tau_o_.setZero();
+  h_ = ctx.h;
+}
+
+Vec3 PidController::Output(const ControllerInput& in) {
+  const Mat3 jt = RotationJ(in.eta(2)).transpose();
+  Vec3 e = in.ref.eta - in.eta;
+  e(2) = WrapToPi(e(2));
+  error_ = jt * e;
+  const Vec3 de = jt * in.ref.eta_dot - in.nu;
+  telemetry_.eta_d_filtered = in.ref.eta;
+  telemetry_.nu_command = jt * in.ref.eta_dot;
+  tau_o_ = kp_.cwiseProduct(error_) + ki_.cwiseProduct(integral_) + kd_.cwiseProduct(de);
+  return tau_o_;
+}
+
+void PidController::Advance(const ControllerInput&, const Vec3& tau_applied) {
+  for (int j = 0; j < 3; ++j) {
+    const bool clipped = tau_applied(j) != tau_o_(j);
+    const bool pushes_further = clipped && (error_(j) * tau_o_(j) > 0.0);
+    if (!pushes_further) integral_(j) += error_(j) * h_;
+  }
+}
+
+}  // namespace vt

@@ -1,0 +1,31 @@
+#pragma once
+/// The simulated ("true") plant: the vessel of eqs. (1)-(2) with unmodeled
+/// dynamics and disturbance applied at acceleration level (SPEC section 3):
+///   eta_dot = J(psi) nu
+///   nu_dot  = F1(nu) + M^-1 tau + theta F1(nu) + M^-1 b(t)
+/// The paper's eq. (3) writes Xi = theta M^-1 F1; its eq. (45) uses theta F1,
+/// which is what this does (docs/model.md).
+#include "disturbance.h"
+#include "types.h"
+#include "vessel.h"
+
+namespace vt {
+
+/// x = [eta; nu] = [x, y, psi, u, v, r].
+using PlantState = Vec6;
+
+struct Plant {
+  VesselParams vessel;
+  Vec3 theta{Vec3::Zero()};  ///< unmodeled-degree coefficients diag(theta_u, theta_v, theta_r)
+  DisturbanceSpec disturbance;
+};
+
+/// The true unmodeled dynamics theta F1(nu) (acceleration level).
+Vec3 UnmodeledDynamics(const Plant& plant, const Vec3& nu);
+/// The true disturbance d = M^-1 b (acceleration level), given b.
+Vec3 DisturbanceAcceleration(const Plant& plant, const Vec3& b);
+
+/// xdot = f(x, tau, b): b is passed in so that callers can evaluate b(t) once per stage time.
+PlantState CalcDerivatives(const Plant& plant, const PlantState& x, const Vec3& tau, const Vec3& b);
+
+}  // namespace vt

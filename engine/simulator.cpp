@@ -1,0 +1,152 @@
+#include "simulator.h"
+
+#include <chrono>
+#include <cmath>
+
+#include "config_error.h"
+#include "rk4.h"
+
+namespace vt {
+namespace {
+
+/// b(t) with a one-entry memo: RK4 asks for t + h/2 twice, and the next step's
+/// t_k usually equals the previous t_k + h.
+class DisturbanceClock {
+ public:
+  explicit DisturbanceClock(const DisturbanceSpec& d) : d_(d) {}
+  const Vec3& At(double t) {
+    if (t != t_[0] && t != t_[1]) {
+      slot_ ^= 1;
+      t_[slot_] = t;
+      b_[slot_] = EvalDisturbance(d_, t);
+      return b_[slot_];
+    }
+    return t == t_[0] ? b_[0] : b_[1];
+  }
+
+ private:
+  const DisturbanceSpec& d_;
+  double t_[2] = {std::nan(""), std::nan("")};
+  Vec3 b_[2] = {Vec3::Zero(), Vec3::Zero()};
+  int slot_{0};
+};
+
+void Store(Record& rec, size_t i, Channel first, const Vec3& v) {
+  for (int a = 0; a < 3; ++a) rec.channels[first + a][i] = v(a);
+}
+
+}  // namespace
+
+Vec3 Saturate(const Vec3& tau_o, const Vec3& tau_min, const Vec3& tau_max, std::array<bool, 3>* saturated) {
+  Vec3 tau;
+  for (int i = 0; i < 3; ++i) {
+    const bool high = tau_o(i) > tau_max(i), low = tau_o(i) < tau_min(i);
+    tau(i) = high ? tau_max(i) : (low ? tau_min(i) : tau_o(i));
+    if (saturated != nullptr) (*saturated)[i] = high || low;
+  }
+  return tau;
+}
+
+void ValidateSimOptions(const SimOptions& options) {
+  if (options.record_every < 1 || options.record_every > 1'000'000) {
+    throw ConfigError("record_every", "must be an integer in [1, 1000000], got " + std::to_string(options.record_every));
+  }
+  RequireFiniteInRange("divergence_bound", options.divergence_bound, 1e-3, 1e12);
+}
+
+SimResult Simulate(const Scenario& scenario, Controller& controller, const SimOptions& options) {
+  ValidateScenario(scenario);
+  ValidateSimOptions(options);
+  const auto wall_start = std::chrono::steady_clock::now();
+
+  const long n_steps = StepCount(scenario);
+  const double h = scenario.h;
+  const Plant plant{scenario.vessel, scenario.theta, scenario.disturbance};
+  const Mat3 m_inv = MassMatrix(scenario.vessel).inverse();
+
+  SimResult result;
+  const size_t every = static_cast<size_t>(options.record_every);
+  if (options.record) result.record.Allocate(static_cast<size_t>(n_steps) / every + 1);
+
+  PlantState x;
+  x << scenario.eta0, scenario.nu0;
+  ControllerContext ctx;
+  ctx.model = scenario.vessel;
+  ctx.tau_max = scenario.tau_max;
+  ctx.tau_min = scenario.tau_min;
+  ctx.h = h;
+  ctx.t0 = 0.0;
+  ctx.eta0 = scenario.eta0;
+  ctx.nu0 = scenario.nu0;
+  ctx.ref0 = EvalReference(scenario.reference, 0.0);
+  controller.Reset(ctx);
+
+  DisturbanceClock disturbance(scenario.disturbance);
+  MetricsAccumulator acc(scenario.settle_time);
+  size_t recorded = 0;
+
+  for (long k = 0; k <= n_steps; ++k) {
+    const double t = static_cast<double>(k) * h;
+    ControllerInput in;
+    in.t = t;
+    in.eta = x.head<3>();
+    in.nu = x.tail<3>();
+    in.ref = EvalReference(scenario.reference, t);
+
+    const Vec3 tau_o = controller.Output(in);
+    std::array<bool, 3> saturated{};
+    const Vec3 tau = Saturate(tau_o, scenario.tau_min, scenario.tau_max, &saturated);
+
+    const ControllerTelemetry& tel = controller.Telemetry();
+    acc.AddSample(t, TrackingError(in.ref.eta, in.eta), TrackingError(tel.eta_d_filtered, in.eta));
+
+    if (options.record && static_cast<size_t>(k) % every == 0) {
+      Record& rec = result.record;
+      const size_t i = recorded++;
+      rec.channels[kT][i] = t;
+      Store(rec, i, kX, in.eta);
+      Store(rec, i, kXd, in.ref.eta);
+      Store(rec, i, kXf, tel.eta_d_filtered);
+      Store(rec, i, kU, in.nu);
+      Store(rec, i, kUc, tel.nu_command);
+      Store(rec, i, kTauO1, tau_o);
+      Store(rec, i, kTau1, tau);
+      Store(rec, i, kD1, m_inv * disturbance.At(t));
+      Store(rec, i, kDhat1, tel.disturbance_estimate);
+      Store(rec, i, kXi1, UnmodeledDynamics(plant, in.nu));
+      Store(rec, i, kXihat1, tel.unmodeled_estimate);
+      Store(rec, i, kZeta1, tel.zeta);
+      rec.channels[kPhiHat][i] = tel.phi_hat;
+      Store(rec, i, kOmegaHat1, tel.omega_hat);
+    }
+
+    controller.Advance(in, tau);
+    if (k == n_steps) break;
+    acc.AddInput(tau, saturated, h);
+
+    x = Rk4Step(
+        [&](double ts, const PlantState& xs) { return CalcDerivatives(plant, xs, tau, disturbance.At(ts)); }, t,
+        x, h);
+
+    const double position_error = (x.head<2>() - in.ref.eta.head<2>()).norm();
+    if (!x.allFinite() || position_error > options.divergence_bound ||
+        x.tail<3>().norm() > options.divergence_bound) {
+      acc.metrics().diverged = true;
+      acc.metrics().diverged_at = t + h;
+      break;
+    }
+  }
+
+  acc.Finish();
+  if (options.record && recorded < result.record.samples) {
+    for (auto& c : result.record.channels) c.resize(recorded);
+    result.record.samples = recorded;
+  }
+  result.final_state = x;
+  result.metrics = acc.metrics();
+  result.metrics.wall_ms =
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - wall_start).count();
+  return result;
+}
+
+}  // namespace vt

@@ -1,0 +1,13 @@
+# The HTTP/JSON API and the `vesseltune` CLI. JSON lives here only: the engine
+# never sees it. Sources are globbed so sub-commands are added by creating files.
+file(GLOB SERVER_LIB_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+list(REMOVE_ITEM SERVER_LIB_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/main.cpp)
+add_library(vesseltune_server STATIC ${SERVER_LIB_SOURCES})
+add_library(vesseltune::server ALIAS vesseltune_server)
+target_include_directories(vesseltune_server PUBLIC ${CMAKE_SOURCE_DIR})
+target_link_libraries(vesseltune_server PUBLIC vesseltune::engine vesseltune::tuning vesseltune::db
+                      nlohmann_json::nlohmann_json Threads::Threads)
+target_compile_definitions(vesseltune_server PUBLIC VESSELTUNE_VERSION="${VESSELTUNE_GIT_DESCRIBE}")
+
+add_executable(vesseltune main.cpp)
+target_link_libraries(vesseltune PRIVATE vesseltune::server)

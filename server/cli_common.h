@@ -1,0 +1,27 @@
+#pragma once
+/// Options shared by the sub-commands that run simulations (simulate, compare,
+/// reproduce, tune): how the scenario and the controller's parameters are given.
+#include <string>
+#include <vector>
+
+#include "cli_args.h"
+#include "engine/controller.h"
+#include "engine/scenario.h"
+#include "json_io.h"
+
+namespace vt {
+
+/// --scenario NAME|FILE.json, --T, --h.
+std::vector<OptionSpec> ScenarioOptions();
+/// --param key=value (repeatable), --params FILE.json.
+std::vector<OptionSpec> ParamOptions();
+
+Scenario ScenarioFromArgs(const Args& args);
+/// Parameters for `controller`: the --params file, then each --param.
+/// The file may be {"name": value} or {"controller_name": {...}} keyed by controller.
+ControllerConfig ControllerConfigFromArgs(const Args& args, const std::string& controller);
+
+/// Reads a whole file as JSON; ConfigError(field) when missing or malformed.
+json ReadJsonFile(const std::string& path, const std::string& field);
+
+}  // namespace vt

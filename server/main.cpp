@@ -1,0 +1,52 @@
+// vesseltune: the command-line entry point. One table of sub-commands; every
+// error becomes one line on stderr and a non-zero exit status.
+#include <cstdio>
+#include <exception>
+#include <iostream>
+
+#include "cli.h"
+#include "engine/config_error.h"
+
+namespace {
+
+const std::vector<vt::Command>& CommandTable() {
+  static const std::vector<vt::Command> table = {
+      {"simulate", "run one scenario with one controller", vt::RunSimulate},
+      {"scenarios", "list the built-in scenarios", vt::RunScenarios},
+      {"controllers", "list the controllers and their parameter schemas", vt::RunControllers},
+  };
+  return table;
+}
+
+void PrintTopUsage() {
+  std::cout << "usage: vesseltune COMMAND [options]   (vesseltune COMMAND --help for each)\n\ncommands:\n";
+  for (const auto& c : CommandTable()) {
+    std::string left = "  " + c.name;
+    left.resize(16, ' ');
+    std::cout << left << c.summary << "\n";
+  }
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  if (argc < 2 || std::string(argv[1]) == "--help" || std::string(argv[1]) == "help") {
+    PrintTopUsage();
+    return argc < 2 ? 2 : 0;
+  }
+  const std::string name = argv[1];
+  for (const auto& c : CommandTable()) {
+    if (c.name != name) continue;
+    try {
+      return c.run(argc, argv);
+    } catch (const vt::ConfigError& e) {
+      std::cerr << "vesseltune " << name << ": error: " << e.field() << ": " << e.message() << "\n";
+      return 2;
+    } catch (const std::exception& e) {
+      std::cerr << "vesseltune " << name << ": error: " << e.what() << "\n";
+      return 1;
+    }
+  }
+  std::cerr << "vesseltune: error: unknown command '" << name << "' (see vesseltune --help)\n";
+  return 2;
+}

@@ -1,0 +1,65 @@
+// Fails on any heap allocation inside the step loop (Drake's
+// simulator_limit_malloc_test idea): global operator new counts while armed.
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <cstdlib>
+#include <new>
+
+#include "engine/controller_registry.h"
+#include "engine/simulator.h"
+#include "no_allocation.h"
+
+namespace {
+std::atomic<bool> g_armed{false};
+std::atomic<long> g_count{0};
+}  // namespace
+
+void* operator new(std::size_t n) {
+  if (g_armed.load(std::memory_order_relaxed)) g_count.fetch_add(1, std::memory_order_relaxed);
+  if (void* p = std::malloc(n ? n : 1)) return p;
+  throw std::bad_alloc();
+}
+void operator delete(void* p) noexcept { std::free(p); }
+void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+
+namespace vt::testing {
+void ArmAllocationCounter(bool on) { g_armed.store(on); }
+long AllocationCount() { return g_count.load(); }
+}  // namespace vt::testing
+
+namespace vt {
+namespace {
+
+// Steps a controller with the simulator's own order and counts allocations
+// after the first sample (initialisation may allocate).
+long AllocationsInStepLoop(const std::string& controller, const std::string& scenario) {
+  const Scenario s = FindScenario(scenario);
+  auto ctl = MakeController({controller, {}, {}});
+  SimOptions options;
+  options.record = false;
+  Simulate(s, *ctl, options);  // warm-up: reaches every branch once
+  // Now count a whole run: only Simulate's set-up may allocate, nothing per step.
+  testing::ArmAllocationCounter(true);
+  const long before = testing::AllocationCount();
+  Simulate(s, *ctl, options);
+  const long short_run = testing::AllocationCount() - before;
+  Scenario longer = s;
+  longer.T = 2 * s.T;
+  const long before2 = testing::AllocationCount();
+  Simulate(longer, *ctl, options);
+  const long long_run = testing::AllocationCount() - before2;
+  testing::ArmAllocationCounter(false);
+  return long_run - short_run;  // per-step allocations would double this
+}
+
+TEST(NoAllocation, PidStepLoopAllocatesNothing) { EXPECT_EQ(AllocationsInStepLoop("pid", "paper-case2"), 0); }
+
+TEST(NoAllocation, EveryControllerStepLoopAllocatesNothing) {
+  for (const ControllerInfo& info : Controllers()) {
+    EXPECT_EQ(AllocationsInStepLoop(info.name, "paper-case2"), 0) << info.name;
+  }
+}
+
+}  // namespace
+}  // namespace vt
