@@ -1,0 +1,141 @@
+#pragma once
+/// The vesseltune database: runs with their series, comparisons, tuning jobs
+/// and evaluations in one SQLite file (docs/storage.md).
+///
+/// Open() sets journal_mode=WAL, synchronous=NORMAL, foreign_keys=ON and a busy
+/// timeout, then migrates the schema forward (PRAGMA user_version) in one
+/// transaction; a file newer than this build throws SchemaTooNewError and is
+/// left untouched. One Database is one connection: use it from one thread at a
+/// time (DatabasePool hands each thread its own). Every write is one
+/// transaction: a run and its whole series are committed together or not at all.
+#include <cstdint>
+#include <map>
+#include <memory>
+#include <optional>
+#include <ostream>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "job.h"
+#include "query.h"
+#include "run.h"
+#include "sqlite.h"
+
+namespace db {
+
+/// The schema version this build writes (PRAGMA user_version).
+inline constexpr int kSchemaVersion = 2;
+/// Used when neither --db nor VESSELTUNE_DB says otherwise.
+inline constexpr const char* kDefaultPath = "./data/vesseltune.db";
+
+struct OpenOptions {
+  int busy_timeout_ms{5000};
+  /// Create missing parent folders of the file (./data/ for the default path).
+  bool create_parent_dirs{true};
+};
+
+class Database {
+ public:
+  explicit Database(const std::string& path, const OpenOptions& options = {});
+  Database(const Database&) = delete;
+  Database& operator=(const Database&) = delete;
+
+  const std::string& path() const { return path_; }
+  /// PRAGMA user_version of the open file (kSchemaVersion after Open).
+  int schema_version();
+  /// "ok" when PRAGMA quick_check passes (for /api/health).
+  std::string QuickCheck();
+
+  // ---- runs ----
+  /// Inserts the run and its series in one transaction; returns its id.
+  /// The series must have equal-length channels with distinct names.
+  int64_t InsertRun(const NewRun& run);
+  std::optional<RunRow> GetRun(int64_t id);
+  Page<RunRow> ListRuns(const RunQuery& query);
+  int64_t CountRuns(const RunFilter& filter = {});
+  /// The run's series: every channel, or those named (in that order; an
+  /// unknown name is FieldError("channels")). nullopt when the run does not exist.
+  std::optional<Series> GetSeries(int64_t run_id, const std::vector<std::string>& channels = {});
+  /// Min/max decimation (db/decimate.h) of each channel to at most max_points
+  /// points, against the channel named "t" (sample index when there is none).
+  std::optional<DecimatedSeries> GetSeriesDecimated(int64_t run_id, const std::vector<std::string>& channels,
+                                                    size_t max_points);
+  /// Deletes the run, its series and its comparison memberships; evaluations
+  /// that kept it lose their run id. false when it did not exist.
+  bool DeleteRun(int64_t id);
+
+  // ---- comparisons ----
+  /// A set of existing run ids (Error when one does not exist).
+  int64_t InsertComparison(const std::string& label, const std::string& spec_json,
+                           const std::vector<int64_t>& run_ids);
+  std::optional<ComparisonRow> GetComparison(int64_t id);
+  /// Newest first.
+  Page<ComparisonRow> ListComparisons(int limit, const std::string& cursor);
+  bool DeleteComparison(int64_t id);
+
+  // ---- tuning jobs ----
+  int64_t CreateJob(const NewJob& job);
+  std::optional<JobRow> GetJob(int64_t id);
+  /// Newest first; GET /api/tunings?label=nightly&limit=1 is the latest nightly.
+  Page<JobRow> ListJobs(const JobQuery& query);
+  /// The newest job with this label, if any.
+  std::optional<JobRow> LatestJobWithLabel(const std::string& label);
+  /// Sets the status (and started_at on the first running, finished_at on
+  /// done/failed/cancelled/interrupted, error when given). With a non-empty
+  /// only_from the change happens only if the current status is one of them
+  /// (compare-and-set for cancel/resume). false when the job does not exist or
+  /// the condition did not hold.
+  bool SetJobStatus(int64_t job_id, JobStatus status, std::span<const JobStatus> only_from = {},
+                    const std::string& error = "");
+  void SetJobResult(int64_t job_id, const std::string& result_json);
+  /// Stores one evaluation and, in the same transaction, the job's best so far
+  /// when its objective is lower. With `run`, that run (and its series) is
+  /// stored too and linked. An index already stored is Error (SQLITE_CONSTRAINT):
+  /// no evaluation is counted twice.
+  AppendResult AppendEvaluation(int64_t job_id, const NewEvaluation& evaluation, const NewRun* run = nullptr);
+  /// By index, ascending; cursor from the previous page.
+  Page<EvaluationRow> ListEvaluations(int64_t job_id, int limit, const std::string& cursor);
+  /// All of them by index (to resume a job).
+  std::vector<EvaluationRow> AllEvaluations(int64_t job_id);
+  bool DeleteJob(int64_t job_id);
+  /// Jobs per status name (for /metrics); every status present, zero or not.
+  std::map<std::string, int64_t> CountJobsByStatus();
+
+  /// Start-up recovery: every job still `running` (its process died) becomes
+  /// `interrupted`, evaluations untouched. Call once per process that runs
+  /// jobs, before it starts any (the server at start-up). Returns their ids.
+  std::vector<int64_t> RecoverInterruptedJobs();
+
+  /// The underlying connection, for tests and tools.
+  Connection& connection() { return conn_; }
+
+ private:
+  int64_t InsertRunLocked(const NewRun& run);
+  std::string path_;
+  Connection conn_;
+};
+
+/// One Database per thread for a shared file (cpp-httplib runs handlers on a
+/// pool): Get() opens the calling thread's connection on first use.
+class DatabasePool {
+ public:
+  explicit DatabasePool(std::string path, OpenOptions options = {});
+  ~DatabasePool();
+  DatabasePool(const DatabasePool&) = delete;
+  DatabasePool& operator=(const DatabasePool&) = delete;
+  Database& Get();
+  const std::string& path() const { return path_; }
+
+ private:
+  struct Impl;
+  std::string path_;
+  OpenOptions options_;
+  std::unique_ptr<Impl> impl_;
+};
+
+/// The database path a command uses: --db when given, else $VESSELTUNE_DB,
+/// else kDefaultPath.
+std::string ResolveDatabasePath(const std::string& flag_value);
+
+}  // namespace db
