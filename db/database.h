@@ -66,7 +66,7 @@ class Database {
   bool DeleteRun(int64_t id);
 
   // ---- comparisons ----
-  /// A set of existing run ids (Error when one does not exist).
+  /// A set of existing run ids (FieldError("run_ids") naming one that does not exist).
   int64_t InsertComparison(const std::string& label, const std::string& spec_json,
                            const std::vector<int64_t>& run_ids);
   std::optional<ComparisonRow> GetComparison(int64_t id);
@@ -133,6 +133,9 @@ class DatabasePool {
   OpenOptions options_;
   std::unique_ptr<Impl> impl_;
 };
+
+/// Unix time in milliseconds (the created_at/updated_at clock).
+int64_t NowMs();
 
 /// The database path a command uses: --db when given, else $VESSELTUNE_DB,
 /// else kDefaultPath.

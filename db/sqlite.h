@@ -103,10 +103,13 @@ class Connection {
 
 class Transaction {
  public:
-  /// BEGIN IMMEDIATE (takes the write lock up front, so a busy wait happens
-  /// here under the busy timeout rather than as a failed upgrade later), or
-  /// a SAVEPOINT when a transaction is already open on the connection.
-  explicit Transaction(Connection& c);
+  /// kWrite: BEGIN IMMEDIATE (takes the write lock up front, so a busy wait
+  /// happens here under the busy timeout rather than as a failed upgrade
+  /// later). kRead: BEGIN DEFERRED, one consistent snapshot for several
+  /// SELECTs (a run and its series). A SAVEPOINT when a transaction is already
+  /// open on the connection.
+  enum Mode { kWrite, kRead };
+  explicit Transaction(Connection& c, Mode mode = kWrite);
   ~Transaction();
   Transaction(const Transaction&) = delete;
   Transaction& operator=(const Transaction&) = delete;

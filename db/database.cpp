@@ -1,0 +1,75 @@
+#include "database.h"
+
+#include <chrono>
+#include <cstdlib>
+#include <filesystem>
+#include <mutex>
+#include <thread>
+#include <unordered_map>
+
+#include "schema.h"
+
+namespace db {
+namespace {
+
+Connection OpenConfigured(const std::string& path, const OpenOptions& options) {
+  if (options.create_parent_dirs) {
+    const std::filesystem::path parent = std::filesystem::path(path).parent_path();
+    std::error_code ec;
+    if (!parent.empty()) std::filesystem::create_directories(parent, ec);  // open reports a real failure
+  }
+  return Connection(path, options.busy_timeout_ms);
+}
+
+}  // namespace
+
+Database::Database(const std::string& path, const OpenOptions& options)
+    : path_(path), conn_(OpenConfigured(path, options)) {
+  // WAL: readers never block the writer nor each other. NORMAL: a commit is
+  // atomic and survives a process crash; the last commits before a power loss
+  // or OS crash may be rolled back (never corrupted). See docs/storage.md.
+  const std::string mode = conn_.QueryText("PRAGMA journal_mode = WAL");
+  if (mode != "wal") throw Error(SQLITE_ERROR, "cannot enable WAL on '" + path + "' (journal_mode is " + mode + ")");
+  conn_.Exec("PRAGMA synchronous = NORMAL; PRAGMA foreign_keys = ON");
+  Migrate(conn_);
+}
+
+int Database::schema_version() { return static_cast<int>(conn_.QueryInt("PRAGMA user_version")); }
+
+std::string Database::QuickCheck() { return conn_.QueryText("PRAGMA quick_check"); }
+
+struct DatabasePool::Impl {
+  std::mutex mutex;
+  std::unordered_map<std::thread::id, std::unique_ptr<Database>> by_thread;
+};
+
+DatabasePool::DatabasePool(std::string path, OpenOptions options)
+    : path_(std::move(path)), options_(options), impl_(std::make_unique<Impl>()) {}
+
+DatabasePool::~DatabasePool() = default;
+
+Database& DatabasePool::Get() {
+  const auto id = std::this_thread::get_id();
+  {
+    std::lock_guard<std::mutex> lock(impl_->mutex);
+    auto it = impl_->by_thread.find(id);
+    if (it != impl_->by_thread.end()) return *it->second;
+  }
+  // Opened outside the lock: opening may wait on the busy timeout.
+  auto opened = std::make_unique<Database>(path_, options_);
+  std::lock_guard<std::mutex> lock(impl_->mutex);
+  return *impl_->by_thread.emplace(id, std::move(opened)).first->second;
+}
+
+std::string ResolveDatabasePath(const std::string& flag_value) {
+  if (!flag_value.empty()) return flag_value;
+  if (const char* env = std::getenv("VESSELTUNE_DB"); env && *env) return env;
+  return kDefaultPath;
+}
+
+int64_t NowMs() {
+  return std::chrono::duration_cast<std::chrono::milliseconds>(std::chrono::system_clock::now().time_since_epoch())
+      .count();
+}
+
+}  // namespace db

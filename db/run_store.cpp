@@ -1,0 +1,497 @@
+// Runs, their series and comparisons.
+#include <algorithm>
+#include <bit>
+#include <cmath>
+#include <cstring>
+#include <set>
+
+#include "cursor.h"
+#include "database.h"
+#include "decimate.h"
+
+namespace db {
+namespace {
+
+constexpr const char* kRunColumns =
+    "id, created_at, label, scenario, scenario_json, controller, params_json, engine_version, status, metrics_json, "
+    "itae_x, itae_y, itae_psi, itae_sum, wall_ms, samples, channels";
+
+// Non-finite ITAE (a diverged run) sorts after every finite one ascending;
+// SQLite would store NaN as NULL, which has no place in a keyset order.
+double SortableItae(double v) { return std::isfinite(v) ? v : HUGE_VAL; }
+
+RunRow ReadRunColumns(const Statement& s) {
+  RunRow r;
+  r.id = s.Int(0);
+  r.created_at_ms = s.Int(1);
+  r.label = s.Text(2);
+  r.scenario = s.Text(3);
+  r.scenario_json = s.Text(4);
+  r.controller = s.Text(5);
+  r.params_json = s.Text(6);
+  r.engine_version = s.Text(7);
+  r.status = s.Text(8);
+  r.metrics_json = s.Text(9);
+  r.itae = {s.Double(10), s.Double(11), s.Double(12)};
+  r.itae_sum = s.Double(13);
+  r.wall_ms = s.Double(14);
+  r.samples = s.Int(15);
+  r.channels = s.Int(16);
+  return r;
+}
+
+std::vector<std::string> ReadTags(Connection& c, int64_t run_id) {
+  auto q = c.Prepare("SELECT tag FROM run_tags WHERE run_id = ? ORDER BY tag");
+  q->Bind(1, run_id);
+  std::vector<std::string> tags;
+  while (q->Step()) tags.push_back(q->Text(0));
+  return tags;
+}
+
+void ValidateSeries(const SeriesView& s) {
+  if (s.names.size() != s.channels.size()) {
+    throw FieldError("series", std::to_string(s.names.size()) + " names for " + std::to_string(s.channels.size()) +
+                                   " channels");
+  }
+  std::set<std::string> seen;
+  for (size_t i = 0; i < s.names.size(); ++i) {
+    if (s.names[i].empty()) throw FieldError("series", "channel " + std::to_string(i) + " has no name");
+    if (!seen.insert(s.names[i]).second) throw FieldError("series", "channel '" + s.names[i] + "' appears twice");
+    if (s.channels[i].size() != s.channels[0].size()) {
+      throw FieldError("series", "channel '" + s.names[i] + "' has " + std::to_string(s.channels[i].size()) +
+                                     " samples, '" + s.names[0] + "' has " + std::to_string(s.channels[0].size()));
+    }
+  }
+}
+
+// The stored form of a channel: little-endian float64. On a little-endian
+// host that is the array itself, bound without a copy.
+void BindChannel(Statement& s, int index, std::span<const double> values, std::vector<uint64_t>* scratch) {
+  if constexpr (std::endian::native == std::endian::little) {
+    s.BindBlob(index, values.data(), values.size_bytes());
+  } else {
+    scratch->resize(values.size());
+    for (size_t i = 0; i < values.size(); ++i) (*scratch)[i] = __builtin_bswap64(std::bit_cast<uint64_t>(values[i]));
+    s.BindBlob(index, scratch->data(), values.size_bytes());
+  }
+}
+
+void FromLittleEndian(std::vector<double>* values) {
+  if constexpr (std::endian::native != std::endian::little) {
+    for (double& v : *values) v = std::bit_cast<double>(__builtin_bswap64(std::bit_cast<uint64_t>(v)));
+  }
+}
+
+struct ChannelRef {
+  int64_t rowid;
+  std::string name;
+  int64_t samples;
+};
+
+std::vector<ChannelRef> ChannelRefs(Connection& c, int64_t run_id) {
+  auto q = c.Prepare("SELECT rowid, name, samples FROM run_series WHERE run_id = ? ORDER BY channel");
+  q->Bind(1, run_id);
+  std::vector<ChannelRef> refs;
+  while (q->Step()) refs.push_back({q->Int(0), q->Text(1), q->Int(2)});
+  return refs;
+}
+
+// The channels asked for, in that order (all when none are named).
+std::vector<ChannelRef> SelectChannels(const std::vector<ChannelRef>& all, const std::vector<std::string>& names) {
+  if (names.empty()) return all;
+  std::vector<ChannelRef> picked;
+  for (const std::string& name : names) {
+    auto it = std::find_if(all.begin(), all.end(), [&](const ChannelRef& r) { return r.name == name; });
+    if (it == all.end()) throw FieldError("channels", "unknown channel '" + name + "'");
+    picked.push_back(*it);
+  }
+  return picked;
+}
+
+// Reads blobs straight into the vectors (incremental blob I/O: one copy, not
+// two as sqlite3_column_blob plus memcpy would make).
+Series ReadChannels(Connection& c, const std::vector<ChannelRef>& refs) {
+  Series series;
+  sqlite3_blob* blob = nullptr;
+  for (const ChannelRef& ref : refs) {
+    const int rc = blob ? sqlite3_blob_reopen(blob, ref.rowid)
+                        : sqlite3_blob_open(c.handle(), "main", "run_series", "data", ref.rowid, 0, &blob);
+    if (rc != SQLITE_OK) {
+      sqlite3_blob_close(blob);
+      Check(c.handle(), rc, "read series");
+    }
+    const int64_t bytes = sqlite3_blob_bytes(blob);
+    if (bytes != ref.samples * static_cast<int64_t>(sizeof(double))) {
+      sqlite3_blob_close(blob);
+      throw Error(SQLITE_CORRUPT, "series channel '" + ref.name + "' has " + std::to_string(bytes) +
+                                      " bytes for " + std::to_string(ref.samples) + " samples");
+    }
+    std::vector<double> values(static_cast<size_t>(ref.samples));
+    if (bytes > 0) {
+      const int rr = sqlite3_blob_read(blob, values.data(), static_cast<int>(bytes), 0);
+      if (rr != SQLITE_OK) {
+        sqlite3_blob_close(blob);
+        Check(c.handle(), rr, "read series");
+      }
+    }
+    FromLittleEndian(&values);
+    series.names.push_back(ref.name);
+    series.channels.push_back(std::move(values));
+  }
+  if (blob) sqlite3_blob_close(blob);
+  return series;
+}
+
+bool RunExists(Connection& c, int64_t id) {
+  auto q = c.Prepare("SELECT 1 FROM runs WHERE id = ?");
+  q->Bind(1, id);
+  return q->Step();
+}
+
+struct SortSpec {
+  std::string name;    // as given, with its '-'
+  std::string column;  // whitelisted column: never user text in SQL
+  bool descending;
+};
+
+SortSpec ParseSort(const std::string& sort) {
+  static const std::pair<const char*, const char*> kColumns[] = {
+      {"created", "created_at"}, {"itae_sum", "itae_sum"}, {"itae_x", "itae_x"},
+      {"itae_y", "itae_y"},      {"itae_psi", "itae_psi"}, {"id", "id"},
+  };
+  const bool desc = !sort.empty() && sort[0] == '-';
+  const std::string key = desc ? sort.substr(1) : sort;
+  for (const auto& [name, column] : kColumns) {
+    if (key == name) return {sort, column, desc};
+  }
+  throw FieldError("sort", "unknown sort field '" + key +
+                               "' (use created, itae_sum, itae_x, itae_y, itae_psi or id, '-' for descending)");
+}
+
+// WHERE clauses with positional parameters; values bound afterwards.
+struct Where {
+  std::string sql;
+  std::vector<std::string> texts;
+  std::vector<int64_t> ints;
+  std::vector<bool> is_text;
+  void Add(const std::string& clause, const std::string& v) {
+    sql += (sql.empty() ? " WHERE " : " AND ") + clause;
+    texts.push_back(v);
+    is_text.push_back(true);
+    ints.push_back(0);
+  }
+  void Add(const std::string& clause, int64_t v) {
+    sql += (sql.empty() ? " WHERE " : " AND ") + clause;
+    texts.emplace_back();
+    is_text.push_back(false);
+    ints.push_back(v);
+  }
+  int BindAll(Statement& s) const {
+    for (size_t i = 0; i < is_text.size(); ++i) {
+      if (is_text[i]) s.Bind(static_cast<int>(i + 1), texts[i]);
+      else s.Bind(static_cast<int>(i + 1), ints[i]);
+    }
+    return static_cast<int>(is_text.size());
+  }
+};
+
+Where FilterClauses(const RunFilter& f) {
+  Where w;
+  if (f.scenario) w.Add("scenario = ?", *f.scenario);
+  if (f.controller) w.Add("controller = ?", *f.controller);
+  if (f.label) w.Add("label = ?", *f.label);
+  if (f.status) w.Add("status = ?", *f.status);
+  if (f.tag) w.Add("id IN (SELECT run_id FROM run_tags WHERE tag = ?)", *f.tag);
+  if (f.created_from_ms) w.Add("created_at >= ?", *f.created_from_ms);
+  if (f.created_to_ms) w.Add("created_at < ?", *f.created_to_ms);
+  return w;
+}
+
+}  // namespace
+
+int64_t Database::InsertRun(const NewRun& run) {
+  Transaction tx(conn_);
+  const int64_t id = InsertRunLocked(run);
+  tx.Commit();
+  return id;
+}
+
+int64_t Database::InsertRunLocked(const NewRun& run) {
+  ValidateSeries(run.series);
+  const int64_t samples = run.series.channels.empty() ? 0 : static_cast<int64_t>(run.series.channels[0].size());
+  const std::array<double, 3> itae = {SortableItae(run.itae[0]), SortableItae(run.itae[1]), SortableItae(run.itae[2])};
+  int64_t id;
+  {
+    auto q = conn_.Prepare(
+        "INSERT INTO runs (created_at, label, scenario, scenario_json, controller, params_json, engine_version, "
+        "status, metrics_json, itae_x, itae_y, itae_psi, itae_sum, wall_ms, samples, channels) "
+        "VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)");
+    q->Bind(1, run.created_at_ms.value_or(NowMs()));
+    q->Bind(2, run.label);
+    q->Bind(3, run.scenario);
+    q->Bind(4, run.scenario_json);
+    q->Bind(5, run.controller);
+    q->Bind(6, run.params_json);
+    q->Bind(7, run.engine_version);
+    q->Bind(8, run.status);
+    q->Bind(9, run.metrics_json);
+    q->Bind(10, itae[0]);
+    q->Bind(11, itae[1]);
+    q->Bind(12, itae[2]);
+    q->Bind(13, SortableItae(itae[0] + itae[1] + itae[2]));
+    q->Bind(14, std::isfinite(run.wall_ms) ? run.wall_ms : 0.0);
+    q->Bind(15, samples);
+    q->Bind(16, static_cast<int64_t>(run.series.channels.size()));
+    q->Run();
+    id = conn_.LastInsertId();
+  }
+  for (const std::string& tag : run.tags) {
+    auto q = conn_.Prepare("INSERT OR IGNORE INTO run_tags (run_id, tag) VALUES (?, ?)");
+    q->Bind(1, id);
+    q->Bind(2, tag);
+    q->Run();
+  }
+  std::vector<uint64_t> scratch;
+  for (size_t c = 0; c < run.series.channels.size(); ++c) {
+    auto q = conn_.Prepare("INSERT INTO run_series (run_id, channel, name, samples, data) VALUES (?, ?, ?, ?, ?)");
+    q->Bind(1, id);
+    q->Bind(2, static_cast<int64_t>(c));
+    q->Bind(3, run.series.names[c]);
+    q->Bind(4, samples);
+    BindChannel(*q, 5, run.series.channels[c], &scratch);
+    q->Run();
+  }
+  return id;
+}
+
+std::optional<RunRow> Database::GetRun(int64_t id) {
+  Transaction tx(conn_, Transaction::kRead);
+  std::optional<RunRow> row;
+  {
+    auto q = conn_.Prepare(std::string("SELECT ") + kRunColumns + " FROM runs WHERE id = ?");
+    q->Bind(1, id);
+    if (!q->Step()) return std::nullopt;
+    row = ReadRunColumns(*q);
+  }
+  row->tags = ReadTags(conn_, id);
+  tx.Commit();
+  return row;
+}
+
+Page<RunRow> Database::ListRuns(const RunQuery& query) {
+  const SortSpec sort = ParseSort(query.sort);
+  if (query.limit < 1 || query.limit > kMaxPageSize) {
+    throw FieldError("limit", "must be in [1, " + std::to_string(kMaxPageSize) + "]");
+  }
+  Where where = FilterClauses(query.filter);
+  std::optional<Cursor> cursor;
+  if (!query.cursor.empty()) cursor = DecodeCursor(query.cursor, sort.name);
+  std::string sql = std::string("SELECT ") + kRunColumns + " FROM runs" + where.sql;
+  if (cursor) {
+    sql += (where.sql.empty() ? " WHERE " : " AND ");
+    sql += "(" + sort.column + ", id) " + (sort.descending ? "<" : ">") + " (?, ?)";
+  }
+  const char* dir = sort.descending ? " DESC" : " ASC";
+  sql += " ORDER BY " + sort.column + dir + ", id" + dir + " LIMIT ?";
+
+  Transaction tx(conn_, Transaction::kRead);
+  Page<RunRow> page;
+  bool more = false;
+  {
+    auto q = conn_.Prepare(sql);
+    int n = where.BindAll(*q);
+    if (cursor) {
+      if (sort.column == "created_at" || sort.column == "id") q->Bind(++n, static_cast<int64_t>(cursor->key));
+      else q->Bind(++n, cursor->key);
+      q->Bind(++n, cursor->id);
+    }
+    q->Bind(++n, static_cast<int64_t>(query.limit) + 1);
+    while (q->Step()) {
+      if (static_cast<int>(page.items.size()) == query.limit) {
+        more = true;
+        break;
+      }
+      page.items.push_back(ReadRunColumns(*q));
+    }
+  }
+  for (RunRow& r : page.items) r.tags = ReadTags(conn_, r.id);
+  tx.Commit();
+  if (more) {
+    const RunRow& last = page.items.back();
+    double key = 0;
+    if (sort.column == "created_at") key = static_cast<double>(last.created_at_ms);
+    else if (sort.column == "id") key = static_cast<double>(last.id);
+    else if (sort.column == "itae_sum") key = last.itae_sum;
+    else if (sort.column == "itae_x") key = last.itae[0];
+    else if (sort.column == "itae_y") key = last.itae[1];
+    else key = last.itae[2];
+    page.next_cursor = EncodeCursor(sort.name, key, last.id);
+  }
+  return page;
+}
+
+int64_t Database::CountRuns(const RunFilter& filter) {
+  const Where where = FilterClauses(filter);
+  auto q = conn_.Prepare("SELECT count(*) FROM runs" + where.sql);
+  where.BindAll(*q);
+  return q->Step() ? q->Int(0) : 0;
+}
+
+std::optional<Series> Database::GetSeries(int64_t run_id, const std::vector<std::string>& channels) {
+  Transaction tx(conn_, Transaction::kRead);
+  if (!RunExists(conn_, run_id)) return std::nullopt;
+  Series s = ReadChannels(conn_, SelectChannels(ChannelRefs(conn_, run_id), channels));
+  tx.Commit();
+  return s;
+}
+
+std::optional<DecimatedSeries> Database::GetSeriesDecimated(int64_t run_id, const std::vector<std::string>& channels,
+                                                            size_t max_points) {
+  Transaction tx(conn_, Transaction::kRead);
+  if (!RunExists(conn_, run_id)) return std::nullopt;
+  const std::vector<ChannelRef> all = ChannelRefs(conn_, run_id);
+  std::vector<ChannelRef> refs = SelectChannels(all, channels);
+  auto t_ref = std::find_if(all.begin(), all.end(), [](const ChannelRef& r) { return r.name == "t"; });
+  int t_index = -1;
+  for (size_t i = 0; i < refs.size(); ++i) {
+    if (refs[i].name == "t") t_index = static_cast<int>(i);
+  }
+  if (t_index < 0 && t_ref != all.end()) {
+    refs.push_back(*t_ref);
+    t_index = static_cast<int>(refs.size() - 1);
+  }
+  const Series s = ReadChannels(conn_, refs);
+  tx.Commit();
+
+  DecimatedSeries out;
+  out.source_samples = s.samples();
+  out.decimated = s.samples() > std::max<size_t>(max_points, 2);
+  const size_t wanted = channels.empty() ? all.size() : channels.size();
+  for (size_t c = 0; c < wanted; ++c) {
+    DecimatedChannel dc;
+    dc.name = s.names[c];
+    const std::vector<size_t> keep = MinMaxIndices(s.channels[c], max_points);
+    dc.t.reserve(keep.size());
+    dc.values.reserve(keep.size());
+    for (size_t i : keep) {
+      dc.t.push_back(t_index >= 0 ? s.channels[t_index][i] : static_cast<double>(i));
+      dc.values.push_back(s.channels[c][i]);
+    }
+    out.channels.push_back(std::move(dc));
+  }
+  return out;
+}
+
+bool Database::DeleteRun(int64_t id) {
+  Transaction tx(conn_);
+  {
+    auto q = conn_.Prepare("DELETE FROM runs WHERE id = ?");
+    q->Bind(1, id);
+    q->Run();
+  }
+  const bool deleted = conn_.Changes() > 0;
+  tx.Commit();
+  return deleted;
+}
+
+int64_t Database::InsertComparison(const std::string& label, const std::string& spec_json,
+                                   const std::vector<int64_t>& run_ids) {
+  Transaction tx(conn_);
+  for (size_t i = 0; i < run_ids.size(); ++i) {
+    if (!RunExists(conn_, run_ids[i])) {
+      throw FieldError("run_ids[" + std::to_string(i) + "]", "run " + std::to_string(run_ids[i]) + " does not exist");
+    }
+  }
+  int64_t id;
+  {
+    auto q = conn_.Prepare("INSERT INTO comparisons (created_at, label, spec_json) VALUES (?, ?, ?)");
+    q->Bind(1, NowMs());
+    q->Bind(2, label);
+    q->Bind(3, spec_json);
+    q->Run();
+    id = conn_.LastInsertId();
+  }
+  for (size_t i = 0; i < run_ids.size(); ++i) {
+    auto q = conn_.Prepare("INSERT INTO comparison_runs (comparison_id, position, run_id) VALUES (?, ?, ?)");
+    q->Bind(1, id);
+    q->Bind(2, static_cast<int64_t>(i));
+    q->Bind(3, run_ids[i]);
+    q->Run();
+  }
+  tx.Commit();
+  return id;
+}
+
+namespace {
+
+std::vector<int64_t> ComparisonRunIds(Connection& c, int64_t id) {
+  auto q = c.Prepare("SELECT run_id FROM comparison_runs WHERE comparison_id = ? ORDER BY position");
+  q->Bind(1, id);
+  std::vector<int64_t> ids;
+  while (q->Step()) ids.push_back(q->Int(0));
+  return ids;
+}
+
+ComparisonRow ReadComparison(const Statement& s) {
+  ComparisonRow r;
+  r.id = s.Int(0);
+  r.created_at_ms = s.Int(1);
+  r.label = s.Text(2);
+  r.spec_json = s.Text(3);
+  return r;
+}
+
+}  // namespace
+
+std::optional<ComparisonRow> Database::GetComparison(int64_t id) {
+  Transaction tx(conn_, Transaction::kRead);
+  std::optional<ComparisonRow> row;
+  {
+    auto q = conn_.Prepare("SELECT id, created_at, label, spec_json FROM comparisons WHERE id = ?");
+    q->Bind(1, id);
+    if (!q->Step()) return std::nullopt;
+    row = ReadComparison(*q);
+  }
+  row->run_ids = ComparisonRunIds(conn_, id);
+  tx.Commit();
+  return row;
+}
+
+Page<ComparisonRow> Database::ListComparisons(int limit, const std::string& cursor) {
+  if (limit < 1 || limit > kMaxPageSize) throw FieldError("limit", "must be in [1, " + std::to_string(kMaxPageSize) + "]");
+  const int64_t before = cursor.empty() ? INT64_MAX : DecodeCursor(cursor, "-id").id;
+  Transaction tx(conn_, Transaction::kRead);
+  Page<ComparisonRow> page;
+  bool more = false;
+  {
+    auto q = conn_.Prepare(
+        "SELECT id, created_at, label, spec_json FROM comparisons WHERE id < ? ORDER BY id DESC LIMIT ?");
+    q->Bind(1, before);
+    q->Bind(2, static_cast<int64_t>(limit) + 1);
+    while (q->Step()) {
+      if (static_cast<int>(page.items.size()) == limit) {
+        more = true;
+        break;
+      }
+      page.items.push_back(ReadComparison(*q));
+    }
+  }
+  for (ComparisonRow& r : page.items) r.run_ids = ComparisonRunIds(conn_, r.id);
+  tx.Commit();
+  if (more) page.next_cursor = EncodeCursor("-id", static_cast<double>(page.items.back().id), page.items.back().id);
+  return page;
+}
+
+bool Database::DeleteComparison(int64_t id) {
+  Transaction tx(conn_);
+  {
+    auto q = conn_.Prepare("DELETE FROM comparisons WHERE id = ?");
+    q->Bind(1, id);
+    q->Run();
+  }
+  const bool deleted = conn_.Changes() > 0;
+  tx.Commit();
+  return deleted;
+}
+
+}  // namespace db

@@ -1,0 +1,20 @@
+#pragma once
+/// The schema and its forward migrations (the habit of MapLibre's
+/// offline_database.cpp): a switch on PRAGMA user_version whose cases fall
+/// through, all applied in one write transaction that ends by setting the new
+/// version, so a crash mid-migration leaves the old schema intact.
+#include "sqlite.h"
+
+namespace db {
+
+/// Brings the file to kSchemaVersion. Throws SchemaTooNewError (nothing
+/// changed) for a newer file. Safe when several connections open at once: the
+/// version is read again under the write lock.
+void Migrate(Connection& c);
+
+/// The complete schema of version 1 (runs, tags, series, comparisons): the
+/// oldest version migrations start from, kept so an empty file and a v1 file
+/// take the same path.
+extern const char* const kSchemaV1;
+
+}  // namespace db
