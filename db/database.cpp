@@ -25,6 +25,8 @@ Connection OpenConfigured(const std::string& path, const OpenOptions& options) {
 
 Database::Database(const std::string& path, const OpenOptions& options)
     : path_(path), conn_(OpenConfigured(path, options)) {
+  // Refuse a newer file before anything below touches it (even the journal mode).
+  if (const int found = schema_version(); found > kSchemaVersion) throw SchemaTooNewError(found, kSchemaVersion);
   // WAL: readers never block the writer nor each other. NORMAL: a commit is
   // atomic and survives a process crash; the last commits before a power loss
   // or OS crash may be rolled back (never corrupted). See docs/storage.md.

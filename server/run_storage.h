@@ -27,9 +27,9 @@ int64_t StoreSimulation(db::Database& database, const Scenario& scenario, const 
                         const std::string& label = "");
 
 /// The run as the API and `runs show --json` present it: id, created_at (ISO),
-/// label, tags, scenario (name), controller, params, metrics, engine_version,
-/// status, wall_ms, samples, channels. The scenario object is included with
-/// include_scenario.
+/// label, tags, scenario (name), controller, params, metrics, itae, itae_sum,
+/// engine_version, status, wall_ms, samples, channels; with include_scenario
+/// also "scenario_spec", the full scenario object as it ran.
 json RunToJson(const db::RunRow& run, bool include_scenario = false);
 
 /// Writes the stored series as CSV (csv_export.h); false when the run does not exist.

@@ -1,0 +1,5 @@
+file(GLOB DB_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
+add_executable(db_tests ${DB_TEST_SOURCES})
+target_link_libraries(db_tests PRIVATE vesseltune::db GTest::gtest_main)
+target_compile_definitions(db_tests PRIVATE VT_DB_FIXTURES_DIR="${CMAKE_CURRENT_SOURCE_DIR}/fixtures")
+gtest_discover_tests(db_tests DISCOVERY_TIMEOUT 60)

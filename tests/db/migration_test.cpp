@@ -1,0 +1,120 @@
+// Schema versions: an empty file and a version-1 file reach the current
+// version with their data; a newer file is refused and left untouched.
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <sstream>
+
+#include "test_support.h"
+
+namespace {
+
+using vt_test::TempDir;
+
+std::string ReadFixture(const std::string& name) {
+  std::ifstream in(std::string(VT_DB_FIXTURES_DIR) + "/" + name);
+  EXPECT_TRUE(in) << name;
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+std::vector<std::string> Tables(db::Connection& c) {
+  auto q = c.Prepare("SELECT name FROM sqlite_schema WHERE type = 'table' AND name NOT LIKE 'sqlite_%' ORDER BY name");
+  std::vector<std::string> names;
+  while (q->Step()) names.push_back(q->Text(0));
+  return names;
+}
+
+const std::vector<std::string> kCurrentTables = {"comparison_runs", "comparisons", "evaluations", "run_series",
+                                                 "run_tags",        "runs",        "tuning_jobs"};
+
+TEST(Migration, AnEmptyFileGetsTheCurrentSchemaWithWalAndForeignKeys) {
+  TempDir dir;
+  db::Database database(dir.File("new.db"));
+  EXPECT_EQ(database.schema_version(), db::kSchemaVersion);
+  EXPECT_EQ(Tables(database.connection()), kCurrentTables);
+  EXPECT_EQ(database.connection().QueryText("PRAGMA journal_mode"), "wal");
+  EXPECT_EQ(database.connection().QueryInt("PRAGMA synchronous"), 1);  // NORMAL
+  EXPECT_EQ(database.connection().QueryInt("PRAGMA foreign_keys"), 1);
+  EXPECT_EQ(database.QuickCheck(), "ok");
+}
+
+TEST(Migration, TheDefaultPathsFolderIsCreated) {
+  TempDir dir;
+  db::Database database(dir.File("data/sub/vesseltune.db"));
+  EXPECT_EQ(database.schema_version(), db::kSchemaVersion);
+}
+
+TEST(Migration, AVersionOneFileKeepsItsRunsSeriesTagsAndComparisons) {
+  TempDir dir;
+  const std::string path = dir.File("v1.db");
+  {
+    db::Connection raw(path, 1000);
+    raw.Exec(ReadFixture("schema_v1.sql"));
+    ASSERT_EQ(raw.QueryInt("PRAGMA user_version"), 1);
+  }
+  db::Database database(path);
+  EXPECT_EQ(database.schema_version(), db::kSchemaVersion);
+  EXPECT_EQ(Tables(database.connection()), kCurrentTables);
+  EXPECT_EQ(database.connection().QueryText("PRAGMA foreign_key_check"), "");
+  EXPECT_EQ(database.QuickCheck(), "ok");
+
+  const auto run = database.GetRun(1);
+  ASSERT_TRUE(run);
+  EXPECT_EQ(run->controller, "pid");
+  EXPECT_EQ(run->label, "");                   // new column, default
+  EXPECT_EQ(run->channels, 2);                 // back-filled from the series
+  EXPECT_EQ(database.GetRun(2)->channels, 0);  // a run stored without a series
+  EXPECT_EQ(run->tags, (std::vector<std::string>{"baseline", "nightly"}));
+  EXPECT_EQ(run->itae_sum, 144.47);
+  const auto series = database.GetSeries(1);
+  ASSERT_TRUE(series);
+  EXPECT_EQ(series->names, (std::vector<std::string>{"t", "x"}));
+  EXPECT_EQ(series->channels[0], (std::vector<double>{0.0, 0.01, 0.02}));
+  EXPECT_EQ(series->channels[1], (std::vector<double>{1.5, -2.25, 3.125}));
+  EXPECT_EQ(database.GetComparison(1)->run_ids, (std::vector<int64_t>{1, 2}));
+
+  // The new tables work, and new runs continue the old ids.
+  const int64_t job = database.CreateJob(vt_test::MakeJob("nightly"));
+  EXPECT_EQ(database.GetJob(job)->status, db::JobStatus::kQueued);
+  auto s = vt_test::MakeSyntheticRun(9);
+  EXPECT_EQ(database.InsertRun(s.run), 3);
+}
+
+TEST(Migration, ANewerFileIsAClearErrorAndIsNotChanged) {
+  TempDir dir;
+  const std::string path = dir.File("future.db");
+  {
+    db::Connection raw(path, 1000);
+    raw.Exec("CREATE TABLE from_the_future (x); PRAGMA user_version = 99");
+  }
+  try {
+    db::Database database(path);
+    FAIL() << "opened a newer schema";
+  } catch (const db::SchemaTooNewError& e) {
+    EXPECT_EQ(e.found(), 99);
+    EXPECT_EQ(e.known(), db::kSchemaVersion);
+    EXPECT_NE(std::string(e.what()).find("newer"), std::string::npos);
+  }
+  db::Connection raw(path, 1000);
+  EXPECT_EQ(raw.QueryInt("PRAGMA user_version"), 99);
+  EXPECT_EQ(raw.QueryText("PRAGMA journal_mode"), "delete");
+  EXPECT_EQ(Tables(raw), std::vector<std::string>{"from_the_future"});
+}
+
+TEST(Migration, ReopeningACurrentFileChangesNothing) {
+  TempDir dir;
+  const std::string path = dir.File("again.db");
+  int64_t id;
+  {
+    db::Database database(path);
+    auto s = vt_test::MakeSyntheticRun(5);
+    id = database.InsertRun(s.run);
+  }
+  db::Database database(path);
+  EXPECT_TRUE(database.GetRun(id));
+  EXPECT_EQ(database.schema_version(), db::kSchemaVersion);
+}
+
+}  // namespace
