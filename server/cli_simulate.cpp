@@ -1,14 +1,17 @@
 // vesseltune simulate: one scenario, one controller; metrics to stdout
-// (a table, or one JSON object with --json), the full record to --csv.
+// (a table, or one JSON object with --json), the full record to --csv, and
+// with --db the run stored (its id printed, "id" in the JSON).
 #include <cstdio>
 #include <fstream>
 #include <iostream>
+#include <optional>
 
 #include "cli.h"
 #include "cli_common.h"
 #include "csv_export.h"
 #include "engine/config_error.h"
 #include "engine/simulator.h"
+#include "run_storage.h"
 
 namespace vt {
 namespace {
@@ -20,6 +23,9 @@ std::vector<OptionSpec> SimulateOptions() {
   specs.push_back({"record-every", true, false, "keep every k-th sample in the record (default 1)"});
   specs.push_back({"json", false, false, "print one JSON object"});
   specs.push_back({"csv", true, false, "write the recorded series to this CSV file"});
+  specs.push_back({"db", true, false, "store the run with its series in this SQLite database and print its id"});
+  specs.push_back({"tag", true, true, "tag of the stored run (with --db)"});
+  specs.push_back({"label", true, false, "label of the stored run (with --db)"});
   return specs;
 }
 
@@ -45,7 +51,15 @@ int RunSimulate(int argc, char** argv) {
   const long every = args.GetInteger("record-every", 1);
   if (every < 1 || every > 1'000'000) throw ConfigError("--record-every", "must be in [1, 1000000]");
   options.record_every = static_cast<int>(every);
+  if ((args.Has("tag") || args.Has("label")) && !args.Has("db")) {
+    throw ConfigError(args.Has("tag") ? "--tag" : "--label", "only applies to a stored run: add --db PATH");
+  }
+  // Opened before the simulation so a bad path fails fast.
+  std::optional<db::Database> database;
+  if (args.Has("db")) database.emplace(args.Get("db"));
   const SimResult result = Simulate(scenario, *controller, options);
+  std::optional<int64_t> id;
+  if (database) id = StoreSimulation(*database, scenario, config, result, args.GetAll("tag"), args.Get("label"));
 
   if (args.Has("csv")) {
     std::ofstream out(args.Get("csv"));
@@ -53,7 +67,9 @@ int RunSimulate(int argc, char** argv) {
     WriteRecordCsv(out, result.record);
   }
   if (args.Has("json")) {
-    std::cout << SimulationSummaryToJson(scenario, config, result).dump() << "\n";
+    json summary = SimulationSummaryToJson(scenario, config, result);
+    if (id) summary["id"] = *id;
+    std::cout << summary.dump() << "\n";
   } else {
     const Metrics& m = result.metrics;
     std::printf("%s on %s: %ld steps, %.2f ms%s\n", config.name.c_str(), scenario.name.c_str(), m.steps, m.wall_ms,
@@ -67,6 +83,7 @@ int RunSimulate(int argc, char** argv) {
     PrintAxisRow("int |tau| dt", m.control_energy);
     PrintAxisRow("total variation tau", m.total_variation);
     PrintAxisRow("saturated fraction", m.saturated_fraction);
+    if (id) std::printf("stored run %lld in %s\n", static_cast<long long>(*id), database->path().c_str());
   }
   return result.metrics.diverged ? 3 : 0;
 }

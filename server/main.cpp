@@ -14,6 +14,7 @@ const std::vector<vt::Command>& CommandTable() {
       {"simulate", "run one scenario with one controller", vt::RunSimulate},
       {"scenarios", "list the built-in scenarios", vt::RunScenarios},
       {"controllers", "list the controllers and their parameter schemas", vt::RunControllers},
+      {"runs", "list, show, export or delete stored runs", vt::RunRuns},
   };
   return table;
 }

@@ -1,0 +1,130 @@
+#!/usr/bin/env python3
+"""Stored runs from the CLI: simulate --db, runs list|show|export|delete, the
+database path rules. Usage: runs_test.py PATH/TO/vesseltune"""
+import json
+import os
+import subprocess
+import sys
+import tempfile
+import unittest
+
+EXE = os.path.abspath(sys.argv.pop(1) if len(sys.argv) > 1 else "build/server/vesseltune")
+
+
+def run(*args, cwd=None, env=None):
+    full_env = dict(os.environ)
+    full_env.pop("VESSELTUNE_DB", None)
+    full_env.update(env or {})
+    return subprocess.run([EXE, *args], capture_output=True, text=True, timeout=120, cwd=cwd, env=full_env)
+
+
+class StoredRuns(unittest.TestCase):
+    def setUp(self):
+        self.dir = tempfile.TemporaryDirectory()
+        self.db = os.path.join(self.dir.name, "runs.db")
+
+    def tearDown(self):
+        self.dir.cleanup()
+
+    def simulate(self, *extra):
+        p = run("simulate", "--scenario", "calm", "--controller", "pid", "--T", "5", "--db", self.db, "--json", *extra)
+        self.assertEqual(p.returncode, 0, p.stderr)
+        return json.loads(p.stdout)
+
+    def test_simulate_stores_the_run_and_reports_its_id(self):
+        out = self.simulate("--tag", "nightly", "--label", "first")
+        self.assertIsInstance(out["id"], int)
+        p = run("runs", "show", str(out["id"]), "--db", self.db, "--json")
+        self.assertEqual(p.returncode, 0, p.stderr)
+        shown = json.loads(p.stdout)
+        self.assertEqual(shown["id"], out["id"])
+        self.assertEqual(shown["tags"], ["nightly"])
+        self.assertEqual(shown["label"], "first")
+        self.assertEqual(shown["metrics"]["itae"], out["metrics"]["itae"])
+        self.assertEqual(shown["params"], out["params"])
+        self.assertEqual(shown["samples"], 501)
+        self.assertEqual(shown["channels"], 41)
+        self.assertEqual(shown["scenario_spec"]["T"], 5)
+        self.assertTrue(shown["engine_version"])
+
+    def test_text_output_names_the_stored_id(self):
+        p = run("simulate", "--scenario", "calm", "--controller", "pid", "--T", "2", "--db", self.db)
+        self.assertEqual(p.returncode, 0, p.stderr)
+        self.assertIn("stored run 1 in", p.stdout)
+
+    def test_list_filters_sorts_and_pages(self):
+        ids = [self.simulate("--tag", "a" if i % 2 else "b", "--param", "kp_1=%d" % (i + 1))["id"] for i in range(5)]
+        p = run("runs", "list", "--db", self.db, "--json", "--tag", "a")
+        self.assertEqual(p.returncode, 0, p.stderr)
+        self.assertEqual(sorted(r["id"] for r in json.loads(p.stdout)["runs"]), [ids[1], ids[3]])
+        seen, cursor = [], None
+        while True:
+            args = ["runs", "list", "--db", self.db, "--json", "--limit", "2", "--sort", "itae_sum"]
+            p = run(*args, *(["--cursor", cursor] if cursor else []))
+            self.assertEqual(p.returncode, 0, p.stderr)
+            page = json.loads(p.stdout)
+            seen += page["runs"]
+            cursor = page["next_cursor"]
+            if cursor is None:
+                break
+        self.assertEqual(sorted(r["id"] for r in seen), sorted(ids))
+        sums = [r["itae_sum"] for r in seen]
+        self.assertEqual(sums, sorted(sums))
+
+    def test_export_is_the_same_csv_as_simulate_writes(self):
+        csv_path = os.path.join(self.dir.name, "direct.csv")
+        out = self.simulate("--csv", csv_path)
+        p = run("runs", "export", str(out["id"]), "--db", self.db)
+        self.assertEqual(p.returncode, 0, p.stderr)
+        with open(csv_path) as f:
+            self.assertEqual(p.stdout, f.read())
+
+    def test_delete_removes_the_run(self):
+        rid = self.simulate()["id"]
+        self.assertEqual(run("runs", "delete", str(rid), "--db", self.db).returncode, 0)
+        p = run("runs", "show", str(rid), "--db", self.db)
+        self.assertNotEqual(p.returncode, 0)
+        self.assertIn("no run %d" % rid, p.stderr)
+
+    def test_bad_input_names_the_option(self):
+        self.simulate()
+        for args, field in [
+            (["list", "--sort", "colour"], "--sort"),
+            (["list", "--limit", "0"], "--limit"),
+            (["list", "--created-after", "yesterday"], "--created-after"),
+            (["list", "--cursor", "garbage"], "--cursor"),
+            (["show", "abc"], "ID"),
+            (["show"], "ID"),
+            (["frob"], "ACTION"),
+        ]:
+            with self.subTest(args=args):
+                p = run("runs", *args, "--db", self.db)
+                self.assertNotEqual(p.returncode, 0)
+                lines = p.stderr.strip().splitlines()
+                self.assertEqual(len(lines), 1, p.stderr)
+                self.assertIn(field + ":", lines[0])
+        p = run("simulate", "--scenario", "calm", "--controller", "pid", "--tag", "x")
+        self.assertNotEqual(p.returncode, 0)
+        self.assertIn("--tag:", p.stderr)
+
+    def test_database_path_is_flag_then_environment_then_default(self):
+        self.simulate()
+        p = run("runs", "list", "--json", env={"VESSELTUNE_DB": self.db})
+        self.assertEqual(len(json.loads(p.stdout)["runs"]), 1)
+        p = run("runs", "list", "--json", cwd=self.dir.name)
+        self.assertEqual(p.returncode, 0, p.stderr)
+        self.assertEqual(json.loads(p.stdout)["runs"], [])
+        self.assertTrue(os.path.exists(os.path.join(self.dir.name, "data", "vesseltune.db")))
+
+    def test_a_newer_database_is_a_clear_error(self):
+        import sqlite3
+        con = sqlite3.connect(self.db)
+        con.execute("PRAGMA user_version = 99")
+        con.close()
+        p = run("runs", "list", "--db", self.db)
+        self.assertNotEqual(p.returncode, 0)
+        self.assertIn("newer", p.stderr)
+
+
+if __name__ == "__main__":
+    unittest.main(verbosity=2)
