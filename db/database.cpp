@@ -21,6 +21,21 @@ Connection OpenConfigured(const std::string& path, const OpenOptions& options) {
   return Connection(path, options.busy_timeout_ms);
 }
 
+// Switching a new file to WAL needs an exclusive lock and SQLite answers BUSY
+// at once, without its busy handler, while another connection is opening the
+// same file: retry within the busy timeout.
+std::string EnableWal(Connection& c, int busy_timeout_ms) {
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::milliseconds(busy_timeout_ms);
+  for (;;) {
+    try {
+      return c.QueryText("PRAGMA journal_mode = WAL");
+    } catch (const Error& e) {
+      if ((e.code() & 0xff) != SQLITE_BUSY || std::chrono::steady_clock::now() > deadline) throw;
+      std::this_thread::sleep_for(std::chrono::milliseconds(2));
+    }
+  }
+}
+
 }  // namespace
 
 Database::Database(const std::string& path, const OpenOptions& options)
@@ -30,7 +45,10 @@ Database::Database(const std::string& path, const OpenOptions& options)
   // WAL: readers never block the writer nor each other. NORMAL: a commit is
   // atomic and survives a process crash; the last commits before a power loss
   // or OS crash may be rolled back (never corrupted). See docs/storage.md.
-  const std::string mode = conn_.QueryText("PRAGMA journal_mode = WAL");
+  // The page size can only be chosen before the first table and before WAL.
+  if (conn_.QueryInt("PRAGMA page_count") == 0) conn_.Exec("PRAGMA page_size = " + std::to_string(options.page_size));
+  conn_.Exec("PRAGMA mmap_size = " + std::to_string(options.mmap_bytes));
+  const std::string mode = EnableWal(conn_, options.busy_timeout_ms);
   if (mode != "wal") throw Error(SQLITE_ERROR, "cannot enable WAL on '" + path + "' (journal_mode is " + mode + ")");
   conn_.Exec("PRAGMA synchronous = NORMAL; PRAGMA foreign_keys = ON");
   Migrate(conn_);

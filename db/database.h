@@ -33,6 +33,13 @@ struct OpenOptions {
   int busy_timeout_ms{5000};
   /// Create missing parent folders of the file (./data/ for the default path).
   bool create_parent_dirs{true};
+  /// Page size of a new file (an existing file keeps its own). 64 KiB: a
+  /// series channel (240 kB for 300 s) spans 4 overflow pages instead of 59,
+  /// which makes inserting and reading a run 3-4x cheaper than at 4 KiB, for
+  /// ~9% more file per run and ~0.2 ms more per small write (docs/storage.md).
+  int page_size{65536};
+  /// Memory-mapped reads of the first this-many bytes of the file (0: off).
+  int64_t mmap_bytes{int64_t{1} << 30};
 };
 
 class Database {

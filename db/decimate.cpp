@@ -4,35 +4,73 @@
 
 namespace db {
 
-std::vector<size_t> MinMaxIndices(std::span<const double> values, size_t max_points) {
-  const size_t n = values.size();
-  std::vector<size_t> keep;
-  max_points = std::max<size_t>(max_points, 2);
-  if (n <= max_points) {
-    keep.resize(n);
-    for (size_t i = 0; i < n; ++i) keep[i] = i;
-    return keep;
+MinMaxDecimator::MinMaxDecimator(size_t samples, size_t max_points)
+    : n_(samples), keep_all_(samples <= std::max<size_t>(max_points, 2)) {
+  if (!keep_all_) buckets_ = (std::max<size_t>(max_points, 2) - 2) / 2;
+  const size_t kept = keep_all_ ? n_ : 2 + 2 * buckets_;
+  indices_.reserve(kept);
+  values_.reserve(kept);
+}
+
+void MinMaxDecimator::Keep(size_t i, double v) {
+  indices_.push_back(i);
+  values_.push_back(v);
+}
+
+void MinMaxDecimator::FlushBucket() {
+  if (!have_) return;
+  if (lo_ < hi_) {
+    Keep(lo_, lo_v_);
+    Keep(hi_, hi_v_);
+  } else {
+    Keep(hi_, hi_v_);
+    if (lo_ != hi_) Keep(lo_, lo_v_);
   }
-  // Interior samples [1, n-1) in equal buckets, two points each; the ends apart.
-  const size_t interior = n - 2;
-  const size_t buckets = (max_points - 2) / 2;
-  keep.reserve(2 + 2 * buckets);
-  keep.push_back(0);
-  for (size_t b = 0; b < buckets; ++b) {
-    const size_t begin = 1 + b * interior / buckets;
-    const size_t end = 1 + (b + 1) * interior / buckets;
-    if (begin == end) continue;
-    size_t lo = begin, hi = begin;
-    for (size_t i = begin + 1; i < end; ++i) {
-      // NaN compares false both ways: a NaN sample is never chosen over a number.
-      if (values[i] < values[lo]) lo = i;
-      if (values[i] > values[hi]) hi = i;
+  have_ = false;
+}
+
+void MinMaxDecimator::Add(std::span<const double> chunk) {
+  for (const double v : chunk) {
+    const size_t i = next_++;
+    if (keep_all_ || i == 0) {
+      Keep(i, v);
+      continue;
     }
-    keep.push_back(std::min(lo, hi));
-    if (lo != hi) keep.push_back(std::max(lo, hi));
+    if (i == n_ - 1) {
+      FlushBucket();
+      Keep(i, v);
+      continue;
+    }
+    if (buckets_ == 0) continue;
+    while (i >= BucketEnd(bucket_)) {
+      FlushBucket();
+      ++bucket_;
+    }
+    if (!have_) {
+      lo_ = hi_ = i;
+      lo_v_ = hi_v_ = v;
+      have_ = true;
+      continue;
+    }
+    // NaN compares false both ways: a NaN sample is never chosen over a number.
+    if (v < lo_v_) {
+      lo_ = i;
+      lo_v_ = v;
+    }
+    if (v > hi_v_) {
+      hi_ = i;
+      hi_v_ = v;
+    }
   }
-  keep.push_back(n - 1);
-  return keep;
+}
+
+void MinMaxDecimator::Finish() { FlushBucket(); }
+
+std::vector<size_t> MinMaxIndices(std::span<const double> values, size_t max_points) {
+  MinMaxDecimator d(values.size(), max_points);
+  d.Add(values);
+  d.Finish();
+  return d.indices();
 }
 
 }  // namespace db

@@ -76,9 +76,9 @@ void BindChannel(Statement& s, int index, std::span<const double> values, std::v
   }
 }
 
-void FromLittleEndian(std::vector<double>* values) {
+void FromLittleEndian(std::span<double> values) {
   if constexpr (std::endian::native != std::endian::little) {
-    for (double& v : *values) v = std::bit_cast<double>(__builtin_bswap64(std::bit_cast<uint64_t>(v)));
+    for (double& v : values) v = std::bit_cast<double>(__builtin_bswap64(std::bit_cast<uint64_t>(v)));
   }
 }
 
@@ -108,37 +108,50 @@ std::vector<ChannelRef> SelectChannels(const std::vector<ChannelRef>& all, const
   return picked;
 }
 
-// Reads blobs straight into the vectors (incremental blob I/O: one copy, not
-// two as sqlite3_column_blob plus memcpy would make).
+// Incremental blob I/O over a run's channel rows: one handle moved from row
+// to row, samples read straight into the caller's memory (one copy, where
+// sqlite3_column_blob plus memcpy would make two).
+class ChannelReader {
+ public:
+  explicit ChannelReader(Connection& c) : c_(c) {}
+  ~ChannelReader() { sqlite3_blob_close(blob_); }
+  ChannelReader(const ChannelReader&) = delete;
+  ChannelReader& operator=(const ChannelReader&) = delete;
+
+  void Open(const ChannelRef& ref) {
+    const int rc = blob_ ? sqlite3_blob_reopen(blob_, ref.rowid)
+                         : sqlite3_blob_open(c_.handle(), "main", "run_series", "data", ref.rowid, 0, &blob_);
+    Check(c_.handle(), rc, "read series");
+    const int64_t bytes = sqlite3_blob_bytes(blob_);
+    if (bytes != ref.samples * static_cast<int64_t>(sizeof(double))) {
+      throw Error(SQLITE_CORRUPT, "series channel '" + ref.name + "' has " + std::to_string(bytes) + " bytes for " +
+                                      std::to_string(ref.samples) + " samples");
+    }
+  }
+  /// Samples [first, first + out.size()) of the open channel.
+  void Read(size_t first, std::span<double> out) {
+    if (out.empty()) return;
+    Check(c_.handle(),
+          sqlite3_blob_read(blob_, out.data(), static_cast<int>(out.size_bytes()), static_cast<int>(first * 8)),
+          "read series");
+    FromLittleEndian(out);
+  }
+
+ private:
+  Connection& c_;
+  sqlite3_blob* blob_{nullptr};
+};
+
 Series ReadChannels(Connection& c, const std::vector<ChannelRef>& refs) {
   Series series;
-  sqlite3_blob* blob = nullptr;
+  ChannelReader reader(c);
   for (const ChannelRef& ref : refs) {
-    const int rc = blob ? sqlite3_blob_reopen(blob, ref.rowid)
-                        : sqlite3_blob_open(c.handle(), "main", "run_series", "data", ref.rowid, 0, &blob);
-    if (rc != SQLITE_OK) {
-      sqlite3_blob_close(blob);
-      Check(c.handle(), rc, "read series");
-    }
-    const int64_t bytes = sqlite3_blob_bytes(blob);
-    if (bytes != ref.samples * static_cast<int64_t>(sizeof(double))) {
-      sqlite3_blob_close(blob);
-      throw Error(SQLITE_CORRUPT, "series channel '" + ref.name + "' has " + std::to_string(bytes) +
-                                      " bytes for " + std::to_string(ref.samples) + " samples");
-    }
+    reader.Open(ref);
     std::vector<double> values(static_cast<size_t>(ref.samples));
-    if (bytes > 0) {
-      const int rr = sqlite3_blob_read(blob, values.data(), static_cast<int>(bytes), 0);
-      if (rr != SQLITE_OK) {
-        sqlite3_blob_close(blob);
-        Check(c.handle(), rr, "read series");
-      }
-    }
-    FromLittleEndian(&values);
+    reader.Read(0, values);
     series.names.push_back(ref.name);
     series.channels.push_back(std::move(values));
   }
-  if (blob) sqlite3_blob_close(blob);
   return series;
 }
 
@@ -350,35 +363,40 @@ std::optional<DecimatedSeries> Database::GetSeriesDecimated(int64_t run_id, cons
   Transaction tx(conn_, Transaction::kRead);
   if (!RunExists(conn_, run_id)) return std::nullopt;
   const std::vector<ChannelRef> all = ChannelRefs(conn_, run_id);
-  std::vector<ChannelRef> refs = SelectChannels(all, channels);
-  auto t_ref = std::find_if(all.begin(), all.end(), [](const ChannelRef& r) { return r.name == "t"; });
-  int t_index = -1;
-  for (size_t i = 0; i < refs.size(); ++i) {
-    if (refs[i].name == "t") t_index = static_cast<int>(i);
-  }
-  if (t_index < 0 && t_ref != all.end()) {
-    refs.push_back(*t_ref);
-    t_index = static_cast<int>(refs.size() - 1);
-  }
-  const Series s = ReadChannels(conn_, refs);
-  tx.Commit();
-
+  const std::vector<ChannelRef> refs = SelectChannels(all, channels);
   DecimatedSeries out;
-  out.source_samples = s.samples();
-  out.decimated = s.samples() > std::max<size_t>(max_points, 2);
-  const size_t wanted = channels.empty() ? all.size() : channels.size();
-  for (size_t c = 0; c < wanted; ++c) {
-    DecimatedChannel dc;
-    dc.name = s.names[c];
-    const std::vector<size_t> keep = MinMaxIndices(s.channels[c], max_points);
-    dc.t.reserve(keep.size());
-    dc.values.reserve(keep.size());
-    for (size_t i : keep) {
-      dc.t.push_back(t_index >= 0 ? s.channels[t_index][i] : static_cast<double>(i));
-      dc.values.push_back(s.channels[c][i]);
+  out.source_samples = all.empty() ? 0 : static_cast<size_t>(all.front().samples);
+  out.decimated = out.source_samples > std::max<size_t>(max_points, 2);
+
+  ChannelReader reader(conn_);
+  std::vector<double> t;  // the time stamps of every sample; indices when there is no "t"
+  if (auto it = std::find_if(all.begin(), all.end(), [](const ChannelRef& r) { return r.name == "t"; });
+      it != all.end()) {
+    reader.Open(*it);
+    t.resize(static_cast<size_t>(it->samples));
+    reader.Read(0, t);
+  }
+  // Each channel streamed through a small buffer: decimating never holds a
+  // whole channel, so the cost is the read itself.
+  std::vector<double> chunk(8192);
+  for (const ChannelRef& ref : refs) {
+    reader.Open(ref);
+    const size_t n = static_cast<size_t>(ref.samples);
+    MinMaxDecimator decimator(n, max_points);
+    for (size_t first = 0; first < n; first += chunk.size()) {
+      const std::span<double> part(chunk.data(), std::min(chunk.size(), n - first));
+      reader.Read(first, part);
+      decimator.Add(part);
     }
+    decimator.Finish();
+    DecimatedChannel dc;
+    dc.name = ref.name;
+    dc.values = decimator.values();
+    dc.t.reserve(dc.values.size());
+    for (size_t i : decimator.indices()) dc.t.push_back(i < t.size() ? t[i] : static_cast<double>(i));
     out.channels.push_back(std::move(dc));
   }
+  tx.Commit();
   return out;
 }
 

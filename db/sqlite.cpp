@@ -39,7 +39,7 @@ bool Statement::Step() {
   const int rc = sqlite3_step(stmt_);
   if (rc == SQLITE_ROW) return true;
   if (rc == SQLITE_DONE) return false;
-  Check(db_, rc, "step");
+  Check(db_, rc, std::string("step (") + sqlite3_sql(stmt_) + ")");
   return false;
 }
 

@@ -2,7 +2,9 @@
 // version with their data; a newer file is refused and left untouched.
 #include <gtest/gtest.h>
 
+#include <atomic>
 #include <fstream>
+#include <thread>
 #include <sstream>
 
 #include "test_support.h"
@@ -37,6 +39,29 @@ TEST(Migration, AnEmptyFileGetsTheCurrentSchemaWithWalAndForeignKeys) {
   EXPECT_EQ(database.connection().QueryText("PRAGMA journal_mode"), "wal");
   EXPECT_EQ(database.connection().QueryInt("PRAGMA synchronous"), 1);  // NORMAL
   EXPECT_EQ(database.connection().QueryInt("PRAGMA foreign_keys"), 1);
+  EXPECT_EQ(database.connection().QueryInt("PRAGMA page_size"), 65536);
+  EXPECT_EQ(database.QuickCheck(), "ok");
+}
+
+TEST(Migration, ManyConnectionsOpeningANewFileAtOnceAllSucceed) {
+  TempDir dir;
+  const std::string path = dir.File("race.db");
+  std::atomic<int> failures{0};
+  std::vector<std::thread> threads;
+  for (int i = 0; i < 8; ++i) {
+    threads.emplace_back([&] {
+      try {
+        db::Database database(path);
+        if (database.schema_version() != db::kSchemaVersion) ++failures;
+      } catch (const std::exception& e) {
+        ADD_FAILURE() << e.what();
+        ++failures;
+      }
+    });
+  }
+  for (auto& t : threads) t.join();
+  EXPECT_EQ(failures.load(), 0);
+  db::Database database(path);
   EXPECT_EQ(database.QuickCheck(), "ok");
 }
 
