@@ -89,7 +89,8 @@ class Database {
   /// The newest job with this label, if any.
   std::optional<JobRow> LatestJobWithLabel(const std::string& label);
   /// Sets the status (and started_at on the first running, finished_at on
-  /// done/failed/cancelled/interrupted, error when given). With a non-empty
+  /// done/failed/cancelled/interrupted, error when given; running records
+  /// this process as the job's owner for start-up recovery). With a non-empty
   /// only_from the change happens only if the current status is one of them
   /// (compare-and-set for cancel/resume). false when the job does not exist or
   /// the condition did not hold.
@@ -109,10 +110,13 @@ class Database {
   /// Jobs per status name (for /metrics); every status present, zero or not.
   std::map<std::string, int64_t> CountJobsByStatus();
 
-  /// Start-up recovery: every job still `running` (its process died) becomes
-  /// `interrupted`, evaluations untouched. Call once per process that runs
-  /// jobs, before it starts any (the server at start-up). Returns their ids.
-  std::vector<int64_t> RecoverInterruptedJobs();
+  /// Start-up recovery: every job still `running` whose process is gone
+  /// becomes `interrupted`, evaluations untouched (db/job_owner.h: a process
+  /// on this host is probed; one on another host is gone once its job was
+  /// not updated for foreign_stale_ms). Jobs of live processes, such as a
+  /// `vesseltune tune` beside a restarting server, are left running. Call at
+  /// start-up (the server, the tuner). Returns the ids marked.
+  std::vector<int64_t> RecoverInterruptedJobs(int64_t foreign_stale_ms = 10 * 60 * 1000);
 
   /// The underlying connection, for tests and tools.
   Connection& connection() { return conn_; }

@@ -33,6 +33,7 @@ struct JobRow {
   std::string best_params_json;   ///< its parameters, "" when none
   std::optional<int64_t> best_index;      ///< its evaluation index
   std::optional<int64_t> best_run_id;     ///< its run when kept
+  std::string owner;              ///< host|pid|start of the process that set it running
 };
 
 struct NewJob {

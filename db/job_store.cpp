@@ -4,6 +4,7 @@
 
 #include "cursor.h"
 #include "database.h"
+#include "job_owner.h"
 
 namespace db {
 namespace {
@@ -12,7 +13,7 @@ constexpr const char* kStatusNames[] = {"queued", "running", "done", "failed", "
 
 constexpr const char* kJobColumns =
     "id, label, spec_json, status, error, result_json, created_at, started_at, finished_at, updated_at, "
-    "evaluations, best_objective, best_params_json, best_index, best_run_id";
+    "evaluations, best_objective, best_params_json, best_index, best_run_id, owner";
 
 std::optional<int64_t> OptionalInt(const Statement& s, int col) {
   return s.IsNull(col) ? std::nullopt : std::optional<int64_t>(s.Int(col));
@@ -35,6 +36,7 @@ JobRow ReadJob(const Statement& s) {
   j.best_params_json = s.Text(12);
   j.best_index = OptionalInt(s, 13);
   j.best_run_id = OptionalInt(s, 14);
+  j.owner = s.Text(15);
   return j;
 }
 
@@ -72,14 +74,15 @@ int64_t Database::CreateJob(const NewJob& job) {
   Transaction tx(conn_);
   {
     auto q = conn_.Prepare(
-        "INSERT INTO tuning_jobs (label, spec_json, status, created_at, updated_at, started_at) "
-        "VALUES (?, ?, ?, ?, ?, ?)");
+        "INSERT INTO tuning_jobs (label, spec_json, status, created_at, updated_at, started_at, owner) "
+        "VALUES (?, ?, ?, ?, ?, ?, ?)");
     q->Bind(1, job.label);
     q->Bind(2, job.spec_json);
     q->Bind(3, ToString(job.status));
     q->Bind(4, now);
     q->Bind(5, now);
     if (job.status == JobStatus::kRunning) q->Bind(6, now); else q->Bind(6, std::nullopt);
+    q->Bind(7, job.status == JobStatus::kRunning ? CurrentJobOwner() : std::string());
     q->Run();
   }
   const int64_t id = conn_.LastInsertId();
@@ -151,13 +154,15 @@ bool Database::SetJobStatus(int64_t job_id, JobStatus status, std::span<const Jo
         "UPDATE tuning_jobs SET status = ?1, updated_at = ?2, "
         "started_at = CASE WHEN ?1 = 'running' THEN coalesce(started_at, ?2) ELSE started_at END, "
         "finished_at = CASE WHEN ?3 THEN ?2 ELSE NULL END, "
-        "error = CASE WHEN ?1 = 'running' OR ?1 = 'queued' THEN '' WHEN ?4 <> '' THEN ?4 ELSE error END "
+        "error = CASE WHEN ?1 = 'running' OR ?1 = 'queued' THEN '' WHEN ?4 <> '' THEN ?4 ELSE error END, "
+        "owner = CASE WHEN ?1 = 'running' THEN ?6 ELSE owner END "
         "WHERE id = ?5");
     q->Bind(1, ToString(status));
     q->Bind(2, now);
     q->Bind(3, static_cast<int64_t>(ends));
     q->Bind(4, error);
     q->Bind(5, job_id);
+    q->Bind(6, CurrentJobOwner());
     q->Run();
   }
   tx.Commit();
@@ -277,19 +282,22 @@ std::map<std::string, int64_t> Database::CountJobsByStatus() {
   return counts;
 }
 
-std::vector<int64_t> Database::RecoverInterruptedJobs() {
+std::vector<int64_t> Database::RecoverInterruptedJobs(int64_t foreign_stale_ms) {
   Transaction tx(conn_);
+  const int64_t now = NowMs();
   std::vector<int64_t> ids;
   {
-    auto q = conn_.Prepare("SELECT id FROM tuning_jobs WHERE status = 'running' ORDER BY id");
-    while (q->Step()) ids.push_back(q->Int(0));
+    auto q = conn_.Prepare("SELECT id, owner, updated_at FROM tuning_jobs WHERE status = 'running' ORDER BY id");
+    while (q->Step()) {
+      if (JobOwnerIsGone(q->Text(1), q->Int(2), now, foreign_stale_ms)) ids.push_back(q->Int(0));
+    }
   }
-  {
-    const int64_t now = NowMs();
+  for (int64_t id : ids) {
     auto q = conn_.Prepare(
-        "UPDATE tuning_jobs SET status = 'interrupted', finished_at = ?, updated_at = ? WHERE status = 'running'");
+        "UPDATE tuning_jobs SET status = 'interrupted', finished_at = ?, updated_at = ? WHERE id = ?");
     q->Bind(1, now);
     q->Bind(2, now);
+    q->Bind(3, id);
     q->Run();
   }
   tx.Commit();

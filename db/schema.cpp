@@ -85,7 +85,8 @@ CREATE TABLE tuning_jobs (
   best_objective   REAL,
   best_params_json TEXT    NOT NULL DEFAULT '',
   best_index       INTEGER,
-  best_run_id      INTEGER REFERENCES runs(id) ON DELETE SET NULL
+  best_run_id      INTEGER REFERENCES runs(id) ON DELETE SET NULL,
+  owner            TEXT    NOT NULL DEFAULT ''  -- host|pid|start of the process running it (db/job_owner.h)
 );
 CREATE INDEX tuning_jobs_by_label ON tuning_jobs(label, id);
 CREATE INDEX tuning_jobs_by_status ON tuning_jobs(status);

@@ -1,7 +1,11 @@
 // Tuning jobs and evaluations: best so far, no double counting, status
 // changes, labels, and start-up recovery.
 #include <gtest/gtest.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
 
+#include "db/job_owner.h"
 #include "test_support.h"
 
 namespace {
@@ -132,12 +136,37 @@ TEST_F(Jobs, ListingByLabelFindsTheNewestFirst) {
   EXPECT_EQ(database_.ListJobs(db::JobQuery::FromParams({{"status", "running"}})).items.size(), 0u);
 }
 
-TEST_F(Jobs, RecoveryMarksRunningJobsInterruptedWithEvaluationsIntact) {
-  const int64_t running = database_.CreateJob(vt_test::MakeJob("", db::JobStatus::kRunning));
+// The job's process dies mid-run: a forked child sets it running, stores
+// evaluations and is killed.
+int64_t JobOfAKilledProcess(const std::string& path, int evaluations) {
+  int64_t job;
+  {
+    db::Database d(path);
+    job = d.CreateJob(vt_test::MakeJob("nightly"));
+  }
+  const pid_t pid = fork();
+  if (pid == 0) {
+    try {
+      db::Database d(path);
+      d.SetJobStatus(job, db::JobStatus::kRunning);
+      for (int i = 0; i < evaluations; ++i) d.AppendEvaluation(job, Eval(i, 10.0 - i));
+    } catch (...) {
+      _exit(2);
+    }
+    kill(getpid(), SIGKILL);
+  }
+  int status = 0;
+  waitpid(pid, &status, 0);
+  EXPECT_TRUE(WIFSIGNALED(status));
+  return job;
+}
+
+TEST_F(Jobs, RecoveryMarksAJobOfADeadProcessInterruptedWithEvaluationsIntact) {
+  const int64_t running = JobOfAKilledProcess(dir_.File("jobs.db"), 5);
   const int64_t queued = database_.CreateJob({});
   const int64_t done = database_.CreateJob({});
   database_.SetJobStatus(done, db::JobStatus::kDone);
-  for (int i = 0; i < 5; ++i) database_.AppendEvaluation(running, Eval(i, 10.0 - i));
+  ASSERT_EQ(database_.GetJob(running)->status, db::JobStatus::kRunning);
 
   std::vector<int64_t> recovered;
   {
@@ -160,6 +189,7 @@ TEST_F(Jobs, RecoveryMarksRunningJobsInterruptedWithEvaluationsIntact) {
   ASSERT_TRUE(database_.SetJobStatus(running, db::JobStatus::kRunning, resumable));
   EXPECT_FALSE(database_.GetJob(running)->finished_at_ms);
   EXPECT_EQ(database_.GetJob(running)->started_at_ms, started);
+  EXPECT_EQ(database_.GetJob(running)->owner, db::CurrentJobOwner());
   database_.AppendEvaluation(running, Eval(5, 1.0));
   EXPECT_EQ(database_.GetJob(running)->evaluations, 6);
 
@@ -169,6 +199,42 @@ TEST_F(Jobs, RecoveryMarksRunningJobsInterruptedWithEvaluationsIntact) {
   EXPECT_EQ(counts.at("queued"), 1);
   EXPECT_EQ(counts.at("done"), 1);
   EXPECT_EQ(counts.at("failed"), 0);
+}
+
+TEST_F(Jobs, RecoveryLeavesTheJobOfALiveProcessRunning) {
+  // This process runs it, as a `vesseltune tune` would while a server restarts.
+  const int64_t mine = database_.CreateJob(vt_test::MakeJob("", db::JobStatus::kRunning));
+  db::Database server(dir_.File("jobs.db"));
+  EXPECT_TRUE(server.RecoverInterruptedJobs().empty());
+  EXPECT_EQ(database_.GetJob(mine)->status, db::JobStatus::kRunning);
+}
+
+TEST_F(Jobs, RecoveryOfAnotherHostsJobWaitsUntilItIsStale) {
+  const int64_t fresh = database_.CreateJob(vt_test::MakeJob("", db::JobStatus::kRunning));
+  const int64_t stale = database_.CreateJob(vt_test::MakeJob("", db::JobStatus::kRunning));
+  const int64_t ownerless = database_.CreateJob(vt_test::MakeJob("", db::JobStatus::kRunning));
+  auto& c = database_.connection();
+  const int64_t now = db::NowMs();
+  c.Exec("UPDATE tuning_jobs SET owner = 'other-container|1|42', updated_at = " + std::to_string(now) +
+         " WHERE id = " + std::to_string(fresh));
+  c.Exec("UPDATE tuning_jobs SET owner = 'other-container|1|42', updated_at = " + std::to_string(now - 3'600'000) +
+         " WHERE id = " + std::to_string(stale));
+  c.Exec("UPDATE tuning_jobs SET owner = '' WHERE id = " + std::to_string(ownerless));
+  EXPECT_EQ(database_.RecoverInterruptedJobs(), (std::vector<int64_t>{stale, ownerless}));
+  EXPECT_EQ(database_.GetJob(fresh)->status, db::JobStatus::kRunning);
+}
+
+TEST(JobOwner, ThisProcessIsAliveAndADeadOrReusedPidIsGone) {
+  const std::string me = db::CurrentJobOwner();
+  EXPECT_FALSE(db::JobOwnerIsGone(me, 0, 0, 1));
+  const std::string host = me.substr(0, me.find('|'));
+  const std::string start = me.substr(me.rfind('|') + 1);
+  EXPECT_TRUE(db::JobOwnerIsGone(host + "|" + std::to_string(getpid()) + "|1", 0, 0, 1));  // same pid, another start
+  const pid_t child = fork();
+  if (child == 0) _exit(0);
+  waitpid(child, nullptr, 0);
+  EXPECT_TRUE(db::JobOwnerIsGone(host + "|" + std::to_string(child) + "|" + start, 0, 0, 1));
+  EXPECT_TRUE(db::JobOwnerIsGone("garbage", 0, 0, 1));
 }
 
 TEST_F(Jobs, DeletingAJobDeletesItsEvaluations) {
