@@ -19,9 +19,9 @@ void BM_Step(benchmark::State& state, const std::string& controller, bool record
     steps += r.metrics.steps;
     benchmark::DoNotOptimize(r.metrics.itae);
   }
-  state.counters["ns_per_step"] =
+  // Seconds per step, printed with an SI prefix ("250n" = 250 ns per step).
+  state.counters["per_step"] =
       benchmark::Counter(static_cast<double>(steps), benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
-  state.counters["ns_per_step"] = state.counters["ns_per_step"].value * 1e9;
 }
 
 int Register() {

@@ -1,5 +1,6 @@
 #include "disturbance.h"
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 
@@ -41,6 +42,41 @@ Vec3 EvalDisturbance(const DisturbanceSpec& d, double t) {
       if (h.cos_amp != 0.0) sum += h.cos_amp * std::cos(a);
     }
     b(i) = sum;
+  }
+  return b;
+}
+
+}  // namespace vt
+
+namespace vt {
+
+DisturbanceGenerator::DisturbanceGenerator(const DisturbanceSpec& spec, double h) {
+  for (int i = 0; i < 3; ++i) {
+    constant_(i) = spec.axes[i].constant;
+    for (const Harmonic& hm : spec.axes[i].harmonics) {
+      auto it = std::find_if(frequencies_.begin(), frequencies_.end(),
+                             [&](const Frequency& f) { return f.omega == hm.omega; });
+      if (it == frequencies_.end()) {
+        Frequency f{hm.omega, std::cos(0.5 * hm.omega * h), std::sin(0.5 * hm.omega * h), std::cos(hm.omega * h),
+                    std::sin(hm.omega * h)};
+        frequencies_.push_back(f);
+        it = frequencies_.end() - 1;
+      }
+      it->sin_amp(i) += hm.sin_amp;
+      it->cos_amp(i) += hm.cos_amp;
+    }
+  }
+}
+
+StageDisturbance DisturbanceGenerator::Stages(double t) const {
+  StageDisturbance b{constant_, constant_, constant_};
+  for (const Frequency& f : frequencies_) {
+    const double s = std::sin(f.omega * t), c = std::cos(f.omega * t);
+    const double s_mid = s * f.cos_half + c * f.sin_half, c_mid = c * f.cos_half - s * f.sin_half;
+    const double s_end = s * f.cos_full + c * f.sin_full, c_end = c * f.cos_full - s * f.sin_full;
+    b.start += s * f.sin_amp + c * f.cos_amp;
+    b.mid += s_mid * f.sin_amp + c_mid * f.cos_amp;
+    b.end += s_end * f.sin_amp + c_end * f.cos_amp;
   }
   return b;
 }

@@ -35,3 +35,32 @@ void ValidateDisturbance(const DisturbanceSpec& d, const std::string& prefix);
 Vec3 EvalDisturbance(const DisturbanceSpec& d, double t);
 
 }  // namespace vt
+
+namespace vt {
+
+/// b(t) at the three RK4 stage times of one step, t, t + h/2 and t + h.
+struct StageDisturbance {
+  Vec3 start, mid, end;
+};
+
+/// Evaluates a DisturbanceSpec fast and allocation-free: harmonics sharing a
+/// frequency (across all axes) share one sincos, and the stage times t + h/2,
+/// t + h follow from t by the angle-addition formulas with precomputed
+/// sin/cos(omega h/2), sin/cos(omega h): exact up to rounding, re-anchored at
+/// every step so nothing accumulates. Agrees with EvalDisturbance to ~1e-15.
+class DisturbanceGenerator {
+ public:
+  DisturbanceGenerator(const DisturbanceSpec& spec, double h);
+  StageDisturbance Stages(double t) const;
+
+ private:
+  struct Frequency {
+    double omega;
+    double cos_half, sin_half, cos_full, sin_full;  ///< of omega h/2 and omega h
+    Vec3 sin_amp{Vec3::Zero()}, cos_amp{Vec3::Zero()};
+  };
+  Vec3 constant_{Vec3::Zero()};
+  std::vector<Frequency> frequencies_;
+};
+
+}  // namespace vt

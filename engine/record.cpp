@@ -21,7 +21,9 @@ int FindChannel(std::string_view name) {
 }
 
 void Record::Allocate(size_t n) {
-  channels.assign(kChannelCount, std::vector<double>(n, 0.0));
+  // Each channel sized in place (no copies of a prototype vector).
+  channels.resize(kChannelCount);
+  for (auto& c : channels) c.assign(n, 0.0);
   samples = n;
 }
 

@@ -31,25 +31,27 @@ void ValidateReference(const ReferenceSpec& r, const std::string& prefix) {
   RequireFiniteInRange(prefix + ".speed", r.speed, -1e3, 1e3);
 }
 
-ReferenceSample EvalReference(const ReferenceSpec& r, double t) {
+ReferenceGenerator::ReferenceGenerator(const ReferenceSpec& spec)
+    : spec_(spec), cos_psi0_(std::cos(spec.psi0)), sin_psi0_(std::sin(spec.psi0)) {}
+
+ReferenceSample ReferenceGenerator::At(double t) const {
+  const ReferenceSpec& r = spec_;
   ReferenceSample s;
   switch (r.kind) {
     case ReferenceSpec::Kind::kCircle: {
       const double w = r.rate, a = r.psi0 + w * t;
-      const double c = std::cos(a), sn = std::sin(a), c0 = std::cos(r.psi0), s0 = std::sin(r.psi0);
+      const double c = std::cos(a), sn = std::sin(a);
       // Rotated by psi0 about the start point; psi0 = 0 gives the paper's circle.
-      s.eta << r.x0 + r.radius * (sn - s0), r.y0 + r.radius * (c0 - c), a;
+      s.eta << r.x0 + r.radius * (sn - sin_psi0_), r.y0 + r.radius * (cos_psi0_ - c), a;
       s.eta_dot << r.radius * w * c, r.radius * w * sn, w;
       s.eta_ddot << -r.radius * w * w * sn, r.radius * w * w * c, 0.0;
       break;
     }
-    case ReferenceSpec::Kind::kLine: {
-      const double c = std::cos(r.psi0), sn = std::sin(r.psi0);
-      s.eta << r.x0 + r.speed * c * t, r.y0 + r.speed * sn * t, r.psi0;
-      s.eta_dot << r.speed * c, r.speed * sn, 0.0;
+    case ReferenceSpec::Kind::kLine:
+      s.eta << r.x0 + r.speed * cos_psi0_ * t, r.y0 + r.speed * sin_psi0_ * t, r.psi0;
+      s.eta_dot << r.speed * cos_psi0_, r.speed * sin_psi0_, 0.0;
       s.eta_ddot.setZero();
       break;
-    }
     case ReferenceSpec::Kind::kPoint:
       s.eta << r.x0, r.y0, r.psi0;
       s.eta_dot.setZero();
@@ -58,5 +60,7 @@ ReferenceSample EvalReference(const ReferenceSpec& r, double t) {
   }
   return s;
 }
+
+ReferenceSample EvalReference(const ReferenceSpec& r, double t) { return ReferenceGenerator(r).At(t); }
 
 }  // namespace vt

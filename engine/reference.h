@@ -33,6 +33,17 @@ const char* ReferenceKindName(ReferenceSpec::Kind kind);
 ReferenceSpec::Kind ParseReferenceKind(const std::string& name, const std::string& field);
 void ValidateReference(const ReferenceSpec& r, const std::string& prefix);
 
+/// eta_d(t) and its derivatives, with the spec's constant trigonometry done once.
+class ReferenceGenerator {
+ public:
+  explicit ReferenceGenerator(const ReferenceSpec& spec);
+  ReferenceSample At(double t) const;
+
+ private:
+  ReferenceSpec spec_;
+  double cos_psi0_, sin_psi0_;
+};
+
 ReferenceSample EvalReference(const ReferenceSpec& r, double t);
 
 }  // namespace vt

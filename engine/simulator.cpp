@@ -9,28 +9,6 @@
 namespace vt {
 namespace {
 
-/// b(t) with a one-entry memo: RK4 asks for t + h/2 twice, and the next step's
-/// t_k usually equals the previous t_k + h.
-class DisturbanceClock {
- public:
-  explicit DisturbanceClock(const DisturbanceSpec& d) : d_(d) {}
-  const Vec3& At(double t) {
-    if (t != t_[0] && t != t_[1]) {
-      slot_ ^= 1;
-      t_[slot_] = t;
-      b_[slot_] = EvalDisturbance(d_, t);
-      return b_[slot_];
-    }
-    return t == t_[0] ? b_[0] : b_[1];
-  }
-
- private:
-  const DisturbanceSpec& d_;
-  double t_[2] = {std::nan(""), std::nan("")};
-  Vec3 b_[2] = {Vec3::Zero(), Vec3::Zero()};
-  int slot_{0};
-};
-
 void Store(Record& rec, size_t i, Channel first, const Vec3& v) {
   for (int a = 0; a < 3; ++a) rec.channels[first + a][i] = v(a);
 }
@@ -81,7 +59,8 @@ SimResult Simulate(const Scenario& scenario, Controller& controller, const SimOp
   ctx.ref0 = EvalReference(scenario.reference, 0.0);
   controller.Reset(ctx);
 
-  DisturbanceClock disturbance(scenario.disturbance);
+  const ReferenceGenerator reference(scenario.reference);
+  const DisturbanceGenerator disturbance(scenario.disturbance, h);
   MetricsAccumulator acc(scenario.settle_time);
   size_t recorded = 0;
 
@@ -91,7 +70,8 @@ SimResult Simulate(const Scenario& scenario, Controller& controller, const SimOp
     in.t = t;
     in.eta = x.head<3>();
     in.nu = x.tail<3>();
-    in.ref = EvalReference(scenario.reference, t);
+    in.ref = reference.At(t);
+    const StageDisturbance b = disturbance.Stages(t);
 
     const Vec3 tau_o = controller.Output(in);
     std::array<bool, 3> saturated{};
@@ -111,7 +91,7 @@ SimResult Simulate(const Scenario& scenario, Controller& controller, const SimOp
       Store(rec, i, kUc, tel.nu_command);
       Store(rec, i, kTauO1, tau_o);
       Store(rec, i, kTau1, tau);
-      Store(rec, i, kD1, m_inv * disturbance.At(t));
+      Store(rec, i, kD1, m_inv * b.start);
       Store(rec, i, kDhat1, tel.disturbance_estimate);
       Store(rec, i, kXi1, UnmodeledDynamics(plant, in.nu));
       Store(rec, i, kXihat1, tel.unmodeled_estimate);
@@ -124,9 +104,14 @@ SimResult Simulate(const Scenario& scenario, Controller& controller, const SimOp
     if (k == n_steps) break;
     acc.AddInput(tau, saturated, h);
 
+    // Rk4Step asks for the stage times t, t + h/2, t + h computed exactly as here.
+    const double t_mid = t + 0.5 * h;
     x = Rk4Step(
-        [&](double ts, const PlantState& xs) { return CalcDerivatives(plant, xs, tau, disturbance.At(ts)); }, t,
-        x, h);
+        [&](double ts, const PlantState& xs) {
+          const Vec3& bs = ts == t ? b.start : (ts == t_mid ? b.mid : b.end);
+          return CalcDerivatives(plant, xs, tau, bs);
+        },
+        t, x, h);
 
     const double position_error = (x.head<2>() - in.ref.eta.head<2>()).norm();
     if (!x.allFinite() || position_error > options.divergence_bound ||

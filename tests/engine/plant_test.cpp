@@ -87,3 +87,29 @@ TEST(Rk4, HalvingTheStepDividesTheErrorBySixteen) {
 
 }  // namespace
 }  // namespace vt
+
+namespace vt {
+namespace {
+
+TEST(Disturbance, GeneratorAgreesWithTheDefinitionAtEveryStageTime) {
+  const DisturbanceSpec d = PaperDisturbance(10.0);
+  const double h = 0.01;
+  const DisturbanceGenerator gen(d, h);
+  for (double t : {0.0, 0.37, 12.5, 299.99, 1234.5}) {
+    const StageDisturbance b = gen.Stages(t);
+    EXPECT_LT((b.start - EvalDisturbance(d, t)).norm(), 1e-13);
+    EXPECT_LT((b.mid - EvalDisturbance(d, t + 0.5 * h)).norm(), 1e-13);
+    EXPECT_LT((b.end - EvalDisturbance(d, t + h)).norm(), 1e-13);
+  }
+}
+
+TEST(Disturbance, PaperCaseOneMatchesEquation66) {
+  const double t = 7.0;
+  const Vec3 b = EvalDisturbance(PaperDisturbance(1.0), t);
+  EXPECT_DOUBLE_EQ(b(0), 0.5 + 0.1 * std::sin(0.2 * t) + 0.3 * std::cos(0.1 * t));
+  EXPECT_DOUBLE_EQ(b(1), 0.5 + 0.2 * std::sin(0.2 * t) + 0.2 * std::cos(0.4 * t));
+  EXPECT_DOUBLE_EQ(b(2), 0.5 + 0.1 * std::sin(0.1 * t) + 0.1 * std::cos(0.2 * t));
+}
+
+}  // namespace
+}  // namespace vt
