@@ -1,6 +1,8 @@
 #include "controller_registry.h"
 
 #include "config_error.h"
+#include "controllers/adsmc.h"
+#include "controllers/backstepping.h"
 #include "controllers/open_loop.h"
 #include "controllers/pid.h"
 
@@ -14,6 +16,8 @@ const std::vector<ControllerInfo>& Controllers() {
        [](const ParamValues& p, const ControllerConfig& c) {
          return std::make_unique<OpenLoopController>(p, c.tau_table);
        }},
+      {"backstepping", "Vector backstepping with integral action (paper ref. [46] kind)", BacksteppingController::Schema(), [](const ParamValues& p, const ControllerConfig&) { return std::make_unique<BacksteppingController>(p); }},
+      {"adsmc", "Adaptive dynamic-surface sliding mode (paper ref. [47] kind)", AdsmcController::Schema(), [](const ParamValues& p, const ControllerConfig&) { return std::make_unique<AdsmcController>(p); }},
   };
   return table;
 }

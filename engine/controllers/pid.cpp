@@ -3,20 +3,24 @@
 #include <cmath>
 
 #include "../angle.h"
+#include "bandwidth_rule.h"
 
 namespace vt {
 namespace {
 
-// Default pole placement (s + w)^3 on CyberShip II with w = 0.5 rad/s.
-constexpr double kW = 0.5;
 const VesselParams kModel{};
-double Kp(double m) { return 3.0 * m * kW * kW; }
-double Ki(double m) { return m * kW * kW * kW; }
-double Kd(double m, double d) { return 3.0 * m * kW - d; }
+
+// Bandwidth rule (bandwidth_rule.h): the nominal per-axis closed loop
+//   m s^3 + (d + kd) s^2 + kp s + ki = m (s^2 + 2 xi1 w1 s + w1^2)(s + w2)
+// has tlc's kinematic pair and its kinetic bandwidth as the third pole.
+double Kp(double m, double xi1, double w1, double w2) { return m * (w1 * w1 + 2.0 * xi1 * w1 * w2); }
+double Ki(double m, double w1, double w2) { return m * w1 * w1 * w2; }
+double Kd(double m, double d, double xi1, double w1, double w2) { return m * (2.0 * xi1 * w1 + w2) - d; }
 
 }  // namespace
 
 ParamSchema PidController::Schema() {
+  const StudyBandwidths& b = TlcDefaultBandwidths();
   const double m[3] = {kModel.m11, kModel.m22, kModel.m33};
   const double d[3] = {kModel.d11, kModel.d22, kModel.d33};
   const char* axis[3] = {"surge", "sway", "yaw"};
@@ -26,9 +30,10 @@ ParamSchema PidController::Schema() {
   ParamSchema s;
   for (int j = 0; j < 3; ++j) {
     const std::string n = std::to_string(j + 1);
-    s.push_back({"kp_" + n, Kp(m[j]), 0.0, 1e4, unit_p[j], std::string("proportional gain, ") + axis[j], true, false});
-    s.push_back({"ki_" + n, Ki(m[j]), 0.0, 1e4, unit_i[j], std::string("integral gain, ") + axis[j], true, false});
-    s.push_back({"kd_" + n, Kd(m[j], d[j]), 0.0, 1e4, unit_d[j], std::string("derivative gain, ") + axis[j], true, false});
+    const double xi1 = b.xi1[j], w1 = b.w1[j], w2 = b.w2[j];
+    s.push_back({"kp_" + n, Kp(m[j], xi1, w1, w2), 0.0, 1e4, unit_p[j], std::string("proportional gain, ") + axis[j], true, false});
+    s.push_back({"ki_" + n, Ki(m[j], w1, w2), 0.0, 1e4, unit_i[j], std::string("integral gain, ") + axis[j], true, false});
+    s.push_back({"kd_" + n, Kd(m[j], d[j], xi1, w1, w2), 0.0, 1e4, unit_d[j], std::string("derivative gain, ") + axis[j], true, false});
   }
   return s;
 }

@@ -1,0 +1,96 @@
+#include "adsmc.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "../angle.h"
+#include "bandwidth_rule.h"
+
+namespace vt {
+
+ParamSchema AdsmcController::Schema() {
+  const StudyBandwidths& b = TlcDefaultBandwidths();
+  const char* axis[3] = {"x / surge", "y / sway", "psi / yaw"};
+  const char* unit_s[3] = {"m/s", "m/s", "rad/s"};
+  const char* unit_k[3] = {"N", "N", "N m"};
+  const char* unit_g[3] = {"N/m", "N/m", "N m/rad"};
+  // Boundary layers: the layer's equivalent gain k_max / (phi m) stays below
+  // ~0.7 / h at h = 0.01 s on CyberShip II, so the sampled loop does not chatter.
+  const double phi[3] = {0.02, 0.02, 0.05};
+  ParamSchema s;
+  for (int j = 0; j < 3; ++j) {
+    const std::string n = std::to_string(j + 1);
+    const std::string a = axis[j];
+    // First-order position loop at the kinematic bandwidth, velocity loop at the kinetic one.
+    s.push_back({"k1_" + n, b.w1[j], 1e-3, 50.0, "1/s", "position-error gain K1 (kinematic loop), " + a, true,
+                 true});
+    s.push_back({"k2_" + n, b.w2[j], 1e-3, 100.0, "1/s", "sliding-surface gain K2 (kinetic loop), " + a, true,
+                 true});
+    s.push_back({"gamma_" + n, 100.0, 0.0, 1e4, std::string(unit_g[j]),
+                 "adaptation rate of the switching gain, k_hat_dot = gamma |s|, " + a, true, false});
+    s.push_back({"k0_" + n, 0.0, 0.0, 100.0, unit_k[j], "initial switching gain k_hat(0), " + a, false, false});
+    s.push_back({"kmax_" + n, 10.0, 0.0, 1e3, unit_k[j], "upper bound of the switching gain, " + a, true, false});
+    s.push_back({"phi_" + n, phi[j], 1e-4, 10.0, unit_s[j], "boundary-layer width of sat(s / phi), " + a, true,
+                 true});
+  }
+  s.push_back({"t_f", 1.0 / b.k_pd, 1e-3, 10.0, "s",
+               "time constant of the first-order filter on the virtual control (dynamic surface)", true, true});
+  return s;
+}
+
+AdsmcController::AdsmcController(const ParamValues& params) {
+  for (int j = 0; j < 3; ++j) {
+    const std::string n = std::to_string(j + 1);
+    k1_(j) = params.Get("k1_" + n);
+    k2_(j) = params.Get("k2_" + n);
+    gamma_(j) = params.Get("gamma_" + n);
+    k0_(j) = params.Get("k0_" + n);
+    k_max_(j) = params.Get("kmax_" + n);
+    phi_(j) = params.Get("phi_" + n);
+  }
+  t_f_ = params.Get("t_f");
+}
+
+Vec3 AdsmcController::VirtualControl(const ControllerInput& in) const {
+  Vec3 e = in.eta - in.ref.eta;
+  e(2) = WrapToPi(e(2));
+  return RotationJ(in.eta(2)).transpose() * (in.ref.eta_dot - k1_.cwiseProduct(e));
+}
+
+void AdsmcController::Reset(const ControllerContext& ctx) {
+  telemetry_ = {};
+  telemetry_.eta_d_filtered = ctx.ref0.eta;
+  model_ = ctx.model;
+  m_diag_ = Vec3(model_.m11, model_.m22, model_.m33);
+  h_ = ctx.h;
+  ControllerInput first;
+  first.t = ctx.t0;
+  first.eta = ctx.eta0;
+  first.nu = ctx.nu0;
+  first.ref = ctx.ref0;
+  alpha_f_ = VirtualControl(first);  // the filter starts at rest on alpha(0): no initial peak
+  alpha_.setZero();
+  s_.setZero();
+  k_hat_ = k0_.cwiseMin(k_max_);
+}
+
+Vec3 AdsmcController::Output(const ControllerInput& in) {
+  alpha_ = VirtualControl(in);
+  const Vec3 alpha_f_dot = (alpha_ - alpha_f_) / t_f_;
+  s_ = in.nu - alpha_f_;
+  Vec3 switching;
+  for (int j = 0; j < 3; ++j) switching(j) = k_hat_(j) * std::clamp(s_(j) / phi_(j), -1.0, 1.0);
+  const Vec3 accel = alpha_f_dot - k2_.cwiseProduct(s_);
+  telemetry_.eta_d_filtered = in.ref.eta;
+  telemetry_.nu_command = alpha_f_;
+  telemetry_.omega_hat = k_hat_;
+  return m_diag_.cwiseProduct(accel - NominalDrift(model_, in.nu)) - switching;
+}
+
+void AdsmcController::Advance(const ControllerInput&, const Vec3&) {
+  // The filter is integrated exactly for the zero-order-held alpha.
+  alpha_f_ = alpha_ + (alpha_f_ - alpha_) * std::exp(-h_ / t_f_);
+  for (int j = 0; j < 3; ++j) k_hat_(j) = std::min(k_max_(j), k_hat_(j) + gamma_(j) * std::abs(s_(j)) * h_);
+}
+
+}  // namespace vt
