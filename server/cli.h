@@ -17,5 +17,7 @@ struct Command {
 int RunSimulate(int argc, char** argv);
 int RunScenarios(int argc, char** argv);
 int RunControllers(int argc, char** argv);
+int RunCompare(int argc, char** argv);
+int RunReproduce(int argc, char** argv);
 
 }  // namespace vt

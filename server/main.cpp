@@ -14,6 +14,8 @@ const std::vector<vt::Command>& CommandTable() {
       {"simulate", "run one scenario with one controller", vt::RunSimulate},
       {"scenarios", "list the built-in scenarios", vt::RunScenarios},
       {"controllers", "list the controllers and their parameter schemas", vt::RunControllers},
+      {"compare", "run several controllers on one scenario, side by side", vt::RunCompare},
+      {"reproduce", "the paper's study: Tables 3 and 4 beside ours, Figs. 4-13 as CSV", vt::RunReproduce},
   };
   return table;
 }
