@@ -3,11 +3,15 @@
 #include "config_error.h"
 #include "controllers/open_loop.h"
 #include "controllers/pid.h"
+#include "tlc/tlc_controller.h"
 
 namespace vt {
 
 const std::vector<ControllerInfo>& Controllers() {
   static const std::vector<ControllerInfo> table = {
+      {"tlc", "The paper's robust adaptive TLC: NTD, kinematic/kinetic TLC, ESO, MLP NN, robust term, anti-saturation",
+       TlcController::Schema(),
+       [](const ParamValues& p, const ControllerConfig&) { return std::make_unique<TlcController>(p); }},
       {"pid", "PID per body axis with clamping anti-windup", PidController::Schema(),
        [](const ParamValues& p, const ControllerConfig&) { return std::make_unique<PidController>(p); }},
       {"open_loop", "Given tau(t): constant or a linearly interpolated table", OpenLoopController::Schema(),

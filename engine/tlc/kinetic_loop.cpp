@@ -1,0 +1,19 @@
+#include "kinetic_loop.h"
+
+namespace vt::tlc {
+
+KineticLoop::Gains KineticLoop::PiGains(const Mat3& a2) const {
+  const Mat3 m = MassMatrix(model_);  // B2^-1
+  return {m * (a2 - spectrum_.H2()), -m * spectrum_.H1()};
+}
+
+const Vec3& KineticLoop::Law(const Vec3& nu, const Vec3& nu_c, const Vec3& nu_c_dot) {
+  const Vec3 m(model_.m11, model_.m22, model_.m33);
+  tel_.tau_bar = m.cwiseProduct(nu_c_dot - NominalDrift(model_, nu_c));
+  tel_.error = nu - nu_c;
+  const Gains g = PiGains(A2(nu_c));
+  tel_.tau_k = tel_.tau_bar - g.kp * tel_.error - g.ki * tel_.integral;
+  return tel_.tau_k;
+}
+
+}  // namespace vt::tlc

@@ -1,0 +1,50 @@
+#pragma once
+/// Nonlinear tracking differentiator (NTD), eq. (18), per axis:
+///   fh            = fhan(eta_d*(k) - eta_d(k), deta_d*(k), r1, h1)
+///   eta_d*(k+1)   = eta_d*(k) + h1 deta_d*(k)
+///   deta_d*(k+1)  = deta_d*(k) + h1 fh
+/// The text prints "h1 eta_d*(k)" in the position update; the derivative state
+/// is meant (SPEC section 3, docs/model.md). The acceleration |fh| <= r1, so
+/// from rest the derivative cannot peak beyond about sqrt(r1 |jump|), unlike
+/// SOLD (17) whose derivative peaks at |jump| / (e T_m).
+///
+/// h1 apart from the controller sample h (an option beyond the paper): the NTD
+/// takes n = ceil(h / h1) sub-steps of h / n per sample with the reference held,
+/// and fhan's filter factor stays h1. With h1 = h (the default) this is exactly
+/// eq. (18), one step per sample.
+#include "../types.h"
+
+namespace vt::tlc {
+
+class Ntd {
+ public:
+  struct Params {
+    double r1{20.0};   ///< acceleration factor (m/s^2 or rad/s^2): bound on |fh|
+    double h1{0.01};   ///< NTD step and fhan filter factor (s)
+  };
+  struct Telemetry {
+    Vec3 acceleration{Vec3::Zero()};  ///< mean d/dt deta_d* over the last sample
+    int substeps{1};
+  };
+
+  Ntd() = default;
+  explicit Ntd(const Params& p) : p_(p) {}
+  /// eta_d*(0) = eta0, deta_d*(0) = deta0; h is the controller sample (s).
+  void Reset(const Vec3& eta0, const Vec3& deta0, double h);
+  /// One controller sample: the states to k+1 with the reference eta_d(k) held.
+  void Step(const Vec3& eta_d);
+  const Vec3& position() const { return x1_; }    ///< eta_d*(k)
+  const Vec3& derivative() const { return x2_; }  ///< deta_d*(k)
+  const Telemetry& telemetry() const { return tel_; }
+  const Params& params() const { return p_; }
+
+ private:
+  Params p_;
+  Vec3 x1_{Vec3::Zero()};
+  Vec3 x2_{Vec3::Zero()};
+  double hs_{0.01};  ///< sub-step length h / n
+  double h_{0.01};
+  Telemetry tel_;
+};
+
+}  // namespace vt::tlc
