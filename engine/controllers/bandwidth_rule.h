@@ -7,7 +7,7 @@
 ///   kinetic (velocity) loop:   bandwidth w2              (eqs. (32)-(33))
 ///   virtual-control derivative: first-order filter at tlc's pseudo-differentiator
 ///   bandwidth k of G(s) = k s / (s + k)                  (eq. (27))
-/// tests/study/bandwidth_rule_test.cpp checks these numbers against tlc's schema.
+/// The numbers are read from tlc's schema defaults (omega_1j, xi_1j, omega_2j, xi_2j, k_pd).
 #include "../types.h"
 
 namespace vt {

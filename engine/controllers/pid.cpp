@@ -10,12 +10,17 @@ namespace {
 
 const VesselParams kModel{};
 
-// Bandwidth rule (bandwidth_rule.h): the nominal per-axis closed loop
-//   m s^3 + (d + kd) s^2 + kp s + ki = m (s^2 + 2 xi1 w1 s + w1^2)(s + w2)
-// has tlc's kinematic pair and its kinetic bandwidth as the third pole.
-double Kp(double m, double xi1, double w1, double w2) { return m * (w1 * w1 + 2.0 * xi1 * w1 * w2); }
-double Ki(double m, double w1, double w2) { return m * w1 * w1 * w2; }
-double Kd(double m, double d, double xi1, double w1, double w2) { return m * (2.0 * xi1 * w1 + w2) - d; }
+// Bandwidth rule (bandwidth_rule.h). tlc has two PI loops per axis: a pole
+// pair at the kinematic bandwidth w1 and one at the kinetic w2. A PID has three
+// poles; it gets the kinetic pair and one kinematic pole,
+//   m s^3 + (d + kd) s^2 + kp s + ki = m (s + w1)(s^2 + 2 xi2 w2 s + w2^2),
+// the closed loop of a P position loop at w1 around tlc's own kinetic PI loop.
+// (The other choice, the kinematic pair and one kinetic pole, has a 5x weaker
+// integral at tlc's defaults and loses the heading in paper-case2:
+// docs/controllers.md.)
+double Kp(double m, double w1, double xi2, double w2) { return m * (w2 * w2 + 2.0 * xi2 * w1 * w2); }
+double Ki(double m, double w1, double w2) { return m * w1 * w2 * w2; }
+double Kd(double m, double d, double w1, double xi2, double w2) { return m * (w1 + 2.0 * xi2 * w2) - d; }
 
 }  // namespace
 
@@ -30,10 +35,10 @@ ParamSchema PidController::Schema() {
   ParamSchema s;
   for (int j = 0; j < 3; ++j) {
     const std::string n = std::to_string(j + 1);
-    const double xi1 = b.xi1[j], w1 = b.w1[j], w2 = b.w2[j];
-    s.push_back({"kp_" + n, Kp(m[j], xi1, w1, w2), 0.0, 1e4, unit_p[j], std::string("proportional gain, ") + axis[j], true, false});
+    const double w1 = b.w1[j], xi2 = b.xi2[j], w2 = b.w2[j];
+    s.push_back({"kp_" + n, Kp(m[j], w1, xi2, w2), 0.0, 1e4, unit_p[j], std::string("proportional gain, ") + axis[j], true, false});
     s.push_back({"ki_" + n, Ki(m[j], w1, w2), 0.0, 1e4, unit_i[j], std::string("integral gain, ") + axis[j], true, false});
-    s.push_back({"kd_" + n, Kd(m[j], d[j], xi1, w1, w2), 0.0, 1e4, unit_d[j], std::string("derivative gain, ") + axis[j], true, false});
+    s.push_back({"kd_" + n, Kd(m[j], d[j], w1, xi2, w2), 0.0, 1e4, unit_d[j], std::string("derivative gain, ") + axis[j], true, false});
   }
   return s;
 }

@@ -6,7 +6,8 @@
 /// axis whose output is saturated in the direction of its error.
 ///   tau_j = kp_j e_bj + ki_j int e_bj dt + kd_j de_bj
 /// Default gains place the poles of m_j s^3 + (d_jj + kd_j) s^2 + kp_j s + ki_j
-/// at (s + w_j)^3 (docs/controllers.md).
+/// at (s + w1)(s^2 + 2 xi2 w2 s + w2^2) with tlc's bandwidths (bandwidth_rule.h,
+/// docs/controllers.md).
 #include "../controller.h"
 
 namespace vt {
