@@ -10,6 +10,9 @@
 ///   command (26):             nu* = nu_bar + nu_tilde
 /// Sample order: Command() uses int E1 at k; Advance() integrates E1 to k+1
 /// (rectangle rule, the value held over the sample).
+/// Anti-windup (beyond the paper, on in the defaults): with `conditional_integration`
+/// int E1 holds while any actuator is saturated, when the kinetic loop cannot
+/// follow nu* anyway.
 #include "pd_spectrum.h"
 
 namespace vt::tlc {
@@ -17,9 +20,10 @@ namespace vt::tlc {
 class KinematicLoop {
  public:
   struct Params {
-    Vec3 omega{Vec3::Constant(0.5)};  ///< bandwidths w_1j (rad/s), x, y, psi
-    Vec3 xi{Vec3::Constant(0.9)};     ///< damping xi_1j
+    Vec3 omega{Vec3::Constant(1.0)};  ///< bandwidths w_1j (rad/s), x, y, psi
+    Vec3 xi{Vec3::Constant(1.0)};     ///< damping xi_1j
     DampingRule rule{DampingRule::kStandard};
+    bool conditional_integration{true};
   };
   struct Gains {
     Mat3 kp{Mat3::Zero()};
@@ -39,7 +43,10 @@ class KinematicLoop {
   void Reset() { tel_ = {}; }
   /// nu*(k) from the measured pose and the filtered reference eta_d*, deta_d*.
   const Vec3& Command(const Vec3& eta, const Vec3& eta_f, const Vec3& eta_f_dot);
-  void Advance(double h) { tel_.integral += h * tel_.error; }
+  /// int E1 to k+1; `saturated`: some tau_o of sample k was clipped.
+  void Advance(double h, bool saturated) {
+    if (!(p_.conditional_integration && saturated)) tel_.integral += h * tel_.error;
+  }
 
   static Mat3 A1(double psi_f, const Vec3& nu_bar);
   static Mat3 B1(double psi_f);

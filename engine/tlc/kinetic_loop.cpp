@@ -7,6 +7,13 @@ KineticLoop::Gains KineticLoop::PiGains(const Mat3& a2) const {
   return {m * (a2 - spectrum_.H2()), -m * spectrum_.H1()};
 }
 
+void KineticLoop::Advance(double h, const Vec3& dtau) {
+  for (int j = 0; j < 3; ++j) {
+    const bool winds_up = p_.conditional_integration && tel_.error(j) * dtau(j) > 0.0;
+    if (!winds_up) tel_.integral(j) += h * tel_.error(j);
+  }
+}
+
 const Vec3& KineticLoop::Law(const Vec3& nu, const Vec3& nu_c, const Vec3& nu_c_dot) {
   const Vec3 m(model_.m11, model_.m22, model_.m33);
   tel_.tau_bar = m.cwiseProduct(nu_c_dot - NominalDrift(model_, nu_c));

@@ -8,6 +8,10 @@
 ///   so that (31) A_2c = [[0, I], [-B2 K_I2, A2 - B2 K_P2]] equals (32) [[0, I], [H21, H22]].
 ///   law (35):              tau_k = tau_bar - K_P2 E2 - K_I2 int E2
 /// Sample order as the kinematic loop: Law() uses int E2 at k, Advance() integrates.
+/// Anti-windup (beyond the paper, on in the defaults): with `conditional_integration`
+/// the integral of axis j holds while tau_o,j is clipped and integrating E2,j
+/// would push it further (E2,j dtau_j > 0, dtau = tau - tau_o), as in PID
+/// clamping; the paper relies on the auxiliary system (42) alone.
 #include "../vessel.h"
 #include "pd_spectrum.h"
 
@@ -16,9 +20,10 @@ namespace vt::tlc {
 class KineticLoop {
  public:
   struct Params {
-    Vec3 omega{Vec3::Constant(2.0)};  ///< bandwidths w_2j (rad/s), surge, sway, yaw
-    Vec3 xi{Vec3::Constant(0.9)};     ///< damping xi_2j
+    Vec3 omega{Vec3::Constant(4.0)};  ///< bandwidths w_2j (rad/s), surge, sway, yaw
+    Vec3 xi{Vec3::Constant(1.0)};     ///< damping xi_2j
     DampingRule rule{DampingRule::kStandard};
+    bool conditional_integration{true};
   };
   struct Gains {
     Mat3 kp{Mat3::Zero()};
@@ -36,7 +41,8 @@ class KineticLoop {
       : p_(p), model_(model), spectrum_(PdSpectrum::FromBandwidth(p.omega, p.xi, p.rule)) {}
   void Reset() { tel_ = {}; }
   const Vec3& Law(const Vec3& nu, const Vec3& nu_c, const Vec3& nu_c_dot);
-  void Advance(double h) { tel_.integral += h * tel_.error; }
+  /// int E2 to k+1; dtau = tau - tau_o of sample k (zero when unsaturated).
+  void Advance(double h, const Vec3& dtau);
 
   /// A2(t) of (28) at the nominal state nu*.
   Mat3 A2(const Vec3& nu_c) const { return NominalDriftJacobian(model_, nu_c); }

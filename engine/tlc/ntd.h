@@ -9,9 +9,12 @@
 /// SOLD (17) whose derivative peaks at |jump| / (e T_m).
 ///
 /// h1 apart from the controller sample h (an option beyond the paper): the NTD
-/// takes n = ceil(h / h1) sub-steps of h / n per sample with the reference held,
-/// and fhan's filter factor stays h1. With h1 = h (the default) this is exactly
-/// eq. (18), one step per sample.
+/// takes n = ceil(h / h1) sub-steps of h / n per sample, fhan's filter factor
+/// stays h1, and the reference is interpolated linearly from eta_d(k-1) to
+/// eta_d(k) over the sub-steps (held, the deadbeat NTD would settle on each
+/// stair within the sample and its derivative would drop to 0). The ramp delay
+/// is then h + 2 h1 instead of 2 h. With h1 = h (the default) this is exactly
+/// eq. (18), one step per sample on eta_d(k).
 #include "../types.h"
 
 namespace vt::tlc {
@@ -31,7 +34,7 @@ class Ntd {
   explicit Ntd(const Params& p) : p_(p) {}
   /// eta_d*(0) = eta0, deta_d*(0) = deta0; h is the controller sample (s).
   void Reset(const Vec3& eta0, const Vec3& deta0, double h);
-  /// One controller sample: the states to k+1 with the reference eta_d(k) held.
+  /// One controller sample: the states to k+1 with the reference eta_d(k).
   void Step(const Vec3& eta_d);
   const Vec3& position() const { return x1_; }    ///< eta_d*(k)
   const Vec3& derivative() const { return x2_; }  ///< deta_d*(k)
@@ -42,6 +45,7 @@ class Ntd {
   Params p_;
   Vec3 x1_{Vec3::Zero()};
   Vec3 x2_{Vec3::Zero()};
+  Vec3 last_input_{Vec3::Zero()};  ///< eta_d(k-1), the start of the interpolation
   double hs_{0.01};  ///< sub-step length h / n
   double h_{0.01};
   Telemetry tel_;

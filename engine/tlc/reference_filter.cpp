@@ -29,8 +29,10 @@ double ReferenceFilter::MeasureRampLag() {
   const long steps = std::min<long>(200'000, static_cast<long>(std::ceil(40.0 * tau / h_)) + 10);
   ResetFilter(Vec3::Zero(), Vec3::Constant(slope));
   for (long k = 0; k < steps; ++k) StepFilter(Vec3::Constant(slope * static_cast<double>(k) * h_));
+  // Position and derivative after the last Step belong to sample `steps`.
   const double t = static_cast<double>(steps) * h_;
-  return (slope * t - Position()(0)) / Derivative()(0);
+  const double lag = (slope * t - Position()(0)) / Derivative()(0);
+  return std::isfinite(lag) ? lag : 0.0;
 }
 
 void ReferenceFilter::Reset(const ReferenceSample& ref0, double h) {

@@ -18,7 +18,7 @@ class RobustTerm {
   struct Params {
     double gamma2{1.0};  ///< adaptation gain Gamma2
     double gamma{0.1};   ///< sigma-modification gamma (leakage)
-    double eps{0.0};     ///< boundary layer width of tanh (0 = sgn)
+    double eps{0.01};    ///< boundary layer width of tanh (0 = sgn)
   };
 
   RobustTerm() = default;

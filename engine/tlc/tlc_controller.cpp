@@ -10,8 +10,8 @@ namespace vt {
 namespace {
 
 // The defaults are the project's own "Table 2" (docs/model.md explains each).
-constexpr double kOmega1[3] = {0.2, 0.2, 0.2};  // kinematic bandwidths (rad/s)
-constexpr double kOmega2[3] = {1.0, 1.0, 1.0};  // kinetic bandwidths (rad/s), >= 3 x kinematic
+constexpr double kOmega1[3] = {1.0, 1.0, 1.0};  // kinematic bandwidths (rad/s)
+constexpr double kOmega2[3] = {4.0, 4.0, 4.0};  // kinetic bandwidths (rad/s), >= 3 x kinematic
 constexpr double kXi1 = 1.0;
 constexpr double kXi2 = 1.0;
 
@@ -65,6 +65,8 @@ ParamSchema TlcController::Schema() {
     s.push_back(Gain("xi_2" + n, kXi2, 0.1, 3.0, "", "kinetic loop damping xi_2" + n + " (" + a + "), eq. (33)",
                      false));
   }
+  s.push_back(Switch("anti_windup", 1,
+                     "beyond the paper: 1 = PI integrals hold while saturated (conditional integration)"));
   s.push_back(Switch("damping_rule", 1, "a_j2 of (24)/(33): 1 = 2 xi w (standard), 0 = xi w (as printed)"));
   // Reference filter
   s.push_back(Switch("ntd", 1, "reference filter: 1 = NTD eq. (18), 0 = SOLD eq. (17)"));
@@ -93,7 +95,7 @@ ParamSchema TlcController::Schema() {
   s.push_back(Switch("robust", 1, "adaptive robust term (40)-(41) and its compensation u_r on/off"));
   s.push_back(Gain("gamma2", 1.0, 1e-4, 1e4, "", "robust term adaptation gain Gamma2, eq. (41)", true));
   s.push_back(Gain("gamma", 0.1, 1e-6, 10.0, "", "robust term leakage gamma, eq. (41)", true));
-  s.push_back(Setting("robust_eps", 0.0, 0.0, 10.0, "", "beyond the paper: tanh(Psi2/eps) boundary layer; 0 = sgn"));
+  s.push_back(Setting("robust_eps", 0.01, 0.0, 10.0, "", "beyond the paper: tanh(Psi2/eps) boundary layer; 0 = sgn"));
   // Auxiliary system
   s.push_back(Switch("aux", 1, "auxiliary anti-saturation system (42) and u_s on/off"));
   s.push_back(Gain("k_zeta", 1.0, 1e-3, 100.0, "1/s", "auxiliary system decay K_zeta = k_zeta I, eq. (42)", true));
@@ -116,6 +118,7 @@ TlcController::TlcController(const ParamValues& p) {
   }
   kinematic_params_.rule = rule;
   kinetic_params_.rule = rule;
+  kinematic_params_.conditional_integration = kinetic_params_.conditional_integration = FlagOf(p, "anti_windup");
 
   using Kind = tlc::ReferenceFilter::Kind;
   filter_params_.kind = FlagOf(p, "ref_bypass") ? Kind::kBypass : (FlagOf(p, "ntd") ? Kind::kNtd : Kind::kSold);
@@ -201,9 +204,9 @@ Vec3 TlcController::Output(const ControllerInput& in) {
 void TlcController::Advance(const ControllerInput& in, const Vec3& tau_applied) {
   const Vec3 dtau = tau_applied - internals_.tau_o;
   filter_.Step(in.ref);
-  kinematic_.Advance(h_);
+  kinematic_.Advance(h_, (dtau.array() != 0.0).any());
   pseudo_.Advance(kinematic_.telemetry().command);
-  kinetic_.Advance(h_);
+  kinetic_.Advance(h_, dtau);
   if (on_.eso) {
     const Vec3 phi = NominalDrift(model_, in.nu) + tau_applied.cwiseQuotient(mass_) + internals_.v_n;
     eso_.Advance(in.nu, phi);
