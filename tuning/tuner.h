@@ -1,0 +1,97 @@
+#pragma once
+/// The auto-tuner: a thin wrapper over NLopt 2.7.1 (issue 7).
+///
+/// Stages. A local algorithm runs alone from the defaults. A global one
+/// (GN_*) with local_refine, and `auto` (GN_DIRECT_L then LN_BOBYQA), spend
+/// kGlobalShare of the budget globally, then refine locally from the best point
+/// (LN_BOBYQA, or LN_COBYLA when the spec has constraints).
+///
+/// Constraints. Every simulated point is within the bounds and meets every
+/// constraint: a request that violates one is projected onto the constraint
+/// (SearchSpace::Project) and simulated there. GN_ISRES and LN_COBYLA also get
+/// the constraints as NLopt inequality constraints; every other algorithm sees
+/// objective x (1 + kConstraintPenalty x violation) instead.
+///
+/// Determinism. NLopt asks for one point at a time; the scenarios of a point
+/// run in parallel and are combined in scenario order, and the engine is
+/// bit-deterministic, so the sequence of points and values, and so the result,
+/// is the same for a seed whatever the thread count. nlopt::srand(seed + stage)
+/// is called on the job's thread right before each stochastic stage: Debian's
+/// libnlopt keeps its Mersenne-Twister state thread-local (.tbss), so
+/// concurrent jobs on other threads do not disturb it. A max_seconds limit is
+/// the one input that makes a run depend on speed.
+///
+/// Cancellation. The objective checks the flag before each evaluation and each
+/// scenario; once set, no new simulation starts and NLopt is stopped by
+/// throwing nlopt::forced_stop from the objective (the one exception that
+/// crosses into NLopt's C++ wrapper, which turns it into force_stop). Any other
+/// error is caught in the objective, NLopt is stopped the same way, and the
+/// error is rethrown by Tune after optimize returns.
+///
+/// Resume: replay. The stored evaluations of an interrupted job are handed in
+/// (TuneControl::prior); the job reruns with the same seed and, while NLopt
+/// asks for exactly the stored points in order, answers from the store without
+/// simulating. So the resumed job follows the same path as an uninterrupted
+/// one, each evaluation is counted once, and nothing is stored twice. If the
+/// requested point ever differs (other code version), replay stops and the job
+/// restarts from the best stored point with the local algorithm and the budget
+/// that remains (stage "restart"); all stored evaluations still count.
+#include <atomic>
+#include <optional>
+#include <vector>
+
+#include "evaluation.h"
+#include "objective.h"
+#include "search_space.h"
+#include "tuning_spec.h"
+
+namespace vt {
+
+inline constexpr double kGlobalShare = 0.7;
+inline constexpr double kConstraintPenalty = 10.0;
+
+/// A spec checked and turned into what the optimiser needs.
+struct TuningProblem {
+  SearchSpace space;
+  Algorithm algorithm{Algorithm::kAuto};
+  bool local_refine{true};
+  long max_evals{200};
+  double max_seconds{0.0};
+  unsigned seed{1};
+  KeepRuns keep_runs{KeepRuns::kBest};
+  ParamMap fixed;  ///< reported with the best parameters
+};
+
+/// ValidateTuningSpec + BuildSearchSpace; throws ConfigError naming the field.
+TuningProblem ResolveTuningProblem(const TuningSpec& spec);
+
+struct TuneControl {
+  TuningSink* sink{nullptr};
+  const std::atomic<bool>* cancel{nullptr};
+  std::vector<EvaluationRecord> prior;  ///< stored evaluations of an interrupted job, by index
+  std::optional<EvaluationRecord> prior_baseline;
+  double prior_seconds{0.0};  ///< wall time the earlier attempts took
+};
+
+enum class TuningStatus { kDone, kCancelled };
+
+struct TuningResult {
+  TuningStatus status{TuningStatus::kDone};
+  std::string stop_reason;  ///< "budget", "converged", "time_limit", "cancelled"
+  std::optional<EvaluationRecord> best;  ///< lowest objective among feasible evaluations
+  EvaluationRecord baseline;             ///< the objective at the defaults
+  ParamMap best_params;  ///< best's searched parameters plus the fixed ones (what to run with)
+  long evaluations{0};   ///< counted evaluations, replayed ones included
+  long replayed{0};
+  bool restarted_from_best{false};
+  double seconds{0.0};   ///< wall time, earlier attempts included
+};
+
+/// Runs the search; throws ConfigError / std::runtime_error on failure (the
+/// evaluations already reported to the sink stay valid for a resume).
+TuningResult Tune(const TuningProblem& problem, Objective& objective, const TuneControl& control = {});
+
+/// Resolve + SimulationObjective on spec.threads threads + Tune.
+TuningResult RunTuning(const TuningSpec& spec, const TuneControl& control = {});
+
+}  // namespace vt

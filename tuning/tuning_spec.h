@@ -1,0 +1,77 @@
+#pragma once
+/// What a tuning job is asked to do (issue 7): the controller, the scenarios,
+/// the searched parameters with their ranges, fixed values, the objective,
+/// constraints, the NLopt algorithm and the budget. Plain data: the JSON form
+/// lives in server/tuning_json.h, validation in ValidateTuningSpec.
+#include <array>
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "engine/scenario.h"
+
+namespace vt {
+
+enum class Algorithm { kDirectL, kCrs2Lm, kIsres, kEsch, kBobyqa, kNelderMead, kSbplx, kCobyla, kAuto };
+
+/// "GN_DIRECT_L", ..., "auto": the names of the spec, in the issue's order.
+const std::vector<std::pair<Algorithm, std::string>>& AlgorithmNames();
+const std::string& AlgorithmName(Algorithm a);
+/// ConfigError(field) listing the known names.
+Algorithm ParseAlgorithm(const std::string& name, const std::string& field);
+bool IsGlobal(Algorithm a);
+/// Uses NLopt's random numbers (nlopt::srand(seed) before each run).
+bool IsStochastic(Algorithm a);
+/// Takes NLopt inequality constraints natively (the others get a penalty).
+bool SupportsInequalityConstraints(Algorithm a);
+
+enum class ParamScale { kLinear, kLog };
+enum class Aggregate { kSum, kMax };
+enum class KeepRuns { kNone, kBest, kAll };
+
+/// One searched parameter; unset fields come from the controller's schema.
+struct ParameterRange {
+  std::string name;
+  std::optional<double> min;
+  std::optional<double> max;
+  std::optional<ParamScale> scale;
+};
+
+/// The per-scenario cost: sum_i w_i metric_i + effort_weight sum_i int|tau_i| dt
+/// + saturation_weight sum_i saturated_fraction_i; scenarios combined by sum or max.
+struct ObjectiveSpec {
+  std::string metric{"itae"};  ///< itae, itae_vs_filtered, iae, ise, max_error_after_settle
+  std::array<double, 3> weights{1.0, 1.0, 1.0};
+  Aggregate aggregate{Aggregate::kSum};
+  double effort_weight{0.0};
+  double saturation_weight{0.0};
+};
+
+struct TuningSpec {
+  std::string controller;
+  std::vector<Scenario> scenarios;
+  std::vector<ParameterRange> parameters;  ///< empty: every tunable parameter of the schema
+  std::map<std::string, double> fixed;     ///< held at these values, never searched
+  ObjectiveSpec objective;
+  std::vector<std::string> constraints;    ///< "kinetic_bandwidth_ratio>=3", "omega_21/omega_11>=3"
+  Algorithm algorithm{Algorithm::kAuto};
+  bool local_refine{true};  ///< after a global algorithm, refine locally from its best point
+  long max_evals{200};
+  double max_seconds{0.0};  ///< 0: no time limit (a time limit makes the result depend on speed)
+  unsigned seed{1};
+  int threads{1};
+  KeepRuns keep_runs{KeepRuns::kBest};
+};
+
+inline constexpr long kMaxTuningEvals = 1'000'000;
+inline constexpr int kMaxTuningThreads = 64;
+
+const std::vector<std::string>& ObjectiveMetricNames();
+
+/// Checks everything that does not need the search space (names the field:
+/// "scenarios[1].h", "objective.weights[2]", "max_evals", ...). The parameters,
+/// fixed values and constraints are checked by BuildSearchSpace.
+void ValidateTuningSpec(const TuningSpec& spec);
+
+}  // namespace vt
