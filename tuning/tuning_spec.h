@@ -33,9 +33,9 @@ enum class KeepRuns { kNone, kBest, kAll };
 /// One searched parameter; unset fields come from the controller's schema.
 struct ParameterRange {
   std::string name;
-  std::optional<double> min;
-  std::optional<double> max;
-  std::optional<ParamScale> scale;
+  std::optional<double> min{};
+  std::optional<double> max{};
+  std::optional<ParamScale> scale{};
 };
 
 /// The per-scenario cost: sum_i w_i metric_i + effort_weight sum_i int|tau_i| dt
