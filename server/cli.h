@@ -17,5 +17,6 @@ struct Command {
 int RunSimulate(int argc, char** argv);
 int RunScenarios(int argc, char** argv);
 int RunControllers(int argc, char** argv);
+int RunTune(int argc, char** argv);
 
 }  // namespace vt

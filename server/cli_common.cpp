@@ -34,19 +34,20 @@ json ReadJsonFile(const std::string& path, const std::string& field) {
   }
 }
 
+Scenario ScenarioFromValue(const std::string& value, const std::string& field) {
+  if (value.size() > 5 && value.substr(value.size() - 5) == ".json") {
+    return ScenarioFromJson(ReadJsonFile(value, field), "scenario");
+  }
+  try {
+    return FindScenario(value);
+  } catch (const ConfigError& e) {
+    throw ConfigError(field, e.message());
+  }
+}
+
 Scenario ScenarioFromArgs(const Args& args) {
   if (!args.Has("scenario")) throw ConfigError("--scenario", "is required (see vesseltune scenarios)");
-  const std::string value = args.Get("scenario");
-  Scenario s;
-  if (value.size() > 5 && value.substr(value.size() - 5) == ".json") {
-    s = ScenarioFromJson(ReadJsonFile(value, "--scenario"), "scenario");
-  } else {
-    try {
-      s = FindScenario(value);
-    } catch (const ConfigError& e) {
-      throw ConfigError("--scenario", e.message());
-    }
-  }
+  Scenario s = ScenarioFromValue(args.Get("scenario"), "--scenario");
   if (args.Has("T")) s.T = args.GetNumber("T", s.T);
   if (args.Has("h")) {
     s.h = args.GetNumber("h", s.h);

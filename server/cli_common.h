@@ -17,6 +17,8 @@ std::vector<OptionSpec> ScenarioOptions();
 std::vector<OptionSpec> ParamOptions();
 
 Scenario ScenarioFromArgs(const Args& args);
+/// A built-in scenario name or a scenario JSON file (*.json); errors name `field`.
+Scenario ScenarioFromValue(const std::string& value, const std::string& field);
 /// Parameters for `controller`: the --params file, then each --param.
 /// The file may be {"name": value} or {"controller_name": {...}} keyed by controller.
 ControllerConfig ControllerConfigFromArgs(const Args& args, const std::string& controller);

@@ -14,6 +14,7 @@ const std::vector<vt::Command>& CommandTable() {
       {"simulate", "run one scenario with one controller", vt::RunSimulate},
       {"scenarios", "list the built-in scenarios", vt::RunScenarios},
       {"controllers", "list the controllers and their parameter schemas", vt::RunControllers},
+      {"tune", "auto-tune a controller's parameters with NLopt (nightly jobs)", vt::RunTune},
   };
   return table;
 }

@@ -6,6 +6,7 @@
 
 #include "engine/config_error.h"
 #include "engine/controller_registry.h"
+#include "engine/tlc/tuning_rules.h"
 
 namespace vt {
 namespace {
@@ -126,9 +127,10 @@ std::vector<RatioConstraint> ParseConstraint(const std::string& text, const Para
   std::vector<std::pair<std::string, std::string>> pairs;
   if (left == "kinetic_bandwidth_ratio") {
     // Paper section V.A: kinetic loop bandwidth omega_2j at least 3 x kinematic omega_1j.
-    for (int j = 1; j <= 3; ++j) {
-      const std::string kinetic = "omega_2" + std::to_string(j), kinematic = "omega_1" + std::to_string(j);
-      if (FindParam(schema, kinetic) != nullptr && FindParam(schema, kinematic) != nullptr) pairs.emplace_back(kinetic, kinematic);
+    for (const tlc::BandwidthPair& pair : tlc::kBandwidthPairs) {
+      if (FindParam(schema, pair.kinetic) != nullptr && FindParam(schema, pair.kinematic) != nullptr) {
+        pairs.emplace_back(pair.kinetic, pair.kinematic);
+      }
     }
     if (pairs.empty()) throw ConfigError(field, "this controller has no kinetic/kinematic bandwidth pairs (omega_2j, omega_1j)");
   } else {
