@@ -20,5 +20,6 @@ int RunControllers(int argc, char** argv);
 int RunCompare(int argc, char** argv);
 int RunReproduce(int argc, char** argv);
 int RunRuns(int argc, char** argv);
+int RunTune(int argc, char** argv);
 
 }  // namespace vt
