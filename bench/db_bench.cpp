@@ -57,10 +57,17 @@ int64_t FileBytes(db::Database& d) {
   return d.connection().QueryInt("PRAGMA page_count") * d.connection().QueryInt("PRAGMA page_size");
 }
 
+// Arg: the page size of the file (65536 is the default, 4096 SQLite's).
+db::OpenOptions WithPageSize(int64_t page_size) {
+  db::OpenOptions o;
+  o.page_size = static_cast<int>(page_size);
+  return o;
+}
+
 void BM_InsertFullRun(benchmark::State& state) {
   const RealRun& r = TheRun();
   TempFolder dir;
-  db::Database database(dir.File("insert.db"));
+  db::Database database(dir.File("insert.db"), WithPageSize(state.range(0)));
   const db::NewRun row = vt::MakeNewRun(r.scenario, r.config, r.result, {"bench"});
   for (auto _ : state) {
     const int64_t id = database.InsertRun(row);
@@ -72,7 +79,7 @@ void BM_InsertFullRun(benchmark::State& state) {
   state.counters["channels"] = static_cast<double>(row.series.channels.size());
   state.counters["MB"] = static_cast<double>(row.series.channels.size() * r.result.record.samples * 8) / 1e6;
 }
-BENCHMARK(BM_InsertFullRun)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_InsertFullRun)->ArgName("page_size")->Arg(65536)->Arg(4096)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 void BM_BytesPerFullRun(benchmark::State& state) {
   const RealRun& r = TheRun();
@@ -81,7 +88,7 @@ void BM_BytesPerFullRun(benchmark::State& state) {
   double per_run = 0;
   for (auto _ : state) {
     TempFolder dir;
-    db::Database database(dir.File("size.db"));
+    db::Database database(dir.File("size.db"), WithPageSize(state.range(0)));
     const int64_t empty = FileBytes(database);
     for (int i = 0; i < kRuns; ++i) database.InsertRun(row);
     per_run = static_cast<double>(FileBytes(database) - empty) / kRuns;
@@ -89,7 +96,20 @@ void BM_BytesPerFullRun(benchmark::State& state) {
   state.counters["bytes_per_run"] = per_run;
   state.counters["raw_bytes"] = static_cast<double>(row.series.channels.size() * r.result.record.samples * 8);
 }
-BENCHMARK(BM_BytesPerFullRun)->Unit(benchmark::kMillisecond)->Iterations(1);
+BENCHMARK(BM_BytesPerFullRun)->ArgName("page_size")->Arg(65536)->Arg(4096)->Unit(benchmark::kMillisecond)->Iterations(1);
+
+// The decimated read of one full run alone in a file, per page size.
+void BM_DecimatedOneRun(benchmark::State& state) {
+  const RealRun& r = TheRun();
+  TempFolder dir;
+  db::Database database(dir.File("one.db"), WithPageSize(state.range(0)));
+  const int64_t id = database.InsertRun(vt::MakeNewRun(r.scenario, r.config, r.result));
+  for (auto _ : state) {
+    const auto d = database.GetSeriesDecimated(id, {}, 2000);
+    benchmark::DoNotOptimize(d->channels.data());
+  }
+}
+BENCHMARK(BM_DecimatedOneRun)->ArgName("page_size")->Arg(65536)->Arg(4096)->Unit(benchmark::kMillisecond);
 
 // 10,000 stored runs with real metadata (scenario, params and metrics JSON of
 // the real run, spread ITAE values, tags). Their series are 2 samples each so
