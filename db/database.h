@@ -8,6 +8,9 @@
 /// left untouched. One Database is one connection: use it from one thread at a
 /// time (DatabasePool hands each thread its own). Every write is one
 /// transaction: a run and its whole series are committed together or not at all.
+/// Several writes are made atomic together (a comparison's runs and the
+/// comparison) with `db::Transaction tx(database.connection()); ...;
+/// tx.Commit();` around them: the inner writes become savepoints.
 #include <cstdint>
 #include <map>
 #include <memory>
@@ -51,7 +54,11 @@ class Database {
   const std::string& path() const { return path_; }
   /// PRAGMA user_version of the open file (kSchemaVersion after Open).
   int schema_version();
-  /// "ok" when PRAGMA quick_check passes (for /api/health).
+  /// Cheap liveness for /api/health: reads the schema; throws Error when the
+  /// file cannot be read.
+  void Ping();
+  /// PRAGMA quick_check: "ok" or the problems found. Reads the whole file
+  /// (seconds for a GB): for diagnostics, not for health probes.
   std::string QuickCheck();
 
   // ---- runs ----

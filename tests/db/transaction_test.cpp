@@ -40,6 +40,23 @@ TEST(Transaction, AFailedInnerWriteRollsBackOnlyItsSavepoint) {
   EXPECT_EQ(database.GetJob(job)->evaluations, 1);
 }
 
+TEST(Transaction, AComparisonAndItsRunsCommitTogetherOrNotAtAll) {
+  TempDir dir;
+  db::Database database(dir.File("tx.db"));
+  auto a = vt_test::MakeSyntheticRun(1);
+  auto b = vt_test::MakeSyntheticRun(2);
+  try {
+    db::Transaction tx(database.connection());
+    const int64_t ia = database.InsertRun(a.run);
+    database.InsertRun(b.run);
+    database.InsertComparison("c", "{}", {ia, ia + 100});  // a missing run: throws before Commit
+    tx.Commit();
+  } catch (const db::FieldError&) {
+  }
+  EXPECT_EQ(database.CountRuns(), 0);
+  EXPECT_TRUE(database.ListComparisons(10, "").items.empty());
+}
+
 TEST(Statements, AreCompiledOncePerSql) {
   TempDir dir;
   db::Database database(dir.File("tx.db"));
