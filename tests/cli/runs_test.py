@@ -116,6 +116,13 @@ class StoredRuns(unittest.TestCase):
         self.assertEqual(json.loads(p.stdout)["runs"], [])
         self.assertTrue(os.path.exists(os.path.join(self.dir.name, "data", "vesseltune.db")))
 
+    def test_help(self):
+        for args in (["runs", "--help"], ["runs", "list", "--help"]):
+            p = run(*args)
+            self.assertEqual(p.returncode, 0)
+            self.assertIn("usage: vesseltune runs", p.stdout)
+        self.assertIn("--db", run("simulate", "--help").stdout)
+
     def test_a_newer_database_is_a_clear_error(self):
         import sqlite3
         con = sqlite3.connect(self.db)
