@@ -85,8 +85,7 @@ CREATE TABLE tuning_jobs (
   best_objective   REAL,
   best_params_json TEXT    NOT NULL DEFAULT '',
   best_index       INTEGER,
-  best_run_id      INTEGER REFERENCES runs(id) ON DELETE SET NULL,
-  owner            TEXT    NOT NULL DEFAULT ''  -- host|pid|start of the process running it (db/job_owner.h)
+  best_run_id      INTEGER REFERENCES runs(id) ON DELETE SET NULL
 );
 CREATE INDEX tuning_jobs_by_label ON tuning_jobs(label, id);
 CREATE INDEX tuning_jobs_by_status ON tuning_jobs(status);
@@ -105,6 +104,12 @@ CREATE TABLE evaluations (
 CREATE INDEX evaluations_by_run ON evaluations(run_id);
 )sql";
 
+// Version 3: the process that runs a job, for start-up recovery (db/job_owner.h).
+// Jobs running under version 2 have no owner and count as gone.
+const char* const kMigrationV3 = R"sql(
+ALTER TABLE tuning_jobs ADD COLUMN owner TEXT NOT NULL DEFAULT '';
+)sql";
+
 }  // namespace
 
 void Migrate(Connection& c) {
@@ -120,6 +125,9 @@ void Migrate(Connection& c) {
       [[fallthrough]];
     case 1:
       c.Exec(kMigrationV2);
+      [[fallthrough]];
+    case 2:
+      c.Exec(kMigrationV3);
       [[fallthrough]];
     default:
       break;

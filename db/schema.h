@@ -13,8 +13,8 @@ namespace db {
 void Migrate(Connection& c);
 
 /// The complete schema of version 1 (runs, tags, series, comparisons): the
-/// oldest version migrations start from, kept so an empty file and a v1 file
-/// take the same path.
+/// oldest version migrations start from, so an empty file and an old file
+/// take the same path through versions 2 and 3.
 extern const char* const kSchemaV1;
 
 }  // namespace db

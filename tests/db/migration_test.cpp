@@ -108,6 +108,36 @@ TEST(Migration, AVersionOneFileKeepsItsRunsSeriesTagsAndComparisons) {
   EXPECT_EQ(database.InsertRun(s.run), 3);
 }
 
+TEST(Migration, AVersionTwoFileKeepsItsJobsAndEvaluationsAndItsDeadJobIsRecovered) {
+  TempDir dir;
+  const std::string path = dir.File("v2.db");
+  {
+    db::Connection raw(path, 1000);
+    raw.Exec(ReadFixture("schema_v2.sql"));
+    ASSERT_EQ(raw.QueryInt("PRAGMA user_version"), 2);
+  }
+  db::Database database(path);
+  EXPECT_EQ(database.schema_version(), db::kSchemaVersion);
+  EXPECT_EQ(database.connection().QueryText("PRAGMA foreign_key_check"), "");
+  EXPECT_EQ(database.GetRun(1)->label, "baseline pid");
+  auto job = database.GetJob(1);
+  ASSERT_TRUE(job);
+  EXPECT_EQ(job->label, "nightly");
+  EXPECT_EQ(job->status, db::JobStatus::kRunning);
+  EXPECT_EQ(job->owner, "");  // written before owners were recorded
+  EXPECT_EQ(job->evaluations, 2);
+  EXPECT_EQ(job->best_objective, 4.5);
+  const auto evals = database.AllEvaluations(1);
+  ASSERT_EQ(evals.size(), 2u);
+  EXPECT_EQ(evals[1].run_id, 2);
+  // Its process is long gone: recovery interrupts it and keeps both evaluations.
+  EXPECT_EQ(database.RecoverInterruptedJobs(), std::vector<int64_t>{1});
+  job = database.GetJob(1);
+  EXPECT_EQ(job->status, db::JobStatus::kInterrupted);
+  EXPECT_EQ(job->evaluations, 2);
+  EXPECT_EQ(database.AllEvaluations(1).size(), 2u);
+}
+
 TEST(Migration, ANewerFileIsAClearErrorAndIsNotChanged) {
   TempDir dir;
   const std::string path = dir.File("future.db");
