@@ -1,0 +1,345 @@
+// Browser test of the dashboard (issue 8): Debian's chromium driven by
+// playwright-core against a `vesseltune serve` this test starts on a free port
+// with a temporary database.
+//
+//   node tests/web/dashboard.test.mjs VESSELTUNE_BINARY WEB_DIR OUTPUT_DIR
+//
+// Screenshots of every page and the timing figures (figures.json) go to
+// OUTPUT_DIR. Nothing is skipped: a missing chromium, playwright-core or
+// vendored uPlot fails with a message saying how to get it.
+import assert from 'node:assert/strict';
+import { spawn } from 'node:child_process';
+import fs from 'node:fs';
+import net from 'node:net';
+import os from 'node:os';
+import path from 'node:path';
+import { after, before, test } from 'node:test';
+import { pathToFileURL } from 'node:url';
+
+const [binary, webDir, outDir] = process.argv.slice(2);
+const CHROMIUM = process.env.VESSELTUNE_CHROMIUM || '/usr/bin/chromium';
+const CHROMIUM_ARGS = ['--headless', '--no-sandbox', '--disable-gpu', '--disable-background-networking',
+  '--disable-component-update', '--disable-sync', '--no-first-run'];
+const shotsDir = path.join(outDir || '.', 'screenshots');
+
+let server;
+let serverLog = '';
+let origin;
+let browser;
+let context;
+let page;
+let tmp;
+const requests = [];
+const consoleErrors = [];
+const figures = {};
+let controllerName;
+
+function requireFile(file, hint) {
+  if (!file || !fs.existsSync(file)) throw new Error(`${file || '(missing argument)'} not found: ${hint}`);
+}
+
+async function freePort() {
+  return new Promise((resolve, reject) => {
+    const s = net.createServer();
+    s.once('error', reject);
+    s.listen(0, '127.0.0.1', () => { const { port } = s.address(); s.close(() => resolve(port)); });
+  });
+}
+
+async function api(method, p, body) {
+  const r = await fetch(origin + p, {
+    method, headers: body ? { 'Content-Type': 'application/json' } : {}, body: body ? JSON.stringify(body) : undefined,
+  });
+  const text = await r.text();
+  let json = null;
+  try { json = JSON.parse(text); } catch { /* CSV or empty */ }
+  return { status: r.status, json, text };
+}
+
+async function waitForHealth(deadlineMs) {
+  const until = Date.now() + deadlineMs;
+  while (Date.now() < until) {
+    if (server.exitCode !== null) throw new Error(`vesseltune serve exited with ${server.exitCode}:\n${serverLog}`);
+    try {
+      const r = await fetch(`${origin}/api/health`);
+      if (r.ok) return r.json();
+    } catch { /* not listening yet */ }
+    await new Promise((res) => setTimeout(res, 100));
+  }
+  throw new Error(`vesseltune serve did not answer /api/health within ${deadlineMs} ms:\n${serverLog}`);
+}
+
+/** Pixels of `canvas` within `tol` of the colour (r, g, b) (the plotted line). */
+async function countColouredPixels(selector, [r, g, b], tol = 40) {
+  return page.evaluate(({ selector, r, g, b, tol }) => {
+    const canvas = document.querySelector(selector);
+    const data = canvas.getContext('2d').getImageData(0, 0, canvas.width, canvas.height).data;
+    let n = 0;
+    for (let i = 0; i < data.length; i += 4) {
+      if (data[i + 3] > 128 && Math.abs(data[i] - r) < tol && Math.abs(data[i + 1] - g) < tol && Math.abs(data[i + 2] - b) < tol) n++;
+    }
+    return n;
+  }, { selector, r, g, b, tol });
+}
+
+async function shot(name) {
+  await page.screenshot({ path: path.join(shotsDir, `${name}.png`), fullPage: true });
+}
+
+async function waitDrawn(mark = 'plots-drawn', timeout = 60000) {
+  await page.waitForFunction((m) => performance.getEntriesByName(m).length > 0, mark, { timeout });
+}
+
+before(async () => {
+  requireFile(binary, 'pass the vesseltune binary as the first argument (ctest does)');
+  requireFile(path.join(webDir || '', 'index.html'), 'pass the web/ directory as the second argument');
+  requireFile(CHROMIUM, 'the browser test needs Debian\'s chromium: apt-get install chromium (scripts/setup installs it)');
+  const pw = path.join(webDir, 'node_modules', 'playwright-core', 'index.mjs');
+  requireFile(pw, 'run scripts/setup (it runs npm ci in web/) to install playwright-core');
+  requireFile(path.join(webDir, 'vendor', 'uPlot.esm.js'), 'run scripts/setup or web/scripts/vendor.sh to copy uPlot into web/vendor/');
+  fs.mkdirSync(shotsDir, { recursive: true });
+  tmp = fs.mkdtempSync(path.join(os.tmpdir(), 'vesseltune-web-'));
+  const port = await freePort();
+  origin = `http://127.0.0.1:${port}`;
+  server = spawn(binary, ['serve', '--host', '127.0.0.1', '--port', String(port), '--db', path.join(tmp, 'test.db'), '--web', webDir],
+    { stdio: ['ignore', 'pipe', 'pipe'], env: { ...process.env, VESSELTUNE_TOKEN: '' } });
+  const keep = (d) => { serverLog = (serverLog + d).slice(-20000); };
+  server.stdout.on('data', keep);
+  server.stderr.on('data', keep);
+  await waitForHealth(15000);
+
+  const { chromium } = await import(pathToFileURL(pw).href);
+  // launch() gives chromium a fresh temporary --user-data-dir of its own (it
+  // refuses one in args), removed on close: no state leaks between test runs.
+  browser = await chromium.launch({ executablePath: CHROMIUM, args: CHROMIUM_ARGS });
+  context = await browser.newContext({ viewport: { width: 1280, height: 800 }, acceptDownloads: true });
+  context.on('request', (r) => requests.push(r.url()));
+  page = await context.newPage();
+  page.on('console', (m) => { if (m.type() === 'error') consoleErrors.push({ text: m.text(), url: m.location()?.url }); });
+  page.on('pageerror', (e) => consoleErrors.push({ text: `uncaught: ${e.message}` }));
+  page.on('dialog', (d) => d.accept());
+
+  const names = (await api('GET', '/api/controllers')).json;
+  const list = (Array.isArray(names) ? names : names.controllers || names.items).map((c) => c.name);
+  controllerName = list.includes('tlc') ? 'tlc' : 'pid';
+  if (controllerName !== 'tlc') console.log(`# NOTE: tlc is not registered in this build (${list.join(', ')}): the run test uses ${controllerName}`);
+});
+
+after(async () => {
+  if (outDir) fs.writeFileSync(path.join(outDir, 'figures.json'), `${JSON.stringify(figures, null, 2)}\n`);
+  await browser?.close();
+  if (server && server.exitCode === null) {
+    server.kill('SIGTERM');
+    await new Promise((res) => { const t = setTimeout(() => { server.kill('SIGKILL'); res(); }, 5000); server.once('exit', () => { clearTimeout(t); res(); }); });
+  }
+  if (tmp) fs.rmSync(tmp, { recursive: true, force: true });
+});
+
+let firstRunId;
+
+test('Run page: a run on paper-case1 draws the trajectory and an ITAE table equal to the API', async () => {
+  await page.goto(`${origin}/#/run`);
+  await page.waitForSelector('#run-controller option', { state: 'attached' });
+  await page.selectOption('#run-scenario', 'paper-case1');
+  await page.selectOption('#run-controller', controllerName);
+  await page.waitForSelector('.params-grid .field input');
+  await page.click('#run-submit');
+  await waitDrawn();
+  const runId = await page.$eval('table.itae tbody tr', (tr) => tr.dataset.run);
+  assert.ok(runId, 'the ITAE row names its run');
+  firstRunId = runId;
+
+  // The run's own line (palette colour #1f77b4) has drawn in the trajectory canvas.
+  const pixels = await countColouredPixels('[data-plot=trajectory] canvas', [0x1f, 0x77, 0xb4]);
+  assert.ok(pixels > 300, `trajectory canvas shows the run's line (${pixels} pixels of its colour)`);
+  for (const id of ['track-x', 'tau1', 'error-x']) {
+    assert.ok(await countColouredPixels(`[data-plot=${id}] canvas`, [0x1f, 0x77, 0xb4]) > 100, `${id} plot drew`);
+  }
+
+  const shown = await page.$$eval('table.itae tbody tr td:not(.paper)', (tds) => tds.map((td) => ({ value: td.dataset.value, text: td.querySelector('.v').textContent })));
+  const stored = await api('GET', `/api/runs/${runId}`);
+  assert.equal(stored.status, 200);
+  const itae = stored.json.metrics.itae;
+  assert.equal(shown.length, 3);
+  shown.forEach((cell, i) => {
+    const v = Number(cell.value);
+    assert.ok(Number.isFinite(v), `ITAE ${i} is finite (${cell.value})`);
+    assert.equal(v, itae[i], `ITAE ${i} in the table equals the API's`);
+    assert.equal(Number(cell.text), Number(v.toPrecision(5)), `ITAE ${i} is displayed as ${cell.text}`);
+  });
+  const paper = await page.$$eval('table.itae td.paper', (tds) => tds.map((td) => td.dataset.value));
+  if (controllerName === 'tlc') assert.deepEqual(paper.map(Number), [2.991, 2.643, 0.102], "the paper's Table 3 beside ours");
+  await shot('run-1280x800');
+});
+
+test('Run page: invalid input is marked before sending, and the server 422 field is shown beside it', async () => {
+  await page.goto(`${origin}/#/run`);
+  await page.waitForSelector('.params-grid .field input');
+  const first = page.locator('.params-grid .field').first();
+  const max = Number(await first.locator('input').getAttribute('max'));
+  const posts = () => requests.filter((u) => u.endsWith('/api/runs')).length;
+  const before = posts();
+  await first.locator('input').fill(String(max * 10 + 1));
+  assert.match(await first.locator('.field-error').textContent(), /must be ≤/);
+  assert.equal(await first.locator('input').getAttribute('aria-invalid'), 'true');
+  await page.click('#run-submit');
+  await page.waitForTimeout(200);
+  assert.equal(posts(), before, 'nothing is sent while a field is invalid');
+  await first.locator('input').fill(await first.locator('input').getAttribute('min'));
+  assert.equal(await first.locator('.field-error').textContent(), '');
+
+  // T over the step budget passes the schema checks; the server rejects it with its field.
+  await page.fill('[data-field=T] input', '1e9');
+  const answer = page.waitForResponse((r) => r.url().endsWith('/api/runs') && r.request().method() === 'POST');
+  await page.click('#run-submit');
+  const response = await answer;
+  assert.equal(response.status(), 422);
+  const body = await response.json();
+  assert.ok(body.error.field, `the 422 names a field (${JSON.stringify(body.error)})`);
+  await page.waitForFunction(() => document.querySelector('[data-field=T] .field-error').textContent.length > 0);
+  assert.equal(await page.textContent('[data-field=T] .field-error'), body.error.message);
+  assert.match(await page.textContent('#errors'), /422/);
+  await shot('run-field-error');
+});
+
+test('figure: navigation to plots drawn for a 300 s full-record run (30,001 samples)', async () => {
+  const created = await api('POST', '/api/runs', { scenario: 'paper-case1', controller: controllerName, record_every: 1 });
+  assert.equal(created.status, 201, created.text);
+  const run = created.json;
+  assert.equal(run.samples ?? 30001, 30001);
+  const measure = async (query) => {
+    const times = [];
+    for (let i = 0; i < 3; i++) {
+      const cold = await browser.newContext({ viewport: { width: 1280, height: 800 } });
+      cold.on('request', (r) => requests.push(r.url()));
+      const p = await cold.newPage();
+      p.on('pageerror', (e) => consoleErrors.push({ text: `uncaught: ${e.message}` }));
+      await p.goto(`${origin}/#/run?run=${run.id}${query}`);
+      await p.waitForFunction(() => performance.getEntriesByName('plots-drawn').length > 0, null, { timeout: 60000 });
+      times.push(await p.evaluate(() => performance.getEntriesByName('plots-drawn')[0].startTime));
+      await cold.close();
+    }
+    times.sort((a, b) => a - b);
+    return { median_ms: Math.round(times[1]), runs_ms: times.map(Math.round) };
+  };
+  figures.navigation_to_plots_drawn = {
+    run: { id: run.id, controller: controllerName, scenario: 'paper-case1', samples: 30001 },
+    decimated_default: await measure(''),
+    every_sample: await measure('&points=all'),
+  };
+  console.log(`# figure: navigation -> plots drawn (cold cache, median of 3): default ${figures.navigation_to_plots_drawn.decimated_default.median_ms} ms, every sample ${figures.navigation_to_plots_drawn.every_sample.median_ms} ms`);
+});
+
+test('Tuning page: a 10-evaluation job grows its progress chart live and finishes', async () => {
+  await page.goto(`${origin}/#/tuning`);
+  await page.waitForSelector('.param-table tbody tr');
+  await page.selectOption('#tune-controller', controllerName);
+  await page.waitForSelector('.param-table tbody tr');
+  await page.fill('[data-field=max_evals] input', '10');
+  await page.fill('[data-field=threads] input', '1');
+  await page.selectOption('#tune-algorithm', 'LN_BOBYQA');
+  const answer = page.waitForResponse((r) => r.url().endsWith('/api/tunings') && r.request().method() === 'POST');
+  await page.click('#tune-start');
+  const response = await answer;
+  assert.equal(response.status(), 202, `POST /api/tunings answered ${response.status()}: ${await response.text()}`);
+  const seen = new Set();
+  const until = Date.now() + 120000;
+  let status = '';
+  while (Date.now() < until) {
+    const n = await page.evaluate(() => Number(document.querySelector('[data-plot=tuning-progress]')?.dataset.points || 0));
+    seen.add(n);
+    status = await page.evaluate(() => document.querySelector('.job-status')?.dataset.status || '');
+    if (status === 'done' && n === 10) break;
+    await page.waitForTimeout(50);
+  }
+  assert.equal(status, 'done', 'the job finished');
+  const counts = [...seen].filter((n) => n > 0).sort((a, b) => a - b);
+  assert.equal(counts.at(-1), 10, 'all 10 evaluations are plotted');
+  assert.ok(counts.length >= 2, `the chart grew while the job ran (point counts seen: ${counts.join(', ')})`);
+  assert.ok(await countColouredPixels('[data-plot=tuning-progress] canvas', [0xd6, 0x27, 0x28]) > 50, 'best-so-far line drawn');
+  assert.ok(!(await page.isDisabled('#tune-apply')), 'the best parameters can be applied');
+  await shot('tuning');
+  await page.click('#tune-apply');
+  await page.waitForURL(/#\/run\?run=/);
+  await waitDrawn();
+  await shot('run-from-tuning-best');
+});
+
+test('Compare page: two controllers overlaid, both in the legend', async () => {
+  await page.goto(`${origin}/#/compare`);
+  await page.waitForSelector('.controller-checks input');
+  const names = await page.$$eval('.controller-checks input', (xs) => xs.map((x) => x.value));
+  const pick = names.includes('tlc') ? ['tlc', 'pid'] : ['pid', 'open_loop'];
+  for (const n of names) await page.setChecked(`.controller-checks input[value="${n}"]`, pick.includes(n));
+  await page.click('#compare-submit');
+  await waitDrawn('compare-drawn');
+  const legend = await page.$$eval('[data-plot=trajectory] .u-legend .u-label', (ls) => ls.map((l) => l.textContent));
+  for (const n of pick) assert.ok(legend.includes(n), `${n} is in the trajectory legend (${legend.join(', ')})`);
+  const rows = await page.$$eval('table.itae tbody tr', (trs) => trs.map((tr) => tr.dataset.controller));
+  assert.deepEqual(rows.sort(), [...pick].sort());
+  await shot('compare');
+});
+
+test('Runs page: lists, tags, filters, selects to compare and deletes', async () => {
+  await page.goto(`${origin}/#/runs`);
+  await page.waitForSelector(`tr[data-run="${firstRunId}"]`);
+  const row = page.locator(`tr[data-run="${firstRunId}"]`);
+  await row.locator('[data-act=tag]').click();
+  await row.locator('.tag-editor input').fill('dashboard-test');
+  await row.locator('.tag-editor button[type=submit]').click();
+  await page.waitForFunction((id) => document.querySelector(`tr[data-run="${id}"] .tags`).textContent === 'dashboard-test', firstRunId);
+  await page.fill('#runs-tag', 'dashboard-test');
+  await page.click('.filters button[type=submit]');
+  await page.waitForFunction(() => document.querySelectorAll('table.runs tbody tr[data-run]').length === 1);
+  await page.fill('#runs-tag', '');
+  await page.click('.filters button[type=submit]');
+  await page.waitForFunction(() => document.querySelectorAll('table.runs tbody tr[data-run]').length > 2);
+  await shot('runs');
+  const ids = await page.$$eval('table.runs tbody tr[data-run]', (trs) => trs.map((tr) => tr.dataset.run));
+  await page.check(`tr[data-run="${ids[0]}"] .select`);
+  await page.check(`tr[data-run="${ids[1]}"] .select`);
+  assert.ok(!(await page.isDisabled('#runs-compare')));
+  const victim = ids.at(-1);
+  await page.click(`tr[data-run="${victim}"] [data-act=delete]`);
+  await page.waitForFunction((id) => !document.querySelector(`tr[data-run="${id}"]`), victim);
+  assert.equal((await api('GET', `/api/runs/${victim}`)).status, 404, 'the deleted run is gone from the API');
+  await page.click('#runs-compare');
+  await waitDrawn('compare-drawn');
+  const legend = await page.$$eval('[data-plot=trajectory] .u-legend .u-label', (ls) => ls.map((l) => l.textContent));
+  assert.ok(legend.length >= 3, `reference and two runs in the legend (${legend.join(', ')})`);
+});
+
+test('narrow window: the Run page fits 390 px without horizontal scrolling and stays keyboard-usable', async () => {
+  await page.setViewportSize({ width: 390, height: 844 });
+  await page.goto(`${origin}/#/run?run=${firstRunId}`);
+  await waitDrawn();
+  const overflow = await page.evaluate(() => document.documentElement.scrollWidth - window.innerWidth);
+  assert.ok(overflow <= 1, `no horizontal overflow (${overflow} px)`);
+  await shot('run-390x844');
+  // Keyboard only: focus a parameter, change it, submit with Enter.
+  await page.focus('.params-grid .field input');
+  await page.keyboard.press('Control+A');
+  await page.keyboard.type(await page.getAttribute('.params-grid .field input', 'min'));
+  const answer = page.waitForResponse((r) => r.url().endsWith('/api/runs') && r.request().method() === 'POST');
+  await page.keyboard.press('Enter');
+  assert.equal((await answer).status(), 201);
+  await page.setViewportSize({ width: 1280, height: 800 });
+});
+
+test('status line shows health, version and database', async () => {
+  await page.goto(`${origin}/#/runs`);
+  await page.waitForFunction(() => document.getElementById('status-version').textContent.length > 0);
+  const health = (await api('GET', '/api/health')).json;
+  assert.equal(await page.textContent('#status-health'), `server: ${health.status}`);
+  assert.equal(await page.textContent('#status-version'), `version ${health.version}`);
+  assert.equal(await page.textContent('#status-db'), `database: ${health.db}`);
+});
+
+test('no request left the server origin, and no console errors', () => {
+  assert.ok(requests.length > 20, `requests were logged (${requests.length})`);
+  const foreign = requests.filter((u) => !u.startsWith(`${origin}/`) && !u.startsWith(`blob:${origin}/`));
+  assert.deepEqual(foreign, [], 'every request goes to the server origin');
+  // Chromium logs each non-2xx response as a console error; the one 422 above is expected.
+  const unexpected = consoleErrors.filter((e) => !(/status of 422/.test(e.text) && e.url?.endsWith('/api/runs')));
+  assert.deepEqual(unexpected, [], 'no console errors');
+});

@@ -1,0 +1,110 @@
+// The HTTP API of `vesseltune serve` (docs/openapi.yaml), same origin only.
+// Every failure becomes an ApiError carrying the server's error body
+// {"error":{"code","message","field"}} so pages can show it beside a field.
+
+const TOKEN_KEY = 'vesseltune.token';
+
+export class ApiError extends Error {
+  constructor(status, code, message, field) {
+    super(message);
+    this.status = status;
+    this.code = code;
+    this.field = field || null;
+  }
+  /** One line a user can read: "422 invalid_field: params.kp_1: must be >= 0". */
+  describe() {
+    const where = this.field ? ` (${this.field})` : '';
+    const status = this.status ? `${this.status} ` : '';
+    return `${status}${this.code}: ${this.message}${where}`;
+  }
+}
+
+export function token() { return localStorage.getItem(TOKEN_KEY) || ''; }
+export function setToken(value) {
+  if (value) localStorage.setItem(TOKEN_KEY, value);
+  else localStorage.removeItem(TOKEN_KEY);
+}
+
+async function errorFrom(response) {
+  let body = null;
+  try { body = await response.json(); } catch { /* not JSON: fall through */ }
+  const e = body && body.error;
+  if (e) return new ApiError(response.status, e.code || 'error', e.message || response.statusText, e.field);
+  if (response.status === 401) {
+    return new ApiError(401, 'unauthorized', 'the server needs a token for writes: enter it under "Token"');
+  }
+  return new ApiError(response.status, 'http_error', response.statusText || 'request failed');
+}
+
+export async function request(method, path, body) {
+  const headers = { Accept: 'application/json' };
+  if (body !== undefined) headers['Content-Type'] = 'application/json';
+  if (method !== 'GET' && token()) headers.Authorization = `Bearer ${token()}`;
+  let response;
+  try {
+    response = await fetch(path, { method, headers, body: body === undefined ? undefined : JSON.stringify(body) });
+  } catch (err) {
+    throw new ApiError(0, 'network', `cannot reach the server (${err.message})`);
+  }
+  if (!response.ok) throw await errorFrom(response);
+  if (response.status === 204) return null;
+  const type = response.headers.get('Content-Type') || '';
+  return type.includes('json') ? response.json() : response.text();
+}
+
+export const get = (path) => request('GET', path);
+export const post = (path, body) => request('POST', path, body);
+export const del = (path) => request('DELETE', path);
+export const patch = (path, body) => request('PATCH', path, body);
+
+/** Builds "path?a=1&b=2" leaving out empty values. */
+export function withQuery(path, query) {
+  const q = new URLSearchParams();
+  for (const [k, v] of Object.entries(query)) {
+    if (v !== undefined && v !== null && v !== '') q.set(k, String(v));
+  }
+  const s = q.toString();
+  return s ? `${path}?${s}` : path;
+}
+
+/** The list inside a listing response, whatever its envelope key. */
+export function items(listing, key) {
+  if (Array.isArray(listing)) return listing;
+  return listing[key] || listing.items || listing.data || [];
+}
+
+// Catalog (cached: it does not change while the server runs).
+let scenariosCache = null;
+let controllersCache = null;
+const schemaCache = new Map();
+
+export async function scenarios() {
+  scenariosCache ??= get('/api/scenarios').then((r) => items(r, 'scenarios'));
+  return scenariosCache;
+}
+export async function controllers() {
+  controllersCache ??= get('/api/controllers').then((r) => items(r, 'controllers'));
+  return controllersCache;
+}
+export async function controller(name) {
+  if (!schemaCache.has(name)) schemaCache.set(name, get(`/api/controllers/${encodeURIComponent(name)}`));
+  return schemaCache.get(name);
+}
+export async function scenario(name) {
+  return get(`/api/scenarios/${encodeURIComponent(name)}`);
+}
+
+export const getRun = (id) => get(`/api/runs/${encodeURIComponent(id)}`);
+
+/** A run's series as {channel: Float64Array}; max_points 0 asks for every sample. */
+export async function series(id, channels, maxPoints) {
+  const query = { channels: channels.join(',') };
+  if (maxPoints) query.max_points = maxPoints;
+  const r = await get(withQuery(`/api/runs/${encodeURIComponent(id)}/series`, query));
+  const cols = r.channels && !Array.isArray(r.channels) ? r.channels : (r.series || r.data || r);
+  const out = {};
+  for (const name of channels) {
+    if (Array.isArray(cols[name])) out[name] = Float64Array.from(cols[name], (v) => (v === null ? NaN : v));
+  }
+  return out;
+}

@@ -1,0 +1,126 @@
+// The ITAE table in the form of the paper's Tables 3 and 4 (eq. 65, per axis
+// x, y, psi), with each value's ratio to the best of its column, and for the
+// paper's cases the paper's own numbers beside ours. Also the full metrics table.
+import { fmt } from './plots.js';
+
+/** Paper Table 3 (case 1) and Table 4 (case 2), [x, y, psi], by our controller names. */
+export const PAPER_ITAE = {
+  'paper-case1': {
+    table: 'Table 3',
+    rows: { tlc: [2.991, 2.643, 0.102], backstepping: [44.77, 53.32, 2.427], adsmc: [44.6, 76.49, 4.369], pid: [59.92, 81.02, 3.574] },
+  },
+  'paper-case2': {
+    table: 'Table 4',
+    rows: { tlc: [3.428, 7.493, 1.141], backstepping: [451.4, 533.6, 24.62], adsmc: [88.36, 162, 16.87], pid: [600.4, 812.6, 34.93] },
+  },
+};
+const PAPER_NAMES = { tlc: 'proposed', backstepping: 'backstepping with integrator', adsmc: 'adaptive SMC', pid: 'PID' };
+const AXES = ['x', 'y', 'ψ'];
+
+function columnBest(rows, get) {
+  return [0, 1, 2].map((a) => Math.min(...rows.map(get).filter(Boolean).map((v) => v[a]).filter(Number.isFinite)));
+}
+
+function valueCell(v, best) {
+  const td = document.createElement('td');
+  td.className = 'num';
+  if (v === undefined || v === null) { td.textContent = '–'; return td; }
+  td.dataset.value = String(v);
+  const ratio = best > 0 && Number.isFinite(v) ? v / best : NaN;
+  td.innerHTML = `<span class="v"></span> <span class="ratio"></span>`;
+  td.querySelector('.v').textContent = fmt(v);
+  const r = td.querySelector('.ratio');
+  if (Number.isFinite(ratio)) {
+    r.textContent = ratio === 1 ? 'best' : `×${ratio.toPrecision(3)}`;
+    r.title = `best of the column is ${(100 / ratio).toPrecision(3)} % of this value`;
+    if (ratio === 1) td.classList.add('best');
+  }
+  return td;
+}
+
+/**
+ * rows: [{label, controller, itae: [x, y, psi], runId}]. For the paper's cases
+ * adds the paper's value and its ratio to the paper's best beside ours.
+ */
+export function itaeTable(rows, scenarioName) {
+  const paper = PAPER_ITAE[scenarioName];
+  const table = document.createElement('table');
+  table.className = 'itae';
+  const caption = document.createElement('caption');
+  caption.textContent = `ITAE = ∫ t |η_d − η| dt per axis (eq. 65) on ${scenarioName}, ratio to the best of each column`
+    + (paper ? `; paper: ${paper.table}` : '');
+  table.appendChild(caption);
+  const head = ['Controller', ...AXES.map((a) => `ITAE ${a}`)];
+  if (paper) head.push(...AXES.map((a) => `paper ITAE ${a}`));
+  table.insertAdjacentHTML('beforeend', `<thead><tr>${head.map((h) => `<th scope="col">${h}</th>`).join('')}</tr></thead>`);
+  const body = document.createElement('tbody');
+  const ours = columnBest(rows, (r) => r.itae);
+  const paperRows = paper ? rows.map((r) => paper.rows[r.controller]) : [];
+  const paperBest = paper ? columnBest(Object.values(paper.rows).map((v) => ({ v })), (r) => r.v) : null;
+  rows.forEach((r, i) => {
+    const tr = document.createElement('tr');
+    tr.dataset.controller = r.controller;
+    if (r.runId !== undefined) tr.dataset.run = r.runId;
+    const th = document.createElement('th');
+    th.scope = 'row';
+    th.textContent = r.label;
+    if (paper && PAPER_NAMES[r.controller]) th.title = `paper: ${PAPER_NAMES[r.controller]}`;
+    tr.appendChild(th);
+    for (let a = 0; a < 3; a++) tr.appendChild(valueCell(r.itae?.[a], ours[a]));
+    if (paper) {
+      for (let a = 0; a < 3; a++) {
+        const td = valueCell(paperRows[i]?.[a], paperBest[a]);
+        td.classList.add('paper');
+        tr.appendChild(td);
+      }
+    }
+    body.appendChild(tr);
+  });
+  table.appendChild(body);
+  return table;
+}
+
+const METRIC_ROWS = [
+  ['itae', 'ITAE vs η_d (eq. 65)'],
+  ['itae_vs_filtered', 'ITAE vs η_d* (filtered reference)'],
+  ['iae', 'IAE ∫|e| dt'],
+  ['ise', 'ISE ∫e² dt'],
+  ['max_error_after_settle', 'max |e| after settling'],
+  ['control_energy', 'control energy ∫|τ| dt'],
+  ['total_variation', 'total variation of τ'],
+  ['saturated_fraction', 'fraction of time saturated'],
+];
+
+/** Every per-axis metric of one run, plus the scalars. */
+export function metricsTable(metrics) {
+  const table = document.createElement('table');
+  table.className = 'metrics';
+  table.innerHTML = '<caption>Metrics (axes x, y, ψ; for τ: surge, sway, yaw)</caption>'
+    + '<thead><tr><th scope="col">Metric</th><th scope="col">x / τ1</th><th scope="col">y / τ2</th><th scope="col">ψ / τ3</th></tr></thead>';
+  const body = document.createElement('tbody');
+  for (const [key, label] of METRIC_ROWS) {
+    const v = metrics[key];
+    if (!Array.isArray(v)) continue;
+    const tr = document.createElement('tr');
+    tr.dataset.metric = key;
+    tr.innerHTML = `<th scope="row"></th>${v.map(() => '<td class="num"></td>').join('')}`;
+    tr.querySelector('th').textContent = label;
+    tr.querySelectorAll('td').forEach((td, i) => { td.textContent = fmt(v[i]); td.dataset.value = String(v[i]); });
+    body.appendChild(tr);
+  }
+  const scalars = [['itae_sum', 'ITAE sum'], ['settle_time', 'settling window starts (s)'], ['steps', 'steps'], ['wall_ms', 'wall time (ms)']];
+  for (const [key, label] of scalars) {
+    if (metrics[key] === undefined) continue;
+    const tr = document.createElement('tr');
+    tr.dataset.metric = key;
+    tr.innerHTML = '<th scope="row"></th><td class="num" colspan="3"></td>';
+    tr.querySelector('th').textContent = label;
+    tr.querySelector('td').textContent = fmt(metrics[key]);
+    body.appendChild(tr);
+  }
+  if (metrics.diverged) {
+    body.insertAdjacentHTML('beforeend', `<tr class="diverged"><th scope="row">diverged</th><td colspan="3">at t = ${fmt(metrics.diverged_at)} s</td></tr>`);
+  }
+  table.appendChild(body);
+  return table;
+}

@@ -1,0 +1,112 @@
+// Compare page: several controllers on one scenario (POST /api/compare) or
+// stored runs (#/compare?runs=1,2,3), overlaid on the same figures, with the
+// ITAE table in the paper's form and, for the paper's cases, its numbers.
+import * as api from '../api.js';
+import { fillSelect } from '../form.js';
+import { itaeTable } from '../itae.js';
+import { PALETTE } from '../plots.js';
+import { loadSeries, markDrawn, renderFigures } from '../runview.js';
+import { busy, clearErrors, html, runItae, showError } from '../ui.js';
+
+const TEMPLATE = `
+<section class="page page-compare">
+  <h2>Compare controllers</h2>
+  <form class="compare-form" novalidate>
+    <label>Scenario <select id="compare-scenario"></select></label>
+    <fieldset class="checks"><legend>Controllers (each with its defaults)</legend><div class="controller-checks"></div></fieldset>
+    <div class="actions"><button type="submit" class="primary" id="compare-submit">Compare</button>
+      <span class="form-note" aria-live="polite"></span></div>
+  </form>
+  <div class="compare-result"></div>
+</section>`;
+
+function scenarioName(run) {
+  return run.scenario_name || run.scenario?.name || run.scenario;
+}
+
+/** Run ids in a POST /api/compare answer. */
+function idsOf(answer) {
+  if (Array.isArray(answer.run_ids)) return answer.run_ids;
+  if (Array.isArray(answer.runs)) return answer.runs.map((r) => (typeof r === 'object' ? r.id : r));
+  return answer.ids || [];
+}
+
+export function mount(main, query) {
+  const page = html(TEMPLATE);
+  main.replaceChildren(page);
+  const scenarioSel = page.querySelector('#compare-scenario');
+  const checks = page.querySelector('.controller-checks');
+  const result = page.querySelector('.compare-result');
+  const note = page.querySelector('.form-note');
+  let plots = [];
+  let alive = true;
+
+  function clear() {
+    for (const p of plots) p.destroy();
+    plots = [];
+    result.replaceChildren();
+  }
+
+  async function showRuns(ids) {
+    clear();
+    const runs = await Promise.all(ids.map((id) => api.getRun(id)));
+    const names = runs.map(scenarioName);
+    const sameScenario = names.every((n) => n === names[0]);
+    const label = (r) => {
+      const dup = runs.filter((x) => x.controller === r.controller).length > 1;
+      return dup || !sameScenario ? `${r.controller} #${r.id}` : r.controller;
+    };
+    const [scenario, ...series] = await Promise.all([api.scenario(names[0]), ...runs.map((r) => loadSeries(r))]);
+    if (!alive) return;
+    const head = html('<div class="run-head"><h3></h3></div>');
+    head.querySelector('h3').textContent = sameScenario
+      ? `${runs.length} runs on ${names[0]}: ${runs.map((r) => r.id).join(', ')}`
+      : `${runs.length} runs on different scenarios (limits drawn are those of ${names[0]})`;
+    result.appendChild(head);
+    const rows = runs.map((r) => ({ label: label(r), controller: r.controller, itae: runItae(r), runId: r.id }));
+    result.appendChild(itaeTable(rows, sameScenario ? names[0] : 'mixed scenarios'));
+    const figures = html('<div class="figures"></div>');
+    result.appendChild(figures);
+    const entries = runs.map((run, i) => ({ run, series: series[i], label: label(run), color: PALETTE[i % PALETTE.length] }));
+    const view = renderFigures(figures, entries, scenario);
+    plots = view.plots;
+    await view.drawn;
+    if (alive) markDrawn('compare-drawn');
+  }
+
+  page.querySelector('form').addEventListener('submit', async (ev) => {
+    ev.preventDefault();
+    clearErrors();
+    const controllers = [...checks.querySelectorAll('input:checked')].map((c) => c.value);
+    if (controllers.length < 2) { note.textContent = 'Pick at least two controllers.'; return; }
+    note.textContent = '';
+    await busy(page.querySelector('#compare-submit'), 'Comparing…', async () => {
+      try {
+        const answer = await api.post('/api/compare', { scenario: scenarioSel.value, controllers });
+        const ids = idsOf(answer);
+        history.replaceState(null, '', `#/compare?runs=${ids.join(',')}`);
+        await showRuns(ids);
+      } catch (e) { showError(e, 'compare'); }
+    });
+  });
+
+  (async () => {
+    try {
+      const [scenarios, controllers] = await Promise.all([api.scenarios(), api.controllers()]);
+      fillSelect(scenarioSel, scenarios.map((s) => ({ value: s.name, title: s.description })), query.get('scenario') || 'paper-case1');
+      const wanted = query.get('controllers')?.split(',');
+      for (const c of controllers) {
+        const on = wanted ? wanted.includes(c.name) : c.name !== 'open_loop';
+        const label = html(`<label class="check"><input type="checkbox" value=""> <span></span></label>`);
+        label.querySelector('input').value = c.name;
+        label.querySelector('input').checked = on;
+        label.querySelector('span').textContent = c.name;
+        label.title = c.summary || '';
+        checks.appendChild(label);
+      }
+      if (query.get('runs')) await showRuns(query.get('runs').split(',').filter(Boolean));
+    } catch (e) { showError(e, 'compare'); }
+  })();
+
+  return () => { alive = false; clear(); };
+}

@@ -1,0 +1,390 @@
+// Plots on uPlot: time plots (shared cursor, drag-box zoom, wheel zoom,
+// shift-drag pan, keyboard zoom/pan, legend toggles, live cursor read-out) and
+// an x-y plot for trajectories (uPlot mode 2 with a polyline path, because
+// uPlot's own line paths assume x increasing). Each plot has CSV and PNG export
+// of exactly what it plots.
+import uPlot from '../vendor/uPlot.esm.js';
+import { downloadBlob, toCsv } from './csv.js';
+
+export const PALETTE = ['#1f77b4', '#d62728', '#2ca02c', '#ff7f0e', '#9467bd', '#8c564b', '#e377c2', '#17becf', '#7f7f7f', '#bcbd22'];
+const REFERENCE_COLOR = '#222';
+const LIMIT_COLOR = '#b00';
+const SYNC_KEY = 'vesseltune-time';
+
+/** Width available for a plot inside `el` (at least 280 px for narrow windows). */
+function widthOf(el) {
+  return Math.max(280, Math.floor(el.clientWidth || 600) - 4);
+}
+
+function fmt(v) {
+  if (v == null || !Number.isFinite(v)) return '–';
+  const a = Math.abs(v);
+  if (a !== 0 && (a < 1e-3 || a >= 1e5)) return v.toExponential(3);
+  const t = v.toPrecision(5);
+  return t.includes('.') && !t.includes('e') ? t.replace(/\.?0+$/, '') : t;
+}
+
+/** Zooms every scale of `u` by `factor` around the data point (cx, cy) (null: centre). */
+function zoomAround(u, factor, cx, cy) {
+  const scales = u.mode === 2 ? ['x', 'y'] : ['x', ...Object.keys(u.scales).filter((k) => k !== 'x')];
+  u.batch(() => {
+    for (const key of scales) {
+      const s = u.scales[key];
+      if (s.min == null || s.max == null) continue;
+      const c = key === 'x' ? (cx ?? (s.min + s.max) / 2) : (cy ?? (s.min + s.max) / 2);
+      // A time plot zooms in time only: its y axis rescales to the visible data.
+      if (u.mode !== 2 && key !== 'x') continue;
+      u.setScale(key, { min: c - (c - s.min) * factor, max: c + (s.max - c) * factor });
+    }
+  });
+}
+
+/** Moves the view by a fraction of its span (dx, dy in view widths/heights). */
+function panBy(u, dx, dy) {
+  u.batch(() => {
+    const sx = u.scales.x;
+    const wx = sx.max - sx.min;
+    u.setScale('x', { min: sx.min + dx * wx, max: sx.max + dx * wx });
+    if (u.mode === 2 && dy) {
+      const sy = u.scales.y;
+      const wy = sy.max - sy.min;
+      u.setScale('y', { min: sy.min + dy * wy, max: sy.max + dy * wy });
+    }
+  });
+}
+
+/** Wheel zoom and shift+drag pan on the plotting area. */
+function navigationPlugin() {
+  return {
+    hooks: {
+      ready: (u) => {
+        const over = u.over;
+        over.addEventListener('wheel', (e) => {
+          e.preventDefault();
+          const rect = over.getBoundingClientRect();
+          const cx = u.posToVal(e.clientX - rect.left, 'x');
+          const cy = u.mode === 2 ? u.posToVal(e.clientY - rect.top, 'y') : null;
+          zoomAround(u, e.deltaY < 0 ? 0.8 : 1.25, cx, cy);
+        }, { passive: false });
+        over.addEventListener('mousedown', (e) => {
+          if (!e.shiftKey || e.button !== 0) return;
+          e.preventDefault();
+          e.stopPropagation();
+          const x0 = e.clientX;
+          const y0 = e.clientY;
+          const sx = { min: u.scales.x.min, max: u.scales.x.max };
+          const sy = u.scales.y ? { min: u.scales.y.min, max: u.scales.y.max } : null;
+          const move = (m) => {
+            const dx = ((m.clientX - x0) / u.bbox.width) * devicePixelRatio * (sx.max - sx.min);
+            u.batch(() => {
+              u.setScale('x', { min: sx.min - dx, max: sx.max - dx });
+              if (u.mode === 2 && sy) {
+                const dy = ((m.clientY - y0) / u.bbox.height) * devicePixelRatio * (sy.max - sy.min);
+                u.setScale('y', { min: sy.min + dy, max: sy.max + dy });
+              }
+            });
+          };
+          const up = () => {
+            document.removeEventListener('mousemove', move);
+            document.removeEventListener('mouseup', up);
+          };
+          document.addEventListener('mousemove', move);
+          document.addEventListener('mouseup', up);
+        }, true);
+      },
+    },
+  };
+}
+
+/** A polyline through the points in their order, thinned to one point per pixel. */
+function polylinePath(u, seriesIdx) {
+  const [xs, ys] = u.data[seriesIdx];
+  const path = new Path2D();
+  let lastX = NaN;
+  let lastY = NaN;
+  let pen = false;
+  for (let i = 0; i < xs.length; i++) {
+    const x = xs[i];
+    const y = ys[i];
+    if (!Number.isFinite(x) || !Number.isFinite(y)) { pen = false; continue; }
+    const px = u.valToPos(x, 'x', true);
+    const py = u.valToPos(y, 'y', true);
+    if (!pen) { path.moveTo(px, py); pen = true; } else if (Math.abs(px - lastX) + Math.abs(py - lastY) < 1 && i < xs.length - 1) continue;
+    else path.lineTo(px, py);
+    lastX = px;
+    lastY = py;
+  }
+  return { stroke: path, fill: null, clip: null, band: null, gaps: null, flags: 0 };
+}
+
+/**
+ * Home ranges of an x-y plot. `equal`: the same span on both axes (the plot is
+ * near square), so a circle looks round; else each axis fits its data.
+ */
+function homeRanges(seriesList, equal) {
+  let x0 = Infinity; let x1 = -Infinity; let y0 = Infinity; let y1 = -Infinity;
+  for (const s of seriesList) {
+    for (let i = 0; i < s.x.length; i++) {
+      const x = s.x[i]; const y = s.y[i];
+      if (!Number.isFinite(x) || !Number.isFinite(y)) continue;
+      if (x < x0) x0 = x; if (x > x1) x1 = x; if (y < y0) y0 = y; if (y > y1) y1 = y;
+    }
+  }
+  if (!Number.isFinite(x0)) return { x: [-1, 1], y: [-1, 1] };
+  const pad = (lo, hi, span) => {
+    const c = (lo + hi) / 2;
+    const w = Math.max(span, Math.abs(c) * 1e-6, 1e-9) * 1.08;
+    return [c - w / 2, c + w / 2];
+  };
+  if (equal) {
+    const span = Math.max(x1 - x0, y1 - y0);
+    return { x: pad(x0, x1, span), y: pad(y0, y1, span) };
+  }
+  return { x: pad(x0, x1, x1 - x0), y: pad(y0, y1, y1 - y0) };
+}
+
+/**
+ * A plot card: title, toolbar (reset, CSV, PNG), the chart, a read-out line.
+ * Subclasses fill `this.u` (the uPlot) and `this.csv()`.
+ */
+class PlotCard {
+  constructor(parent, title, id) {
+    this.title = title;
+    this.card = document.createElement('figure');
+    this.card.className = 'plot';
+    if (id) this.card.dataset.plot = id;
+    this.card.innerHTML = `<figcaption><span class="plot-title"></span>
+      <span class="plot-tools">
+        <button type="button" data-act="reset" title="Reset zoom (0)">Reset</button>
+        <button type="button" data-act="csv" title="Download the plotted data as CSV">CSV</button>
+        <button type="button" data-act="png" title="Download the plot as PNG">PNG</button>
+      </span></figcaption>
+      <div class="plot-body" tabindex="0" role="img"></div>
+      <div class="plot-readout" aria-live="off"></div>`;
+    this.card.querySelector('.plot-title').textContent = title;
+    this.body = this.card.querySelector('.plot-body');
+    this.body.setAttribute('aria-label', `${title}. Keys: + and - zoom, arrows pan, 0 resets.`);
+    this.readout = this.card.querySelector('.plot-readout');
+    parent.appendChild(this.card);
+    this.card.querySelector('[data-act=reset]').addEventListener('click', () => this.resetZoom());
+    this.card.querySelector('[data-act=csv]').addEventListener('click', () => this.exportCsv());
+    this.card.querySelector('[data-act=png]').addEventListener('click', () => this.exportPng());
+    this.body.addEventListener('keydown', (e) => this.onKey(e));
+    this.drawn = new Promise((resolve) => { this.resolveDrawn = resolve; });
+    this.resizer = new ResizeObserver(() => this.fit());
+    this.resizer.observe(this.card);
+  }
+
+  slug() { return this.title.toLowerCase().replace(/[^a-z0-9]+/g, '-').replace(/^-|-$/g, ''); }
+
+  onKey(e) {
+    const u = this.u;
+    if (!u) return;
+    const keys = {
+      '+': () => zoomAround(u, 0.8), '=': () => zoomAround(u, 0.8), '-': () => zoomAround(u, 1.25),
+      ArrowLeft: () => panBy(u, -0.1, 0), ArrowRight: () => panBy(u, 0.1, 0),
+      ArrowUp: () => panBy(u, 0, 0.1), ArrowDown: () => panBy(u, 0, -0.1), 0: () => this.resetZoom(),
+    };
+    if (keys[e.key]) { e.preventDefault(); keys[e.key](); }
+  }
+
+  fit() {
+    if (!this.u) return;
+    const w = widthOf(this.card);
+    if (Math.abs(w - this.u.width) > 2) this.u.setSize({ width: w, height: this.height(w) });
+  }
+
+  exportCsv() {
+    downloadBlob(new Blob([this.csv()], { type: 'text/csv' }), `${this.slug()}.csv`);
+  }
+
+  /** The chart canvas on white with its title, so the PNG reads on its own. */
+  exportPng() {
+    this.pngCanvas().toBlob((blob) => downloadBlob(blob, `${this.slug()}.png`), 'image/png');
+  }
+
+  pngCanvas() {
+    const src = this.u.ctx.canvas;
+    const pad = 28 * devicePixelRatio;
+    const out = document.createElement('canvas');
+    out.width = src.width;
+    out.height = src.height + pad;
+    const ctx = out.getContext('2d');
+    ctx.fillStyle = '#fff';
+    ctx.fillRect(0, 0, out.width, out.height);
+    ctx.fillStyle = '#000';
+    ctx.font = `${14 * devicePixelRatio}px sans-serif`;
+    ctx.fillText(this.title, 8 * devicePixelRatio, 19 * devicePixelRatio);
+    ctx.drawImage(src, 0, pad);
+    return out;
+  }
+
+  destroy() {
+    this.resizer.disconnect();
+    this.u?.destroy();
+    this.card.remove();
+  }
+}
+
+/**
+ * x(t) plot: `t` the time base, `lines` [{label, values, color, dash, width}].
+ * `limits` [{label, value}] draws horizontal saturation lines.
+ */
+export class TimePlot extends PlotCard {
+  constructor(parent, { id, title, xLabel = 't (s)', yLabel, t, lines, limits = [] }) {
+    super(parent, title, id);
+    this.t = t;
+    this.lines = lines.concat(limits.map((l) => ({
+      label: l.label, values: new Float64Array(t.length).fill(l.value), color: LIMIT_COLOR, dash: [6, 4], width: 1,
+    })));
+    const w = widthOf(this.card);
+    const opts = {
+      width: w,
+      height: this.height(w),
+      cursor: { sync: { key: SYNC_KEY }, drag: { x: true, y: false } },
+      scales: { x: { time: false } },
+      axes: [
+        { label: xLabel, labelSize: 16, size: 36 },
+        { label: yLabel, labelSize: 18, size: 62, values: (u, ticks) => ticks.map(fmt) },
+      ],
+      series: [
+        { label: xLabel, value: (u, v) => fmt(v) },
+        ...this.lines.map((l) => ({
+          label: l.label, stroke: l.color, width: l.width ?? 1.5, dash: l.dash,
+          paths: l.pointsOnly ? () => null : undefined,
+          points: l.pointsOnly ? { show: true, size: 5, fill: l.color } : { show: false },
+          value: (u, v) => fmt(v),
+        })),
+      ],
+      legend: { live: true },
+      plugins: [navigationPlugin()],
+      hooks: { draw: [() => this.resolveDrawn()] },
+    };
+    this.u = new uPlot(opts, [t, ...this.lines.map((l) => l.values)], this.body);
+    this.card.querySelector('.plot-readout').remove();
+  }
+
+  height(w) { return Math.round(Math.min(260, Math.max(180, w * 0.32))); }
+
+  resetZoom() { this.u.setScale('x', { min: this.t[0], max: this.t[this.t.length - 1] }); }
+
+  /** New data for the same lines (live plots): `t` and one array per line. */
+  update(t, values) {
+    this.t = t;
+    values.forEach((v, i) => { this.lines[i].values = v; });
+    this.u.setData([t, ...values]);
+    this.card.dataset.points = String(t.length);
+  }
+
+  /** Only the samples in the visible time window, as the user sees them. */
+  csv() {
+    const { min, max } = this.u.scales.x;
+    const header = [this.u.series[0].label, ...this.lines.map((l) => l.label)];
+    const rows = [];
+    for (let i = 0; i < this.t.length; i++) {
+      if (this.t[i] < min || this.t[i] > max) continue;
+      rows.push([this.t[i], ...this.lines.map((l) => l.values[i])]);
+    }
+    return toCsv(header, rows);
+  }
+}
+
+/** x-y plot: `paths` [{label, x, y, color, dash}], equal scale on both axes. */
+export class XYPlot extends PlotCard {
+  constructor(parent, { id, title, xLabel, yLabel, paths, points = false, equal = !points }) {
+    super(parent, title, id);
+    this.paths = paths;
+    this.points = points;
+    this.equal = equal;
+    this.home = homeRanges(paths, equal);
+    const w = widthOf(this.card);
+    const opts = {
+      mode: 2,
+      width: w,
+      height: this.height(w),
+      cursor: { drag: { x: true, y: true, uni: 20 }, points: { show: false }, dataIdx: () => null },
+      scales: {
+        x: { time: false, auto: false, range: () => this.home.x },
+        y: { auto: false, range: () => this.home.y },
+      },
+      axes: [
+        { label: xLabel, labelSize: 16, size: 36, values: (u, ticks) => ticks.map(fmt) },
+        { label: yLabel, labelSize: 18, size: 62, values: (u, ticks) => ticks.map(fmt) },
+      ],
+      series: [
+        {},
+        ...paths.map((p) => ({
+          label: p.label, stroke: p.color, fill: p.fill, width: p.width ?? 1.5, dash: p.dash,
+          facets: [{ scale: 'x', auto: false }, { scale: 'y', auto: false }],
+          paths: points ? scatterPath(p.radius ?? 3) : polylinePath,
+          points: { show: false },
+        })),
+      ],
+      legend: { live: false },
+      plugins: [navigationPlugin()],
+      hooks: {
+        draw: [() => this.resolveDrawn()],
+        setCursor: [(u) => this.showCursor(u)],
+      },
+    };
+    this.u = new uPlot(opts, [null, ...paths.map((p) => [p.x, p.y])], this.body);
+    this.u.setScale('x', { min: this.home.x[0], max: this.home.x[1] });
+    this.u.setScale('y', { min: this.home.y[0], max: this.home.y[1] });
+  }
+
+  height(w) { return this.equal ? Math.round(Math.min(w, 600)) : Math.round(Math.min(420, Math.max(240, w * 0.7))); }
+
+  /** New points for the same paths (live plots). */
+  update(xy) {
+    xy.forEach(([x, y], i) => { this.paths[i].x = x; this.paths[i].y = y; });
+    this.u.setData([null, ...xy], false);
+    this.resetZoom();
+  }
+
+  showCursor(u) {
+    const { left, top } = u.cursor;
+    if (left == null || left < 0) { this.readout.textContent = ''; return; }
+    this.readout.textContent = `cursor: ${u.axes[0].label} = ${fmt(u.posToVal(left, 'x'))}, ${u.axes[1].label} = ${fmt(u.posToVal(top, 'y'))}`;
+  }
+
+  resetZoom() {
+    this.home = homeRanges(this.paths, this.equal);
+    this.u.batch(() => {
+      this.u.setScale('x', { min: this.home.x[0], max: this.home.x[1] });
+      this.u.setScale('y', { min: this.home.y[0], max: this.home.y[1] });
+    });
+  }
+
+  /** One row per point: index, then x and y of every path (blank where shorter). */
+  csv() {
+    const header = ['i', ...this.paths.flatMap((p) => [`${p.label} x`, `${p.label} y`])];
+    const n = Math.max(...this.paths.map((p) => p.x.length));
+    const rows = [];
+    for (let i = 0; i < n; i++) rows.push([i, ...this.paths.flatMap((p) => [p.x[i], p.y[i]])]);
+    return toCsv(header, rows);
+  }
+}
+
+/** Points (for the tuning scatter), drawn as small circles. */
+function scatterPath(radius) {
+  return (u, seriesIdx) => {
+    const [xs, ys] = u.data[seriesIdx];
+    const path = new Path2D();
+    const r = radius * devicePixelRatio;
+    for (let i = 0; i < xs.length; i++) {
+      if (!Number.isFinite(xs[i]) || !Number.isFinite(ys[i])) continue;
+      const px = u.valToPos(xs[i], 'x', true);
+      const py = u.valToPos(ys[i], 'y', true);
+      path.moveTo(px + r, py);
+      path.arc(px, py, r, 0, 2 * Math.PI);
+    }
+    return { stroke: path, fill: path, clip: null, band: null, gaps: null, flags: 0 };
+  };
+}
+
+/** Resolves when every plot has drawn once. */
+export function allDrawn(plots) {
+  return Promise.all(plots.map((p) => p.drawn));
+}
+
+export { REFERENCE_COLOR, fmt };

@@ -1,0 +1,155 @@
+// The paper's figures for one run or several overlaid: trajectory in the x-y
+// plane (Fig. 4), x, y, psi against their references (Fig. 5), tau with the
+// saturation limits (Fig. 6), disturbance estimate vs true (Fig. 7) and
+// unmodeled-dynamics estimate vs true (Fig. 8) for tlc, and the tracking errors.
+import * as api from './api.js';
+import { PALETTE, REFERENCE_COLOR, TimePlot, XYPlot, allDrawn } from './plots.js';
+
+const AXIS = ['x', 'y', 'psi'];
+const AXIS_LABEL = { x: 'x (m)', y: 'y (m)', psi: 'ψ (rad)' };
+const TAU_LABEL = ['τ1 surge (N)', 'τ2 sway (N)', 'τ3 yaw (N·m)'];
+const BASE = ['t', 'x', 'y', 'psi', 'x_d', 'y_d', 'psi_d', 'tau1', 'tau2', 'tau3', 'tau_o1', 'tau_o2', 'tau_o3'];
+const ESTIMATES = ['d1', 'd2', 'd3', 'd_hat1', 'd_hat2', 'd_hat3', 'xi1', 'xi2', 'xi3', 'xi_hat1', 'xi_hat2', 'xi_hat3'];
+
+/** Points per channel the dashboard asks for by default (server-side min/max decimation). */
+export const DEFAULT_MAX_POINTS = 4000;
+
+function hasEstimator(run) { return run.controller === 'tlc'; }
+
+/** Fetches what the figures of `run` need. maxPoints 0 = every sample. */
+export async function loadSeries(run, maxPoints = DEFAULT_MAX_POINTS) {
+  const channels = hasEstimator(run) ? BASE.concat(ESTIMATES) : BASE;
+  return api.series(run.id, channels, maxPoints);
+}
+
+/** e = eta_d - eta with psi wrapped to (-pi, pi], as the metrics define it. */
+function trackingError(s, axis) {
+  const d = s[`${axis}_d`];
+  const v = s[axis];
+  const e = new Float64Array(v.length);
+  for (let i = 0; i < v.length; i++) {
+    let x = d[i] - v[i];
+    if (axis === 'psi') {
+      x = Math.atan2(Math.sin(x), Math.cos(x));
+      if (x === -Math.PI) x = Math.PI;
+    }
+    e[i] = x;
+  }
+  return e;
+}
+
+function section(parent, title, id) {
+  const s = document.createElement('section');
+  s.className = 'figure-group';
+  s.dataset.figure = id;
+  s.innerHTML = '<h3></h3><div class="plot-grid"></div>';
+  s.querySelector('h3').textContent = title;
+  parent.appendChild(s);
+  return s.querySelector('.plot-grid');
+}
+
+/** Resamples `values` given on `t` onto `base` by linear interpolation (for overlays). */
+function onBase(t, values, base) {
+  if (t === base) return values;
+  const out = new Float64Array(base.length);
+  let j = 0;
+  for (let i = 0; i < base.length; i++) {
+    const x = base[i];
+    while (j < t.length - 2 && t[j + 1] < x) j++;
+    if (x <= t[0]) out[i] = values[0];
+    else if (x >= t[t.length - 1]) out[i] = values[t.length - 1];
+    else {
+      const w = (x - t[j]) / (t[j + 1] - t[j] || 1);
+      out[i] = values[j] + w * (values[j + 1] - values[j]);
+    }
+  }
+  return out;
+}
+
+/**
+ * Draws the figures into `parent`. entries: [{run, series, label, color}];
+ * scenario: the scenario object of the first run (its tau limits are drawn).
+ * Returns {plots, drawn} where drawn resolves when every plot has drawn.
+ */
+export function renderFigures(parent, entries, scenario) {
+  const plots = [];
+  const single = entries.length === 1;
+  const base = entries[0].series.t;
+  const ref = entries[0].series;
+  const color = (e, i) => e.color || PALETTE[i % PALETTE.length];
+
+  const traj = section(parent, 'Trajectory in the x-y plane (paper Figs. 4, 9)', 'trajectory');
+  plots.push(new XYPlot(traj, {
+    id: 'trajectory',
+    title: 'Trajectory',
+    xLabel: 'x (m)',
+    yLabel: 'y (m)',
+    paths: [
+      { label: 'reference η_d', x: ref.x_d, y: ref.y_d, color: REFERENCE_COLOR, dash: [6, 4] },
+      ...entries.map((e, i) => ({ label: e.label, x: e.series.x, y: e.series.y, color: color(e, i) })),
+    ],
+  }));
+
+  const track = section(parent, 'Position and heading against the reference (Figs. 5, 10)', 'tracking');
+  for (const a of AXIS) {
+    plots.push(new TimePlot(track, {
+      id: `track-${a}`,
+      title: `${a === 'psi' ? 'ψ' : a} and its reference`,
+      yLabel: AXIS_LABEL[a],
+      t: base,
+      lines: [
+        { label: `${a}_d reference`, values: ref[`${a}_d`], color: REFERENCE_COLOR, dash: [6, 4] },
+        ...entries.map((e, i) => ({ label: single ? a : `${a} ${e.label}`, values: onBase(e.series.t, e.series[a], base), color: color(e, i) })),
+      ],
+    }));
+  }
+
+  const tau = section(parent, 'Control forces with the saturation limits (Figs. 6, 11)', 'tau');
+  for (let k = 0; k < 3; k++) {
+    const lines = entries.map((e, i) => ({ label: single ? `τ${k + 1} applied` : `τ${k + 1} ${e.label}`, values: onBase(e.series.t, e.series[`tau${k + 1}`], base), color: color(e, i) }));
+    if (single) lines.push({ label: `τ${k + 1} commanded`, values: ref[`tau_o${k + 1}`], color: PALETTE[3], dash: [2, 3], width: 1 });
+    const limits = scenario ? [
+      { label: 'τ max', value: scenario.tau_max[k] },
+      { label: 'τ min', value: scenario.tau_min[k] },
+    ] : [];
+    plots.push(new TimePlot(tau, { id: `tau${k + 1}`, title: `τ${k + 1}`, yLabel: TAU_LABEL[k], t: base, lines, limits }));
+  }
+
+  const estimated = entries.filter((e) => hasEstimator(e.run) && e.series.d_hat1);
+  if (estimated.length) {
+    const dist = section(parent, 'Disturbance M⁻¹b: estimate against true (Figs. 7, 12)', 'disturbance');
+    const unmod = section(parent, 'Unmodeled dynamics θF₁: estimate against true (Figs. 8, 13)', 'unmodeled');
+    for (let k = 1; k <= 3; k++) {
+      for (const [grid, trueKey, hatKey, name, unit] of [
+        [dist, `d${k}`, `d_hat${k}`, `d${k}`, k === 3 ? 'rad/s²' : 'm/s²'],
+        [unmod, `xi${k}`, `xi_hat${k}`, `ξ${k}`, k === 3 ? 'rad/s²' : 'm/s²'],
+      ]) {
+        const lines = [];
+        estimated.forEach((e, i) => {
+          const sfx = estimated.length > 1 ? ` ${e.label}` : '';
+          lines.push({ label: `${name} true${sfx}`, values: onBase(e.series.t, e.series[trueKey], base), color: REFERENCE_COLOR, dash: [6, 4] });
+          lines.push({ label: `${name} estimate${sfx}`, values: onBase(e.series.t, e.series[hatKey], base), color: color(e, i) });
+        });
+        plots.push(new TimePlot(grid, { id: hatKey, title: `${name}: estimate vs true`, yLabel: `${name} (${unit})`, t: base, lines }));
+      }
+    }
+  }
+
+  const errs = section(parent, 'Tracking errors e = η_d − η (ψ wrapped)', 'errors');
+  for (const a of AXIS) {
+    plots.push(new TimePlot(errs, {
+      id: `error-${a}`,
+      title: `error ${a === 'psi' ? 'ψ' : a}`,
+      yLabel: AXIS_LABEL[a],
+      t: base,
+      lines: entries.map((e, i) => ({ label: single ? `e_${a}` : `e_${a} ${e.label}`, values: onBase(e.series.t, trackingError(e.series, a), base), color: color(e, i) })),
+    }));
+  }
+  return { plots, drawn: allDrawn(plots) };
+}
+
+/** Marks the moment every plot of a page has drawn (read by the browser test). */
+export function markDrawn(name = 'plots-drawn') {
+  performance.mark(name);
+  document.body.dataset.plotsDrawn = String(performance.now());
+}
