@@ -96,7 +96,7 @@ before(async () => {
   requireFile(CHROMIUM, 'the browser test needs Debian\'s chromium: apt-get install chromium (scripts/setup installs it)');
   const pw = path.join(webDir, 'node_modules', 'playwright-core', 'index.mjs');
   requireFile(pw, 'run scripts/setup (it runs npm ci in web/) to install playwright-core');
-  requireFile(path.join(webDir, 'vendor', 'uPlot.esm.js'), 'run scripts/setup or web/scripts/vendor.sh to copy uPlot into web/vendor/');
+  requireFile(path.join(webDir, 'vendor', 'uPlot.iife.min.js'), 'run scripts/setup or web/scripts/vendor.sh to copy uPlot into web/vendor/');
   fs.mkdirSync(shotsDir, { recursive: true });
   tmp = fs.mkdtempSync(path.join(os.tmpdir(), 'vesseltune-web-'));
   const port = await freePort();

@@ -96,15 +96,32 @@ export async function scenario(name) {
 
 export const getRun = (id) => get(`/api/runs/${encodeURIComponent(id)}`);
 
-/** A run's series as {channel: Float64Array}; max_points 0 asks for every sample. */
+const toArray = (a) => Float64Array.from(a, (v) => (v === null ? NaN : v));
+
+/**
+ * A run's series as {channel: {t, v}} (Float64Arrays). Decimated channels keep
+ * their own time stamps (the server's min/max decimation keeps different
+ * samples per channel); full ones share the "t" channel. maxPoints 0 = every sample.
+ */
 export async function series(id, channels, maxPoints) {
   const query = { channels: channels.join(',') };
   if (maxPoints) query.max_points = maxPoints;
   const r = await get(withQuery(`/api/runs/${encodeURIComponent(id)}/series`, query));
-  const cols = r.channels && !Array.isArray(r.channels) ? r.channels : (r.series || r.data || r);
+  const cols = r.channels ?? r.series ?? r;
   const out = {};
-  for (const name of channels) {
-    if (Array.isArray(cols[name])) out[name] = Float64Array.from(cols[name], (v) => (v === null ? NaN : v));
+  if (Array.isArray(cols)) {
+    const shared = r.t ? toArray(r.t) : null;
+    for (const c of cols) out[c.name] = { t: c.t ? toArray(c.t) : shared, v: toArray(c.values ?? c.data) };
+  } else {
+    for (const [name, c] of Object.entries(cols)) {
+      if (Array.isArray(c)) out[name] = { t: null, v: toArray(c) };
+      else if (c && (c.values || c.data)) out[name] = { t: c.t ? toArray(c.t) : null, v: toArray(c.values ?? c.data) };
+    }
+    const shared = out.t?.v ?? (r.t ? toArray(r.t) : null);
+    for (const c of Object.values(out)) c.t ??= shared;
+  }
+  for (const [name, c] of Object.entries(out)) {
+    if (!c.t) throw new ApiError(0, 'bad_series', `channel ${name} of run ${id} has no time stamps`);
   }
   return out;
 }

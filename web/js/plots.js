@@ -3,7 +3,9 @@
 // an x-y plot for trajectories (uPlot mode 2 with a polyline path, because
 // uPlot's own line paths assume x increasing). Each plot has CSV and PNG export
 // of exactly what it plots.
-import uPlot from '../vendor/uPlot.esm.js';
+// uPlot's minified build is a classic script (index.html loads it first, deferred,
+// so it has run before any module): it defines the global `uPlot`.
+const { uPlot } = window;
 import { downloadBlob, toCsv } from './csv.js';
 
 export const PALETTE = ['#1f77b4', '#d62728', '#2ca02c', '#ff7f0e', '#9467bd', '#8c564b', '#e377c2', '#17becf', '#7f7f7f', '#bcbd22'];

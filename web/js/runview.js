@@ -22,12 +22,47 @@ export async function loadSeries(run, maxPoints = DEFAULT_MAX_POINTS) {
   return api.series(run.id, channels, maxPoints);
 }
 
+/** The sorted union of several time bases (one array when they are the same). */
+function unionTimes(bases) {
+  const first = bases[0];
+  if (bases.every((t) => t === first || (t.length === first.length && t[0] === first[0] && t[t.length - 1] === first[t.length - 1]
+    && t[t.length >> 1] === first[first.length >> 1]))) return first;
+  const all = new Float64Array(bases.reduce((n, t) => n + t.length, 0));
+  let k = 0;
+  for (const t of bases) { all.set(t, k); k += t.length; }
+  all.sort();
+  let n = 0;
+  for (let i = 0; i < all.length; i++) if (i === 0 || all[i] !== all[n - 1]) all[n++] = all[i];
+  return all.subarray(0, n);
+}
+
+/** A channel {t, v} on `base`: exact where base holds its own samples, linear in between. */
+function onBase(c, base) {
+  if (c.t === base || c.t.length === base.length) return c.v;
+  const { t, v } = c;
+  const out = new Float64Array(base.length);
+  let j = 0;
+  for (let i = 0; i < base.length; i++) {
+    const x = base[i];
+    while (j < t.length - 2 && t[j + 1] <= x) j++;
+    if (x <= t[0]) out[i] = v[0];
+    else if (x >= t[t.length - 1]) out[i] = v[t.length - 1];
+    else out[i] = v[j] + ((x - t[j]) / (t[j + 1] - t[j])) * (v[j + 1] - v[j]);
+  }
+  return out;
+}
+
+/** Channels (from one or several runs) on one common time base for a plot. */
+function align(channels) {
+  const base = unionTimes(channels.map((c) => c.t));
+  return { base, values: channels.map((c) => onBase(c, base)) };
+}
+
 /** e = eta_d - eta with psi wrapped to (-pi, pi], as the metrics define it. */
 function trackingError(s, axis) {
-  const d = s[`${axis}_d`];
-  const v = s[axis];
-  const e = new Float64Array(v.length);
-  for (let i = 0; i < v.length; i++) {
+  const { base, values: [d, v] } = align([s[`${axis}_d`], s[axis]]);
+  const e = new Float64Array(base.length);
+  for (let i = 0; i < base.length; i++) {
     let x = d[i] - v[i];
     if (axis === 'psi') {
       x = Math.atan2(Math.sin(x), Math.cos(x));
@@ -35,7 +70,13 @@ function trackingError(s, axis) {
     }
     e[i] = x;
   }
-  return e;
+  return { t: base, v: e };
+}
+
+/** A time plot of `lines` [{label, channel: {t, v}, color, ...}] aligned on one base. */
+function timePlot(grid, { lines, ...rest }) {
+  const { base, values } = align(lines.map((l) => l.channel));
+  return new TimePlot(grid, { ...rest, t: base, lines: lines.map((l, i) => ({ ...l, values: values[i] })) });
 }
 
 function section(parent, title, id) {
@@ -48,24 +89,6 @@ function section(parent, title, id) {
   return s.querySelector('.plot-grid');
 }
 
-/** Resamples `values` given on `t` onto `base` by linear interpolation (for overlays). */
-function onBase(t, values, base) {
-  if (t === base) return values;
-  const out = new Float64Array(base.length);
-  let j = 0;
-  for (let i = 0; i < base.length; i++) {
-    const x = base[i];
-    while (j < t.length - 2 && t[j + 1] < x) j++;
-    if (x <= t[0]) out[i] = values[0];
-    else if (x >= t[t.length - 1]) out[i] = values[t.length - 1];
-    else {
-      const w = (x - t[j]) / (t[j + 1] - t[j] || 1);
-      out[i] = values[j] + w * (values[j + 1] - values[j]);
-    }
-  }
-  return out;
-}
-
 /**
  * Draws the figures into `parent`. entries: [{run, series, label, color}];
  * scenario: the scenario object of the first run (its tau limits are drawn).
@@ -74,45 +97,48 @@ function onBase(t, values, base) {
 export function renderFigures(parent, entries, scenario) {
   const plots = [];
   const single = entries.length === 1;
-  const base = entries[0].series.t;
   const ref = entries[0].series;
   const color = (e, i) => e.color || PALETTE[i % PALETTE.length];
+  const refLine = (name, label) => ({ label, channel: ref[name], color: REFERENCE_COLOR, dash: [6, 4] });
 
   const traj = section(parent, 'Trajectory in the x-y plane (paper Figs. 4, 9)', 'trajectory');
+  const xy = (s, xName, yName) => {
+    const { values: [x, y] } = align([s[xName], s[yName]]);
+    return { x, y };
+  };
   plots.push(new XYPlot(traj, {
     id: 'trajectory',
     title: 'Trajectory',
     xLabel: 'x (m)',
     yLabel: 'y (m)',
     paths: [
-      { label: 'reference η_d', x: ref.x_d, y: ref.y_d, color: REFERENCE_COLOR, dash: [6, 4] },
-      ...entries.map((e, i) => ({ label: e.label, x: e.series.x, y: e.series.y, color: color(e, i) })),
+      { label: 'reference η_d', ...xy(ref, 'x_d', 'y_d'), color: REFERENCE_COLOR, dash: [6, 4] },
+      ...entries.map((e, i) => ({ label: e.label, ...xy(e.series, 'x', 'y'), color: color(e, i) })),
     ],
   }));
 
   const track = section(parent, 'Position and heading against the reference (Figs. 5, 10)', 'tracking');
   for (const a of AXIS) {
-    plots.push(new TimePlot(track, {
+    plots.push(timePlot(track, {
       id: `track-${a}`,
       title: `${a === 'psi' ? 'ψ' : a} and its reference`,
       yLabel: AXIS_LABEL[a],
-      t: base,
       lines: [
-        { label: `${a}_d reference`, values: ref[`${a}_d`], color: REFERENCE_COLOR, dash: [6, 4] },
-        ...entries.map((e, i) => ({ label: single ? a : `${a} ${e.label}`, values: onBase(e.series.t, e.series[a], base), color: color(e, i) })),
+        refLine(`${a}_d`, `${a}_d reference`),
+        ...entries.map((e, i) => ({ label: single ? a : `${a} ${e.label}`, channel: e.series[a], color: color(e, i) })),
       ],
     }));
   }
 
   const tau = section(parent, 'Control forces with the saturation limits (Figs. 6, 11)', 'tau');
   for (let k = 0; k < 3; k++) {
-    const lines = entries.map((e, i) => ({ label: single ? `τ${k + 1} applied` : `τ${k + 1} ${e.label}`, values: onBase(e.series.t, e.series[`tau${k + 1}`], base), color: color(e, i) }));
-    if (single) lines.push({ label: `τ${k + 1} commanded`, values: ref[`tau_o${k + 1}`], color: PALETTE[3], dash: [2, 3], width: 1 });
+    const lines = entries.map((e, i) => ({ label: single ? `τ${k + 1} applied` : `τ${k + 1} ${e.label}`, channel: e.series[`tau${k + 1}`], color: color(e, i) }));
+    if (single) lines.push({ label: `τ${k + 1} commanded`, channel: ref[`tau_o${k + 1}`], color: PALETTE[3], dash: [2, 3], width: 1 });
     const limits = scenario ? [
       { label: 'τ max', value: scenario.tau_max[k] },
       { label: 'τ min', value: scenario.tau_min[k] },
     ] : [];
-    plots.push(new TimePlot(tau, { id: `tau${k + 1}`, title: `τ${k + 1}`, yLabel: TAU_LABEL[k], t: base, lines, limits }));
+    plots.push(timePlot(tau, { id: `tau${k + 1}`, title: `τ${k + 1}`, yLabel: TAU_LABEL[k], lines, limits }));
   }
 
   const estimated = entries.filter((e) => hasEstimator(e.run) && e.series.d_hat1);
@@ -127,27 +153,25 @@ export function renderFigures(parent, entries, scenario) {
         const lines = [];
         estimated.forEach((e, i) => {
           const sfx = estimated.length > 1 ? ` ${e.label}` : '';
-          lines.push({ label: `${name} true${sfx}`, values: onBase(e.series.t, e.series[trueKey], base), color: REFERENCE_COLOR, dash: [6, 4] });
-          lines.push({ label: `${name} estimate${sfx}`, values: onBase(e.series.t, e.series[hatKey], base), color: color(e, i) });
+          lines.push({ label: `${name} true${sfx}`, channel: e.series[trueKey], color: REFERENCE_COLOR, dash: [6, 4] });
+          lines.push({ label: `${name} estimate${sfx}`, channel: e.series[hatKey], color: color(e, i) });
         });
-        plots.push(new TimePlot(grid, { id: hatKey, title: `${name}: estimate vs true`, yLabel: `${name} (${unit})`, t: base, lines }));
+        plots.push(timePlot(grid, { id: hatKey, title: `${name}: estimate vs true`, yLabel: `${name} (${unit})`, lines }));
       }
     }
   }
 
   const errs = section(parent, 'Tracking errors e = η_d − η (ψ wrapped)', 'errors');
   for (const a of AXIS) {
-    plots.push(new TimePlot(errs, {
+    plots.push(timePlot(errs, {
       id: `error-${a}`,
       title: `error ${a === 'psi' ? 'ψ' : a}`,
       yLabel: AXIS_LABEL[a],
-      t: base,
-      lines: entries.map((e, i) => ({ label: single ? `e_${a}` : `e_${a} ${e.label}`, values: onBase(e.series.t, trackingError(e.series, a), base), color: color(e, i) })),
+      lines: entries.map((e, i) => ({ label: single ? `e_${a}` : `e_${a} ${e.label}`, channel: trackingError(e.series, a), color: color(e, i) })),
     }));
   }
   return { plots, drawn: allDrawn(plots) };
 }
-
 /** Marks the moment every plot of a page has drawn (read by the browser test). */
 export function markDrawn(name = 'plots-drawn') {
   performance.mark(name);

@@ -5,12 +5,15 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 src=node_modules/uplot/dist
-if [ ! -f "$src/uPlot.esm.js" ]; then
-  echo "web/scripts/vendor.sh: $src/uPlot.esm.js missing: run 'npm ci' in web/ first" >&2
+if [ ! -f "$src/uPlot.iife.min.js" ]; then
+  echo "web/scripts/vendor.sh: $src/uPlot.iife.min.js missing: run 'npm ci' in web/ first" >&2
   exit 1
 fi
 mkdir -p vendor
-cp "$src/uPlot.esm.js" vendor/uPlot.esm.js
+# The minified build (22 kB gzip against 42 kB for the unminified ES module);
+# it defines the global `uPlot` that js/plots.js reads.
+rm -f vendor/uPlot.esm.js
+cp "$src/uPlot.iife.min.js" vendor/uPlot.iife.min.js
 cp "$src/uPlot.min.css" vendor/uPlot.min.css
 cp node_modules/uplot/LICENSE vendor/uPlot.LICENSE
 echo "web/scripts/vendor.sh: uPlot $(node -p "require('./node_modules/uplot/package.json').version") -> web/vendor/"
