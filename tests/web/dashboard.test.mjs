@@ -172,6 +172,37 @@ test('Run page: a run on paper-case1 draws the trajectory and an ITAE table equa
   await shot('run-1280x800');
 });
 
+async function download(selector) {
+  const [d] = await Promise.all([page.waitForEvent('download'), page.click(selector)]);
+  const file = await d.path();
+  return { name: d.suggestedFilename(), bytes: fs.readFileSync(file) };
+}
+
+test('plot tools: CSV of the visible window, keyboard zoom and reset, PNG export', async () => {
+  await page.goto(`${origin}/#/run?run=${firstRunId}`);
+  await waitDrawn();
+  const csvRows = async () => {
+    const { name, bytes } = await download('[data-plot=track-x] [data-act=csv]');
+    assert.match(name, /\.csv$/);
+    const lines = bytes.toString().trim().split('\n');
+    assert.equal(lines[0], 't (s),x_d reference,x');
+    return lines.length - 1;
+  };
+  const all = await csvRows();
+  assert.ok(all > 100, `the CSV holds the plotted samples (${all})`);
+  await page.focus('[data-plot=track-x] .plot-body');
+  await page.keyboard.press('+');
+  await page.keyboard.press('+');
+  const zoomed = await csvRows();
+  assert.ok(zoomed < all * 0.8, `zooming in keeps fewer samples in view (${zoomed} < ${all})`);
+  await page.focus('[data-plot=track-x] .plot-body');
+  await page.keyboard.press('0');
+  assert.equal(await csvRows(), all, 'reset shows every sample again');
+  const png = await download('[data-plot=trajectory] [data-act=png]');
+  assert.match(png.name, /\.png$/);
+  assert.deepEqual([...png.bytes.subarray(0, 4)], [0x89, 0x50, 0x4e, 0x47], 'a PNG file');
+});
+
 test('Run page: invalid input is marked before sending, and the server 422 field is shown beside it', async () => {
   await page.goto(`${origin}/#/run`);
   await page.waitForSelector('.params-grid .field input');
@@ -275,6 +306,14 @@ test('Compare page: two controllers overlaid, both in the legend', async () => {
   await waitDrawn('compare-drawn');
   const legend = await page.$$eval('[data-plot=trajectory] .u-legend .u-label', (ls) => ls.map((l) => l.textContent));
   for (const n of pick) assert.ok(legend.includes(n), `${n} is in the trajectory legend (${legend.join(', ')})`);
+  // Legend toggles from the keyboard: Enter on an entry hides its line, again shows it.
+  const entry = page.locator('[data-plot=track-x] .u-legend .u-series th[role=button]').nth(1);
+  await entry.focus();
+  await page.keyboard.press('Enter');
+  assert.equal(await entry.getAttribute('aria-pressed'), 'false');
+  assert.match(await page.locator('[data-plot=track-x] .u-legend .u-series').nth(2).getAttribute('class'), /u-off/);
+  await page.keyboard.press('Enter');
+  assert.equal(await entry.getAttribute('aria-pressed'), 'true');
   const rows = await page.$$eval('table.itae tbody tr', (trs) => trs.map((tr) => tr.dataset.controller));
   assert.deepEqual(rows.sort(), [...pick].sort());
   await shot('compare');

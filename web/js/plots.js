@@ -98,6 +98,32 @@ function navigationPlugin() {
   };
 }
 
+/** Legend entries reachable with Tab and toggled with Enter or Space (uPlot's own toggle is a click). */
+function legendKeysPlugin() {
+  const entries = (u) => [...u.root.querySelectorAll('.u-legend .u-series')].slice(u.mode === 2 ? 0 : 1);
+  return {
+    hooks: {
+      ready: (u) => {
+        entries(u).forEach((row) => {
+          const th = row.querySelector('th');
+          th.tabIndex = 0;
+          th.setAttribute('role', 'button');
+          th.setAttribute('aria-pressed', 'true');
+          th.title = 'show or hide this line (click, Enter or Space)';
+          th.addEventListener('keydown', (e) => {
+            if (e.key !== 'Enter' && e.key !== ' ') return;
+            e.preventDefault();
+            th.dispatchEvent(new MouseEvent('click', { button: 0, bubbles: true }));
+          });
+        });
+      },
+      setSeries: (u) => {
+        entries(u).forEach((row, k) => row.querySelector('th').setAttribute('aria-pressed', String(u.series[k + 1].show)));
+      },
+    },
+  };
+}
+
 /** A polyline through the points in their order, thinned to one point per pixel. */
 function polylinePath(u, seriesIdx) {
   const [xs, ys] = u.data[seriesIdx];
@@ -259,7 +285,7 @@ export class TimePlot extends PlotCard {
         })),
       ],
       legend: { live: true },
-      plugins: [navigationPlugin()],
+      plugins: [navigationPlugin(), legendKeysPlugin()],
       hooks: { draw: [() => this.resolveDrawn()] },
     };
     this.u = new uPlot(opts, [t, ...this.lines.map((l) => l.values)], this.body);
@@ -323,7 +349,7 @@ export class XYPlot extends PlotCard {
         })),
       ],
       legend: { live: false },
-      plugins: [navigationPlugin()],
+      plugins: [navigationPlugin(), legendKeysPlugin()],
       hooks: {
         draw: [() => this.resolveDrawn()],
         setCursor: [(u) => this.showCursor(u)],
