@@ -278,7 +278,7 @@ export class TimePlot extends PlotCard {
       series: [
         { label: xLabel, value: (u, v) => fmt(v) },
         ...this.lines.map((l) => ({
-          label: l.label, stroke: l.color, width: l.width ?? 1.5, dash: l.dash,
+          label: l.label, stroke: l.color, width: l.width ?? 1.5, dash: l.dash, show: l.show ?? true,
           paths: l.pointsOnly ? () => null : undefined,
           points: l.pointsOnly ? { show: true, size: 5, fill: l.color } : { show: false },
           value: (u, v) => fmt(v),

@@ -133,7 +133,9 @@ export function renderFigures(parent, entries, scenario) {
   const tau = section(parent, 'Control forces with the saturation limits (Figs. 6, 11)', 'tau');
   for (let k = 0; k < 3; k++) {
     const lines = entries.map((e, i) => ({ label: single ? `τ${k + 1} applied` : `τ${k + 1} ${e.label}`, channel: e.series[`tau${k + 1}`], color: color(e, i) }));
-    if (single) lines.push({ label: `τ${k + 1} commanded`, channel: ref[`tau_o${k + 1}`], color: PALETTE[3], dash: [2, 3], width: 1 });
+    // Commanded tau starts hidden (its first-sample spike would flatten the applied
+    // one, which is what the paper plots); its legend entry shows it.
+    if (single) lines.push({ label: `τ${k + 1} commanded`, channel: ref[`tau_o${k + 1}`], color: PALETTE[3], dash: [2, 3], width: 1, show: false });
     const limits = scenario ? [
       { label: 'τ max', value: scenario.tau_max[k] },
       { label: 'τ min', value: scenario.tau_min[k] },
