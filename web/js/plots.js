@@ -304,14 +304,15 @@ export class TimePlot extends PlotCard {
     this.card.dataset.points = String(t.length);
   }
 
-  /** Only the samples in the visible time window, as the user sees them. */
+  /** The shown lines over the visible time window, as the user sees them. */
   csv() {
     const { min, max } = this.u.scales.x;
-    const header = [this.u.series[0].label, ...this.lines.map((l) => l.label)];
+    const shown = this.lines.filter((l, i) => this.u.series[i + 1].show);
+    const header = [this.u.series[0].label, ...shown.map((l) => l.label)];
     const rows = [];
     for (let i = 0; i < this.t.length; i++) {
       if (this.t[i] < min || this.t[i] > max) continue;
-      rows.push([this.t[i], ...this.lines.map((l) => l.values[i])]);
+      rows.push([this.t[i], ...shown.map((l) => l.values[i])]);
     }
     return toCsv(header, rows);
   }
