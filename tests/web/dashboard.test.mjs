@@ -268,7 +268,7 @@ test('Tuning page: a 10-evaluation job grows its progress chart live and finishe
   await page.waitForSelector('.param-table tbody tr');
   await page.fill('[data-field=max_evals] input', '10');
   await page.fill('[data-field=threads] input', '1');
-  await page.selectOption('#tune-algorithm', 'LN_BOBYQA');
+  await page.selectOption('#tune-algorithm', 'GN_DIRECT_L');
   const answer = page.waitForResponse((r) => r.url().endsWith('/api/tunings') && r.request().method() === 'POST');
   await page.click('#tune-start');
   const response = await answer;
@@ -294,6 +294,22 @@ test('Tuning page: a 10-evaluation job grows its progress chart live and finishe
   await page.waitForURL(/#\/run\?run=/);
   await waitDrawn();
   await shot('run-from-tuning-best');
+});
+
+test('Tuning page: Cancel stops a running job', async () => {
+  await page.goto(`${origin}/#/tuning`);
+  await page.waitForSelector('.param-table tbody tr');
+  await page.selectOption('#tune-controller', controllerName);
+  await page.fill('[data-field=max_evals] input', '5000');
+  await page.fill('[data-field=threads] input', '1');
+  await page.click('#tune-start');
+  await page.waitForFunction(() => Number(document.querySelector('[data-plot=tuning-progress]')?.dataset.points || 0) >= 1, null, { timeout: 60000 });
+  await page.click('#tune-cancel');
+  await page.waitForSelector('.job-status[data-status=cancelled]', { timeout: 60000 });
+  const id = await page.evaluate(() => new URLSearchParams(location.hash.split('?')[1]).get('job'));
+  const job = (await api('GET', `/api/tunings/${id}`)).json;
+  assert.equal(job.status, 'cancelled');
+  assert.ok(job.evaluations_done < 5000, `stopped early (${job.evaluations_done} evaluations)`);
 });
 
 test('Compare page: two controllers overlaid, both in the legend', async () => {
