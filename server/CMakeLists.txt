@@ -11,3 +11,11 @@ target_compile_definitions(vesseltune_server PUBLIC VESSELTUNE_VERSION="${VESSEL
 
 add_executable(vesseltune main.cpp)
 target_link_libraries(vesseltune PRIVATE vesseltune::server)
+
+# cpp-httplib: Debian ships the split build (declarations in httplib.h, the code
+# in libcpp-httplib.so compiled with OpenSSL, zlib and brotli support), so the
+# header must be compiled with the same CPPHTTPLIB_* defines as the library:
+# pkg-config gives both, keeping the class layouts identical on both sides.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)
+target_link_libraries(vesseltune_server PUBLIC PkgConfig::HTTPLIB)

@@ -1,0 +1,39 @@
+#pragma once
+/// The dashboard's static files, served from the --web folder only:
+/// - no path traversal: the (already percent-decoded) path may not hold a ".."
+///   or "." segment, a backslash or a NUL, and the file's real path (symlinks
+///   resolved) must lie inside the folder's real path, so %2e%2e and symlinks
+///   pointing out are refused alike (404, the same as a missing file);
+/// - Content-Type from the extension, and `nosniff`;
+/// - Cache-Control: a year and immutable for content-hashed names
+///   ("app.3f2a9c1b.js", "index-BqH3k2lf.js"), `no-cache` (revalidate) otherwise.
+/// Files are read whole per request: the dashboard's assets are small.
+#include <optional>
+#include <string>
+
+namespace vt {
+
+struct StaticFile {
+  std::string body;
+  std::string content_type;
+  std::string cache_control;
+};
+
+class StaticFiles {
+ public:
+  /// Throws ConfigError("--web") when `dir` is not a readable folder.
+  explicit StaticFiles(const std::string& dir);
+
+  /// The file for a request path ("/", "/app.js", "/plots/"), or nothing when
+  /// it does not exist or is not allowed.
+  std::optional<StaticFile> Find(const std::string& path) const;
+
+ private:
+  std::string root_;  ///< real path, without a trailing slash
+};
+
+std::string ContentTypeFor(const std::string& filename);
+/// True for names carrying a content hash before the extension.
+bool IsHashedAssetName(const std::string& filename);
+
+}  // namespace vt
