@@ -19,3 +19,10 @@ target_link_libraries(vesseltune PRIVATE vesseltune::server)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)
 target_link_libraries(vesseltune_server PUBLIC PkgConfig::HTTPLIB)
+
+# docs/openapi.yaml compiled in, served at /api/openapi.yaml (CMake re-runs the
+# generation whenever the file changes).
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/docs/openapi.yaml)
+file(READ ${CMAKE_SOURCE_DIR}/docs/openapi.yaml VESSELTUNE_OPENAPI_YAML)
+configure_file(openapi_embed.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/openapi_embed.cpp @ONLY)
+target_sources(vesseltune_server PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/openapi_embed.cpp)

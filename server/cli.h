@@ -17,5 +17,7 @@ struct Command {
 int RunSimulate(int argc, char** argv);
 int RunScenarios(int argc, char** argv);
 int RunControllers(int argc, char** argv);
+int RunServe(int argc, char** argv);
+int RunHealth(int argc, char** argv);
 
 }  // namespace vt

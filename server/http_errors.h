@@ -7,7 +7,7 @@
 #include <stdexcept>
 #include <string>
 
-#include <httplib.h>
+#include "http_lib.h"
 #include <nlohmann/json.hpp>
 
 namespace vt {

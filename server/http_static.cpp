@@ -110,7 +110,10 @@ StaticFiles::StaticFiles(const std::string& dir) {
 std::optional<StaticFile> StaticFiles::Find(const std::string& path) const {
   if (!IsSafeRequestPath(path)) return std::nullopt;
   std::string candidate = root_ + path;
-  if (IsDirectory(candidate)) candidate += (candidate.back() == '/' ? "" : "/") + std::string("index.html");
+  if (IsDirectory(candidate)) {
+    if (candidate.back() != '/') candidate.push_back('/');
+    candidate.append("index.html");
+  }
   const auto real = RealPath(candidate);
   if (!real || real->compare(0, root_.size() + 1, root_ + "/") != 0 || !IsRegularFile(*real)) return std::nullopt;
 

@@ -14,6 +14,8 @@ const std::vector<vt::Command>& CommandTable() {
       {"simulate", "run one scenario with one controller", vt::RunSimulate},
       {"scenarios", "list the built-in scenarios", vt::RunScenarios},
       {"controllers", "list the controllers and their parameter schemas", vt::RunControllers},
+      {"serve", "serve the HTTP/JSON API and the dashboard", vt::RunServe},
+      {"health", "probe a server's /api/health (exit 0 when ok)", vt::RunHealth},
   };
   return table;
 }
