@@ -67,10 +67,9 @@ export function withQuery(path, query) {
   return s ? `${path}?${s}` : path;
 }
 
-/** The list inside a listing response, whatever its envelope key. */
-export function items(listing, key) {
-  if (Array.isArray(listing)) return listing;
-  return listing[key] || listing.items || listing.data || [];
+/** The list of a listing response ({"items": [...], "next_cursor": ...}). */
+export function items(listing) {
+  return listing.items;
 }
 
 // Catalog (cached: it does not change while the server runs).
@@ -79,11 +78,11 @@ let controllersCache = null;
 const schemaCache = new Map();
 
 export async function scenarios() {
-  scenariosCache ??= get('/api/scenarios').then((r) => items(r, 'scenarios'));
+  scenariosCache ??= get('/api/scenarios').then((r) => items(r));
   return scenariosCache;
 }
 export async function controllers() {
-  controllersCache ??= get('/api/controllers').then((r) => items(r, 'controllers'));
+  controllersCache ??= get('/api/controllers').then((r) => items(r));
   return controllersCache;
 }
 export async function controller(name) {
@@ -99,29 +98,15 @@ export const getRun = (id) => get(`/api/runs/${encodeURIComponent(id)}`);
 const toArray = (a) => Float64Array.from(a, (v) => (v === null ? NaN : v));
 
 /**
- * A run's series as {channel: {t, v}} (Float64Arrays). Decimated channels keep
- * their own time stamps (the server's min/max decimation keeps different
- * samples per channel); full ones share the "t" channel. maxPoints 0 = every sample.
+ * A run's series as {channel: {t, v}} (Float64Arrays; null values become NaN).
+ * Each channel has its own time stamps: the server's min/max decimation keeps
+ * different samples per channel. maxPoints 0 = every sample.
  */
 export async function series(id, channels, maxPoints) {
   const query = { channels: channels.join(',') };
   if (maxPoints) query.max_points = maxPoints;
   const r = await get(withQuery(`/api/runs/${encodeURIComponent(id)}/series`, query));
-  const cols = r.channels ?? r.series ?? r;
   const out = {};
-  if (Array.isArray(cols)) {
-    const shared = r.t ? toArray(r.t) : null;
-    for (const c of cols) out[c.name] = { t: c.t ? toArray(c.t) : shared, v: toArray(c.values ?? c.data) };
-  } else {
-    for (const [name, c] of Object.entries(cols)) {
-      if (Array.isArray(c)) out[name] = { t: null, v: toArray(c) };
-      else if (c && (c.values || c.data)) out[name] = { t: c.t ? toArray(c.t) : null, v: toArray(c.values ?? c.data) };
-    }
-    const shared = out.t?.v ?? (r.t ? toArray(r.t) : null);
-    for (const c of Object.values(out)) c.t ??= shared;
-  }
-  for (const [name, c] of Object.entries(out)) {
-    if (!c.t) throw new ApiError(0, 'bad_series', `channel ${name} of run ${id} has no time stamps`);
-  }
+  for (const c of r.channels) out[c.name] = { t: toArray(c.t), v: toArray(c.values) };
   return out;
 }

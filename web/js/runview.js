@@ -8,7 +8,7 @@ import { PALETTE, REFERENCE_COLOR, TimePlot, XYPlot, allDrawn } from './plots.js
 const AXIS = ['x', 'y', 'psi'];
 const AXIS_LABEL = { x: 'x (m)', y: 'y (m)', psi: 'ψ (rad)' };
 const TAU_LABEL = ['τ1 surge (N)', 'τ2 sway (N)', 'τ3 yaw (N·m)'];
-const BASE = ['t', 'x', 'y', 'psi', 'x_d', 'y_d', 'psi_d', 'tau1', 'tau2', 'tau3', 'tau_o1', 'tau_o2', 'tau_o3'];
+const BASE = ['x', 'y', 'psi', 'x_d', 'y_d', 'psi_d', 'tau1', 'tau2', 'tau3', 'tau_o1', 'tau_o2', 'tau_o3'];
 const ESTIMATES = ['d1', 'd2', 'd3', 'd_hat1', 'd_hat2', 'd_hat3', 'xi1', 'xi2', 'xi3', 'xi_hat1', 'xi_hat2', 'xi_hat3'];
 
 /** Points per channel the dashboard asks for by default (server-side min/max decimation). */

@@ -48,7 +48,7 @@ export function formatTime(value) {
   return Number.isNaN(d.getTime()) ? String(value) : d.toLocaleString();
 }
 
-/** ITAE [x, y, psi] of a run object, whatever the envelope. */
+/** ITAE [x, y, psi] of a run (eq. 65, against eta_d). */
 export function runItae(run) {
   return run.metrics?.itae ?? run.itae ?? null;
 }

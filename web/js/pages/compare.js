@@ -20,16 +20,6 @@ const TEMPLATE = `
   <div class="compare-result"></div>
 </section>`;
 
-function scenarioName(run) {
-  return run.scenario_name || run.scenario?.name || run.scenario;
-}
-
-/** Run ids in a POST /api/compare answer. */
-function idsOf(answer) {
-  if (Array.isArray(answer.run_ids)) return answer.run_ids;
-  if (Array.isArray(answer.runs)) return answer.runs.map((r) => (typeof r === 'object' ? r.id : r));
-  return answer.ids || [];
-}
 
 export function mount(main, query) {
   const page = html(TEMPLATE);
@@ -50,13 +40,13 @@ export function mount(main, query) {
   async function showRuns(ids) {
     clear();
     const runs = await Promise.all(ids.map((id) => api.getRun(id)));
-    const names = runs.map(scenarioName);
+    const names = runs.map((r) => r.scenario);
     const sameScenario = names.every((n) => n === names[0]);
     const label = (r) => {
       const dup = runs.filter((x) => x.controller === r.controller).length > 1;
       return dup || !sameScenario ? `${r.controller} #${r.id}` : r.controller;
     };
-    const [scenario, ...series] = await Promise.all([api.scenario(names[0]), ...runs.map((r) => loadSeries(r))]);
+    const [scenario, ...series] = await Promise.all([runs[0].scenario_spec ?? api.scenario(names[0]), ...runs.map((r) => loadSeries(r))]);
     if (!alive) return;
     const head = html('<div class="run-head"><h3></h3></div>');
     head.querySelector('h3').textContent = sameScenario
@@ -83,7 +73,7 @@ export function mount(main, query) {
     await busy(page.querySelector('#compare-submit'), 'Comparing…', async () => {
       try {
         const answer = await api.post('/api/compare', { scenario: scenarioSel.value, controllers });
-        const ids = idsOf(answer);
+        const ids = answer.run_ids;
         history.replaceState(null, '', `#/compare?runs=${ids.join(',')}`);
         await showRuns(ids);
       } catch (e) { showError(e, 'compare'); }

@@ -88,12 +88,12 @@ export function mount(main, query) {
     const maxPoints = Number(maxPointsSel.value);
     const [series, scenario] = await Promise.all([
       loadSeries(run, maxPoints),
-      typeof run.scenario === 'object' && run.scenario?.tau_max ? run.scenario : api.scenario(run.scenario_name || run.scenario?.name || run.scenario),
+      run.scenario_spec ?? api.scenario(run.scenario),
     ]);
     if (!alive) return;
     const head = html(`<div class="run-head"><h3></h3>
       <p class="links"><a class="csv">Download CSV</a> · <a class="compare">Compare with others</a> · <a class="json" target="_blank">JSON</a></p></div>`);
-    const scenarioName = scenario.name;
+    const scenarioName = run.scenario;
     head.querySelector('h3').textContent = `Run ${run.id}: ${run.controller} on ${scenarioName}`;
     head.querySelector('.csv').href = `/api/runs/${encodeURIComponent(run.id)}.csv`;
     head.querySelector('.csv').setAttribute('download', `run-${run.id}.csv`);
@@ -118,7 +118,7 @@ export function mount(main, query) {
       const run = await api.getRun(id);
       const plotted = showRun(run);
       await catalog;
-      scenarioSel.value = run.scenario_name || run.scenario?.name || run.scenario;
+      scenarioSel.value = run.scenario;
       controllerSel.value = run.controller;
       await Promise.all([showSchema(run.params || {}), plotted]);
     } catch (e) {

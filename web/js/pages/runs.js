@@ -111,7 +111,7 @@ export function mount(main, query) {
     link.href = `#/run?run=${encodeURIComponent(run.id)}`;
     link.textContent = run.id;
     tr.querySelector('.created').textContent = formatTime(run.created_at);
-    tr.querySelector('.scenario').textContent = run.scenario_name || run.scenario?.name || run.scenario;
+    tr.querySelector('.scenario').textContent = run.scenario;
     tr.querySelector('.controller').textContent = run.controller;
     tr.querySelector('.tags').textContent = (run.tags || []).join(', ');
     const itae = runItae(run) || [];
@@ -157,8 +157,8 @@ export function mount(main, query) {
     clearErrors();
     try {
       const answer = await api.get(api.withQuery('/api/runs', { ...filters(), cursor: cursors[pageIndex] }));
-      shown = api.items(answer, 'runs');
-      nextCursor = answer.next_cursor || answer.next || null;
+      shown = api.items(answer);
+      nextCursor = answer.next_cursor || null;
       tbody.replaceChildren(...shown.map(row));
       if (!shown.length) tbody.innerHTML = '<tr><td colspan="11" class="empty">No runs match.</td></tr>';
       page.querySelector('#runs-prev').disabled = pageIndex === 0;
@@ -184,7 +184,7 @@ export function mount(main, query) {
     const header = ['id', 'created_at', 'scenario', 'controller', 'tags', 'itae_x', 'itae_y', 'itae_psi', 'itae_sum'];
     const rows = shown.map((r) => {
       const v = runItae(r) || [];
-      return [r.id, r.created_at, r.scenario_name || r.scenario?.name || r.scenario, r.controller, (r.tags || []).join(' '), v[0], v[1], v[2], itaeSum(r)];
+      return [r.id, r.created_at, r.scenario, r.controller, (r.tags || []).join(' '), v[0], v[1], v[2], itaeSum(r)];
     });
     downloadBlob(new Blob([toCsv(header, rows)], { type: 'text/csv' }), 'runs.csv');
   });

@@ -216,19 +216,20 @@ export function mount(main, query) {
 
   function showJob(j) {
     job = { ...job, ...j };
-    const st = job.status || job.state;
-    const done = job.evaluations_done ?? job.evaluations ?? evaluations.length;
-    const total = job.max_evals ?? job.spec?.max_evals ?? '?';
-    const bestObj = job.best?.objective ?? job.best_objective;
-    page.querySelector('.job-title').textContent = `Job ${job.id}: ${job.controller || job.spec?.controller || ''}`;
+    const st = job.status;
+    const done = Math.max(job.evaluations ?? 0, evaluations.length);
+    const total = job.spec?.max_evals ?? '?';
+    const bestObj = job.best?.objective;
+    page.querySelector('.job-title').textContent = `Job ${job.id}: ${job.spec?.controller ?? ''}`;
     const status = page.querySelector('.job-status');
     status.textContent = `status: ${st} · evaluations ${done} / ${total}`
       + (bestObj !== undefined ? ` · best objective ${fmt(bestObj)}` : '')
-      + (job.elapsed !== undefined ? ` · ${fmt(job.elapsed)} s` : '');
+      + (job.elapsed_s !== undefined ? ` · ${fmt(job.elapsed_s)} s` : '')
+      + (job.error ? ` · error: ${job.error}` : '');
     status.dataset.status = st;
     page.querySelector('#tune-cancel').hidden = FINAL.has(st);
     page.querySelector('#tune-resume').hidden = st !== 'interrupted';
-    const bestParams = job.best?.params ?? job.best_params;
+    const bestParams = job.best?.params;
     page.querySelector('#tune-apply').disabled = !bestParams;
     const tbody = page.querySelector('.best tbody');
     tbody.replaceChildren(...Object.entries(bestParams || {}).map(([k, v]) => {
@@ -252,7 +253,7 @@ export function mount(main, query) {
     let cursor = '';
     for (let guard = 0; guard < 1000; guard++) {
       const answer = await api.get(api.withQuery(`/api/tunings/${encodeURIComponent(id)}/evaluations`, { cursor, limit: 500 }));
-      for (const e of api.items(answer, 'evaluations')) addEvaluation(e);
+      for (const e of api.items(answer)) addEvaluation(e);
       cursor = answer.next_cursor || '';
       if (!cursor) break;
     }
@@ -274,24 +275,21 @@ export function mount(main, query) {
     const onEvaluation = (ev) => {
       const data = JSON.parse(ev.data);
       addEvaluation(data.evaluation || data);
-      if (data.best || data.best_objective !== undefined) showJob({ best: data.best, best_objective: data.best_objective, evaluations_done: data.evaluations_done });
-      else showJob({ evaluations_done: evaluations.length });
+      // The best so far comes with the event when the server sends it, else from our own list.
+      const own = evaluations.reduce((b, e) => (Number.isFinite(e.objective) && (!b || e.objective < b.objective) ? e : b), null);
+      showJob({ best: data.best ?? (own && { objective: own.objective, params: own.params }), evaluations: data.evaluations ?? evaluations.length });
     };
     const onState = async (ev) => {
       const data = JSON.parse(ev.data);
-      showJob(data);
-      if (FINAL.has(data.status || data.state)) {
+      const status = data.state ?? data.status;
+      showJob({ status, ...(data.error ? { error: data.error } : {}) });
+      if (FINAL.has(status)) {
         try { showJob(await api.get(`/api/tunings/${encodeURIComponent(id)}`)); await backfill(id); } catch (e) { showError(e); }
         loadJobs();
       }
     };
     source.addEventListener('evaluation', onEvaluation);
     source.addEventListener('state', onState);
-    source.addEventListener('status', onState);
-    source.addEventListener('message', (ev) => {
-      const data = JSON.parse(ev.data);
-      if (data.type === 'evaluation' || data.objective !== undefined) onEvaluation(ev); else onState(ev);
-    });
     source.addEventListener('error', async () => {
       // The server closes the stream when the job ends; anything else retries on its own.
       if (source && source.readyState === EventSource.CLOSED) {
@@ -302,7 +300,7 @@ export function mount(main, query) {
 
   async function loadJobs() {
     try {
-      const jobs = api.items(await api.get(api.withQuery('/api/tunings', { limit: 20 })), 'tunings');
+      const jobs = api.items(await api.get(api.withQuery('/api/tunings', { limit: 20 })));
       const tbody = page.querySelector('.jobs-table tbody');
       tbody.replaceChildren(...jobs.map((j) => {
         const tr = html('<tr><td><a></a></td><td></td><td></td><td></td><td class="num"></td><td class="num"></td></tr>');
@@ -311,10 +309,10 @@ export function mount(main, query) {
         a.textContent = j.id;
         const cells = tr.querySelectorAll('td');
         cells[1].textContent = formatTime(j.created_at);
-        cells[2].textContent = j.controller || j.spec?.controller || '';
-        cells[3].textContent = j.status || j.state || '';
-        cells[4].textContent = j.evaluations_done ?? j.evaluations ?? '';
-        cells[5].textContent = fmt(j.best?.objective ?? j.best_objective);
+        cells[2].textContent = j.spec?.controller ?? '';
+        cells[3].textContent = j.status;
+        cells[4].textContent = j.evaluations;
+        cells[5].textContent = fmt(j.best?.objective);
         return tr;
       }));
       if (!jobs.length) tbody.innerHTML = '<tr><td colspan="6" class="empty">No tuning jobs yet.</td></tr>';
@@ -344,13 +342,12 @@ export function mount(main, query) {
     try { await api.post(`/api/tunings/${encodeURIComponent(job.id)}/resume`, {}); await follow(job.id); } catch (e) { showError(e, 'resume'); }
   });
   page.querySelector('#tune-apply').addEventListener('click', async (ev) => {
-    const params = job.best?.params ?? job.best_params;
-    const scenarios = job.spec?.scenarios ?? job.scenarios ?? ['paper-case1'];
-    const first = scenarios[0];
+    const params = job.best?.params;
+    const first = job.spec?.scenarios?.[0] ?? 'paper-case1';
     await busy(ev.currentTarget, 'Running…', async () => {
       try {
         const run = await api.post('/api/runs', {
-          scenario: first, controller: job.controller || job.spec?.controller, params, tags: [`tuning-${job.id}`],
+          scenario: first, controller: job.spec?.controller, params, tags: [`tuning-${job.id}`],
         });
         location.hash = `#/run?run=${encodeURIComponent(run.id)}`;
       } catch (e) { showError(e, 'apply best'); }
