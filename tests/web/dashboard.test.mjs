@@ -1,5 +1,5 @@
 // Browser test of the dashboard (issue 8): Debian's chromium driven by
-// playwright-core against a `vesseltune serve` this test starts on a free port
+// playwright-core against a `vesseltune serve` this test starts on a free port (--port 0)
 // with a temporary database.
 //
 //   node tests/web/dashboard.test.mjs VESSELTUNE_BINARY WEB_DIR OUTPUT_DIR
@@ -10,7 +10,6 @@
 import assert from 'node:assert/strict';
 import { spawn } from 'node:child_process';
 import fs from 'node:fs';
-import net from 'node:net';
 import os from 'node:os';
 import path from 'node:path';
 import { after, before, test } from 'node:test';
@@ -40,11 +39,19 @@ function requireFile(file, hint) {
   if (!file || !fs.existsSync(file)) throw new Error(`${file || '(missing argument)'} not found: ${hint}`);
 }
 
-async function freePort() {
+/** Starts `vesseltune serve --port 0` and resolves with the origin it prints ("listening on http://..."). */
+function startServer(args) {
+  server = spawn(binary, args, { stdio: ['ignore', 'pipe', 'pipe'], env: { ...process.env, VESSELTUNE_TOKEN: '' } });
   return new Promise((resolve, reject) => {
-    const s = net.createServer();
-    s.once('error', reject);
-    s.listen(0, '127.0.0.1', () => { const { port } = s.address(); s.close(() => resolve(port)); });
+    const timer = setTimeout(() => reject(new Error(`vesseltune serve printed no address within 15 s:\n${serverLog}`)), 15000);
+    const keep = (d) => {
+      serverLog = (serverLog + d).slice(-20000);
+      const m = /listening on (http:\/\/[^\s]+)/.exec(serverLog);
+      if (m) { clearTimeout(timer); resolve(m[1]); }
+    };
+    server.stdout.on('data', keep);
+    server.stderr.on('data', keep);
+    server.once('exit', (code) => { clearTimeout(timer); reject(new Error(`vesseltune serve exited with ${code}:\n${serverLog}`)); });
   });
 }
 
@@ -101,13 +108,8 @@ before(async () => {
   requireFile(path.join(webDir, 'vendor', 'uPlot.iife.min.js'), 'run scripts/setup or web/scripts/vendor.sh to copy uPlot into web/vendor/');
   fs.mkdirSync(shotsDir, { recursive: true });
   tmp = fs.mkdtempSync(path.join(os.tmpdir(), 'vesseltune-web-'));
-  const port = await freePort();
-  origin = `http://127.0.0.1:${port}`;
-  server = spawn(binary, ['serve', '--host', '127.0.0.1', '--port', String(port), '--db', path.join(tmp, 'test.db'), '--web', webDir],
-    { stdio: ['ignore', 'pipe', 'pipe'], env: { ...process.env, VESSELTUNE_TOKEN: '' } });
-  const keep = (d) => { serverLog = (serverLog + d).slice(-20000); };
-  server.stdout.on('data', keep);
-  server.stderr.on('data', keep);
+  origin = await startServer(['serve', '--host', '127.0.0.1', '--port', '0', '--db', path.join(tmp, 'test.db'), '--web', webDir,
+    '--access-log', 'off']);
   await waitForHealth(15000);
 
   const { chromium } = await import(pathToFileURL(pw).href);
@@ -236,32 +238,41 @@ test('Run page: invalid input is marked before sending, and the server 422 field
   await shot('run-field-error');
 });
 
-test('figure: navigation to plots drawn for a 300 s full-record run (30,001 samples)', async () => {
+test('figure: navigation to plots drawn for a 300 s full-record run (30,001 samples)', { timeout: 600000 }, async () => {
   const created = await api('POST', '/api/runs', { scenario: 'paper-case1', controller: controllerName, record_every: 1 });
   assert.equal(created.status, 201, created.text);
   const run = created.json;
   assert.equal(run.samples, 30001);
-  const measure = async (query) => {
+  // Cold cache each time (a new context); `headers` replaces what the browser asks for.
+  const measure = async (query, repeat, headers) => {
     const times = [];
-    for (let i = 0; i < 3; i++) {
-      const cold = await browser.newContext({ viewport: { width: 1280, height: 800 } });
+    for (let i = 0; i < repeat; i++) {
+      const cold = await browser.newContext({ viewport: { width: 1280, height: 800 }, extraHTTPHeaders: headers });
       cold.on('request', (r) => requests.push(r.url()));
       const p = await cold.newPage();
       p.on('pageerror', (e) => consoleErrors.push({ text: `uncaught: ${e.message}` }));
       await p.goto(`${origin}/#/run?run=${run.id}${query}`);
-      await p.waitForFunction(() => performance.getEntriesByName('plots-drawn').length > 0, null, { timeout: 60000 });
+      await p.waitForFunction(() => performance.getEntriesByName('plots-drawn').length > 0, null, { timeout: 240000 });
       times.push(await p.evaluate(() => performance.getEntriesByName('plots-drawn')[0].startTime));
       await cold.close();
     }
     times.sort((a, b) => a - b);
-    return { median_ms: Math.round(times[1]), runs_ms: times.map(Math.round) };
+    return { median_ms: Math.round(times[times.length >> 1]), runs_ms: times.map(Math.round) };
   };
+  const gzipOnly = { 'Accept-Encoding': 'gzip, deflate' };
   figures.navigation_to_plots_drawn = {
-    run: { id: run.id, controller: controllerName, scenario: 'paper-case1', samples: 30001 },
-    decimated_default: await measure(''),
-    every_sample: await measure('&points=all'),
+    run: { id: run.id, controller: controllerName, scenario: 'paper-case1', samples: run.samples },
+    load_average: os.loadavg(),
+    as_served: await measure('', 3),
+    // Diagnostic: the same without brotli (cpp-httplib compresses with brotli
+    // quality 11 whenever the browser accepts br, which dominates the time).
+    gzip_only: await measure('', 3, gzipOnly),
+    every_sample_gzip_only: await measure('&points=all', 1, gzipOnly),
   };
-  console.log(`# figure: navigation -> plots drawn (cold cache, median of 3): default ${figures.navigation_to_plots_drawn.decimated_default.median_ms} ms, every sample ${figures.navigation_to_plots_drawn.every_sample.median_ms} ms`);
+  const f = figures.navigation_to_plots_drawn;
+  console.log(`# figure: navigation -> plots drawn, cold cache, load average ${f.load_average.map((x) => x.toFixed(1)).join(' ')}:`
+    + ` as served ${f.as_served.median_ms} ms (median of 3), gzip-only ${f.gzip_only.median_ms} ms (median of 3),`
+    + ` every sample gzip-only ${f.every_sample_gzip_only.median_ms} ms`);
 });
 
 test('Tuning page: a 10-evaluation job grows its progress chart live and finishes', async (t) => {
@@ -383,12 +394,34 @@ test('Runs page: lists, tags, filters, sorts, selects to compare and deletes', a
   await page.waitForFunction(() => document.querySelectorAll('table.runs tbody tr[data-run]').length > 2);
   const sums = await page.$$eval('table.runs tbody tr[data-run] td.sum', (tds) => tds.map((td) => Number(td.textContent)));
   assert.deepEqual(sums, [...sums].sort((a, b) => a - b), 'sorted by ITAE sum, best first');
+
+  // Pagination: 10 per page, Next gives other runs, Previous the first page again.
+  for (let i = 0; i < 10; i++) {
+    assert.equal((await api('POST', '/api/runs', { scenario: 'calm', controller: 'pid', overrides: { T: 5 }, tags: ['page'] })).status, 201);
+  }
+  await page.selectOption('#runs-sort', '-created');
+  await page.selectOption('#runs-limit', '10');
+  await page.click('.filters button[type=submit]');
+  const pageIds = () => page.$$eval('table.runs tbody tr[data-run]', (trs) => trs.map((tr) => tr.dataset.run));
+  await page.waitForFunction(() => document.querySelectorAll('table.runs tbody tr[data-run]').length === 10);
+  const first = await pageIds();
+  await page.click('#runs-next');
+  await page.waitForFunction(() => document.querySelector('.page-no').textContent === 'page 2');
+  const second = await pageIds();
+  assert.ok(second.length > 0 && second.every((id) => !first.includes(id)), 'page 2 holds other runs');
+  assert.ok(Math.max(...second.map(Number)) < Math.min(...first.map(Number)), 'newest first across pages');
+  await page.click('#runs-prev');
+  await page.waitForFunction(() => document.querySelector('.page-no').textContent === 'page 1');
+  assert.deepEqual(await pageIds(), first);
+  await page.selectOption('#runs-limit', '100');
+  await page.click('.filters button[type=submit]');
+  await page.waitForFunction(() => document.querySelectorAll('table.runs tbody tr[data-run]').length > 10);
   await shot('runs');
   const ids = await page.$$eval('table.runs tbody tr[data-run]', (trs) => trs.map((tr) => tr.dataset.run));
   await page.check(`tr[data-run="${ids[0]}"] .select`);
   await page.check(`tr[data-run="${ids[1]}"] .select`);
   assert.ok(!(await page.isDisabled('#runs-compare')));
-  const victim = ids.at(-1);
+  const victim = ids[2];
   await page.click(`tr[data-run="${victim}"] [data-act=delete]`);
   await page.waitForFunction((id) => !document.querySelector(`tr[data-run="${id}"]`), victim);
   assert.equal((await api('GET', `/api/runs/${victim}`)).status, 404, 'the deleted run is gone from the API');
@@ -402,9 +435,17 @@ test('narrow window: the Run page fits 390 px without horizontal scrolling and s
   await page.setViewportSize({ width: 390, height: 844 });
   await page.goto(`${origin}/#/run?run=${firstRunId}`);
   await waitDrawn();
-  const overflow = await page.evaluate(() => document.documentElement.scrollWidth - window.innerWidth);
-  assert.ok(overflow <= 1, `no horizontal overflow (${overflow} px)`);
+  const overflow = () => page.evaluate(() => document.documentElement.scrollWidth - window.innerWidth);
+  assert.ok(await overflow() <= 1, `no horizontal overflow on the Run page (${await overflow()} px)`);
   await shot('run-390x844');
+  for (const [hash, ready] of [['#/compare', '.controller-checks input'], ['#/runs', 'table.runs tbody tr[data-run]'], ['#/tuning', '.param-table tbody tr']]) {
+    await page.goto(`${origin}/${hash}`);
+    await page.waitForSelector(ready, { state: 'attached' });
+    assert.ok(await overflow() <= 1, `no horizontal overflow on ${hash} (${await overflow()} px)`);
+  }
+  await shot('tuning-390x844');
+  await page.goto(`${origin}/#/run?run=${firstRunId}`);
+  await waitDrawn();
   // Keyboard only: focus a parameter, change it, submit with Enter.
   await page.focus('.params-grid .field input');
   await page.keyboard.press('Control+A');

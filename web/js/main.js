@@ -16,6 +16,9 @@ function route() {
   const page = PAGES[name] ? name : 'run';
   if (unmount) unmount();
   unmount = null;
+  // "plots drawn" marks belong to the page that made them (read by the browser test).
+  performance.clearMarks();
+  delete document.body.dataset.plotsDrawn;
   clearErrors();
   for (const a of document.querySelectorAll('nav a')) {
     if (a.dataset.page === page) a.setAttribute('aria-current', 'page');

@@ -52,3 +52,11 @@ export function formatTime(value) {
 export function runItae(run) {
   return run.metrics?.itae ?? run.itae ?? null;
 }
+
+/** `table` inside a horizontally scrolling box, so wide tables never widen the page. */
+export function scrollable(table) {
+  const wrap = document.createElement('div');
+  wrap.className = 'table-wrap';
+  wrap.appendChild(table);
+  return wrap;
+}

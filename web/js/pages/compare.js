@@ -6,7 +6,7 @@ import { fillSelect } from '../form.js';
 import { itaeTable } from '../itae.js';
 import { PALETTE } from '../plots.js';
 import { loadSeries, markDrawn, renderFigures } from '../runview.js';
-import { busy, clearErrors, html, runItae, showError } from '../ui.js';
+import { busy, clearErrors, html, runItae, scrollable, showError } from '../ui.js';
 
 const TEMPLATE = `
 <section class="page page-compare">
@@ -54,7 +54,7 @@ export function mount(main, query) {
       : `${runs.length} runs on different scenarios (limits drawn are those of ${names[0]})`;
     result.appendChild(head);
     const rows = runs.map((r) => ({ label: label(r), controller: r.controller, itae: runItae(r), runId: r.id }));
-    result.appendChild(itaeTable(rows, sameScenario ? names[0] : 'mixed scenarios'));
+    result.appendChild(scrollable(itaeTable(rows, sameScenario ? names[0] : 'mixed scenarios')));
     const figures = html('<div class="figures"></div>');
     result.appendChild(figures);
     const entries = runs.map((run, i) => ({ run, series: series[i], label: label(run), color: PALETTE[i % PALETTE.length] }));

@@ -6,7 +6,7 @@ import * as api from '../api.js';
 import { FieldSet, fillSelect, numberField, schemaFields } from '../form.js';
 import { itaeTable, metricsTable } from '../itae.js';
 import { DEFAULT_MAX_POINTS, loadSeries, markDrawn, renderFigures } from '../runview.js';
-import { busy, clearErrors, html, runItae, showError } from '../ui.js';
+import { busy, clearErrors, html, runItae, scrollable, showError } from '../ui.js';
 
 const TEMPLATE = `
 <section class="page page-run">
@@ -101,8 +101,8 @@ export function mount(main, query) {
     head.querySelector('.compare').href = `#/runs?select=${encodeURIComponent(run.id)}`;
     result.appendChild(head);
     const tables = html('<div class="tables"></div>');
-    tables.appendChild(itaeTable([{ label: run.controller, controller: run.controller, itae: runItae(run), runId: run.id }], scenarioName));
-    if (run.metrics) tables.appendChild(metricsTable(run.metrics));
+    tables.appendChild(scrollable(itaeTable([{ label: run.controller, controller: run.controller, itae: runItae(run), runId: run.id }], scenarioName)));
+    if (run.metrics) tables.appendChild(scrollable(metricsTable(run.metrics)));
     result.appendChild(tables);
     const figures = html('<div class="figures"></div>');
     result.appendChild(figures);

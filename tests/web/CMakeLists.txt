@@ -1,0 +1,12 @@
+# The dashboard in real headless Chromium (Debian's /usr/bin/chromium) driven by
+# playwright-core from web/node_modules; screenshots and figures.json land in
+# build/tests/web/. Fails, never skips, when node, chromium or the vendored
+# uPlot is missing (scripts/setup provides all three).
+find_program(NODE_EXECUTABLE NAMES node nodejs)
+if(NOT NODE_EXECUTABLE)
+  set(NODE_EXECUTABLE node)
+endif()
+add_test(NAME web.dashboard
+         COMMAND ${NODE_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/dashboard.test.mjs
+                 $<TARGET_FILE:vesseltune> ${CMAKE_SOURCE_DIR}/web ${CMAKE_CURRENT_BINARY_DIR})
+set_tests_properties(web.dashboard PROPERTIES TIMEOUT 900)
