@@ -247,26 +247,22 @@ paths:
         "404": {$ref: "#/components/responses/Error"}
   /api/tunings:
     post:
-      summary: Start a tuning job (the tuner's spec) on the server's worker pool
-      description: Answers 501 until the tuner (tuning/) is built in.
+      summary: Start a tuning job (the tuner's spec, plus an optional label) on the server's worker pool
+      description: Jobs run --job-workers at a time (default 1), queued beyond that (503 when the queue is full).
       requestBody:
         required: true
         content:
           application/json:
-            schema: {type: object, description: "The tuning spec of docs/tuning.md: controller, scenarios, parameters, objective, algorithm, max_evals, seed, label, ..."}
+            schema: {type: object, description: "The tuning spec of docs/tuning.md (controller, scenarios, parameters, fixed, objective, constraints, algorithm, local_refine, max_evals, max_seconds, seed, threads, keep_runs) and label"}
       responses:
         "202":
-          description: Queued
+          description: Queued (Location is the job's URL)
           content:
             application/json:
-              schema:
-                type: object
-                properties:
-                  id: {type: integer}
+              schema: {$ref: "#/components/schemas/Job"}
         "400": {$ref: "#/components/responses/Error"}
         "401": {$ref: "#/components/responses/Error"}
         "422": {$ref: "#/components/responses/Error"}
-        "501": {$ref: "#/components/responses/Error"}
         "503": {$ref: "#/components/responses/Error"}
     get:
       summary: List tuning jobs, newest first
@@ -324,8 +320,12 @@ paths:
     get:
       summary: Server-Sent Events of the job
       description: |
-        One `state` event on every state change ({"id","state"[,"error"]}) and
-        one `evaluation` event per evaluation; each has an `id:` (1, 2, ...), so
+        One `state` event on every state change ({"id","state"[,"error"]}),
+        `baseline` ({"objective","params"} at the defaults), `stage`
+        ({"stage","algorithm","budget_end"}) and one `evaluation` event per
+        evaluation (index, stage, params, objective, feasible, diverged,
+        best_index, best_objective, scenarios, progress {done, budget,
+        best_objective, elapsed_seconds, eta_seconds}); each has an `id:` (1, 2, ...), so
         a client reconnecting with Last-Event-ID (or ?after=N) continues after
         it. A `: heartbeat` comment line comes when nothing happened for 10 s.
         The stream ends after the job's final state. A job not running in this
@@ -366,16 +366,19 @@ paths:
   /api/tunings/{id}/resume:
     post:
       summary: Resume an interrupted job from its stored evaluations
-      description: 409 unless the job is interrupted; 501 until the tuner is built in.
+      description: 409 unless the job is interrupted. The stored evaluations are replayed into the search (none run or counted twice).
       parameters:
         - {$ref: "#/components/parameters/Id"}
       responses:
         "202":
           description: Queued again
+          content:
+            application/json:
+              schema: {$ref: "#/components/schemas/Job"}
         "401": {$ref: "#/components/responses/Error"}
         "404": {$ref: "#/components/responses/Error"}
         "409": {$ref: "#/components/responses/Error"}
-        "501": {$ref: "#/components/responses/Error"}
+        "503": {$ref: "#/components/responses/Error"}
 components:
   securitySchemes:
     bearer: {type: http, scheme: bearer}
@@ -567,7 +570,7 @@ components:
             params: {type: object}
             index: {type: integer}
             run_id: {type: integer, nullable: true}
-        result: {type: object, nullable: true}
+        result: {type: object, nullable: true, description: "at the end: best, baseline {objective}, evaluations, seconds, stop_reason, best_runs (run ids kept for keep_runs best)"}
         links: {type: object}
     Evaluation:
       type: object

@@ -168,7 +168,17 @@ ApiContext::ApiContext(ServerOptions o)
       access_log(options.access_log) {
   if (!options.web_dir.empty()) web = std::make_unique<StaticFiles>(options.web_dir);
   // Opens this thread's connection: the migration runs and a bad file fails here, before binding.
-  db.Get().RecoverInterruptedJobs();
+  db::Database& database = db.Get();
+  database.RecoverInterruptedJobs();
+  // Jobs still queued were queued by a server that is gone (only the server
+  // queues): they become interrupted too, so they can be resumed or cancelled.
+  db::JobQuery queued;
+  queued.status = db::JobStatus::kQueued;
+  queued.limit = db::kMaxPageSize;
+  const db::JobStatus from[] = {db::JobStatus::kQueued};
+  for (const db::JobRow& job : database.ListJobs(queued).items) {
+    database.SetJobStatus(job.id, db::JobStatus::kInterrupted, from);
+  }
   metrics.runs_stored = [this] { return static_cast<long>(db.Get().CountRuns()); };
   metrics.jobs_by_state = [this] {
     std::map<std::string, long> out;

@@ -1,12 +1,14 @@
-// Tuning jobs: listing, state, evaluations and live events from the database
-// and the job pool. Starting and resuming a job need the tuner (tuning/):
-// until it is built in they answer 501 with the standard error body.
+// Tuning jobs: start and resume (on the worker pool, tuning_job.h), cancel,
+// listing, state, evaluations, and live events from the job pool.
 #include <chrono>
 
 #include "db/errors.h"
 #include "http_errors.h"
 #include "http_handlers.h"
 #include "http_request.h"
+#include "run_request.h"
+#include "tuning_job.h"
+#include "tuning_json.h"
 
 namespace vt {
 namespace {
@@ -58,15 +60,17 @@ db::JobRow RequireJob(ApiContext& ctx, int64_t id) {
   return *job;
 }
 
-[[noreturn]] void NoTuner() {
-  throw ApiError(ErrorCode::kNotImplemented, "this build has no tuner (tuning/): tuning jobs cannot be started");
-}
-
 }  // namespace
 
-void HandleCreateTuning(ApiContext&, const Request& req, Response&) {
-  ParseJsonObjectBody(req);  // a malformed body is still a 400
-  NoTuner();
+void HandleCreateTuning(ApiContext& ctx, const Request& req, Response& res) {
+  json body = ParseJsonObjectBody(req);
+  // "label" belongs to the job (GET /api/tunings?label=nightly), the rest is the tuner's spec.
+  const std::string label = LabelFromJson(body.value("label", json()), "label");
+  body.erase("label");
+  const TuningSpec spec = TuningSpecFromJson(body);
+  const int64_t id = SubmitTuningJob(ctx, spec, label);
+  res.set_header("Location", "/api/tunings/" + std::to_string(id));
+  SendJson(res, JobJson(RequireJob(ctx, id)), 202);
 }
 
 void HandleListTunings(ApiContext& ctx, const Request& req, Response& res) {
@@ -137,14 +141,10 @@ void HandleCancelTuning(ApiContext& ctx, const Request& req, Response& res) {
   SendJson(res, {{"id", id}, {"status", "cancelled"}}, 202);
 }
 
-void HandleResumeTuning(ApiContext& ctx, const Request& req, Response&) {
-  const db::JobRow job = RequireJob(ctx, PathId(req, "tuning job"));
-  if (job.status != db::JobStatus::kInterrupted) {
-    throw ApiError(ErrorCode::kConflict,
-                   "only an interrupted job can be resumed; this one is " + std::string(db::ToString(job.status)),
-                   "status");
-  }
-  NoTuner();
+void HandleResumeTuning(ApiContext& ctx, const Request& req, Response& res) {
+  const int64_t id = PathId(req, "tuning job");
+  ResumeTuningJob(ctx, id);
+  SendJson(res, JobJson(RequireJob(ctx, id)), 202);
 }
 
 }  // namespace vt

@@ -33,11 +33,19 @@ class Job {
   void SetState(const std::string& state, const std::string& error = "");
   bool Finished() const;
 
-  void RequestCancel() { cancel_requested_ = true; }
-  void RequestInterrupt() { interrupt_requested_ = true; }
+  void RequestCancel() {
+    cancel_requested_ = true;
+    stop_ = true;
+  }
+  void RequestInterrupt() {
+    interrupt_requested_ = true;
+    stop_ = true;
+  }
   bool cancel_requested() const { return cancel_requested_; }
   bool interrupt_requested() const { return interrupt_requested_; }
-  bool ShouldStop() const { return cancel_requested_ || interrupt_requested_; }
+  bool ShouldStop() const { return stop_; }
+  /// Set by either request: what a worker that polls one flag (the tuner) watches.
+  const std::atomic<bool>& stop_flag() const { return stop_; }
 
   EventLog& events() { return events_; }
 
@@ -48,6 +56,7 @@ class Job {
   std::string state_{"queued"};
   std::atomic<bool> cancel_requested_{false};
   std::atomic<bool> interrupt_requested_{false};
+  std::atomic<bool> stop_{false};
   EventLog events_;
 };
 

@@ -334,10 +334,9 @@ TEST(Api, CancelAndResumeFollowTheJobState) {
   EXPECT_EQ(Body(r)["status"], "cancelled");
   EXPECT_EQ(Body(client->Get(q.c_str()))["status"], "cancelled");
   EXPECT_EQ(Body(client->Post((q + "/cancel").c_str(), "", kJson))["error"]["code"], "conflict");
-  // Resuming needs the tuner; until it is built in the answer is the standard 501 body.
-  auto resume = client->Post((i + "/resume").c_str(), "", kJson);
-  EXPECT_EQ(resume->status, 501);
-  EXPECT_EQ(Body(resume)["error"]["code"], "not_implemented");
+  EXPECT_EQ(client->Post((q + "/resume").c_str(), "", kJson)->status, 409);
+  // An interrupted job can be cancelled for good.
+  EXPECT_EQ(Body(client->Post((i + "/cancel").c_str(), "", kJson))["status"], "cancelled");
 }
 
 TEST(Api, StaticFilesWithTypesAndCaching) {

@@ -78,6 +78,10 @@ std::vector<BadRequest> Table() {
       {"compare parameter out of bounds", "POST", "/api/compare", R"({"scenario":"calm","overrides":{"T":1},"controllers":["pid","open_loop"],"params":{"pid":{"kp_1":-3}}})", 422, "invalid_field", "params.pid.kp_1"},
       {"compare no controllers", "POST", "/api/compare", R"({"scenario":"calm","controllers":[]})", 422, "invalid_field", "controllers"},
       {"tuning malformed", "POST", "/api/tunings", "{", 400, "malformed_json", nullptr},
+      {"tuning unknown controller", "POST", "/api/tunings", R"({"controller":"lqr","scenarios":["calm"]})", 422, "invalid_field", "controller"},
+      {"tuning negative budget", "POST", "/api/tunings", R"({"controller":"pid","scenarios":["calm"],"max_evals":-1})", 422, "invalid_field", "max_evals"},
+      {"tuning label wrong type", "POST", "/api/tunings", R"({"controller":"pid","scenarios":["calm"],"label":3})", 422, "invalid_field", "label"},
+      {"resume a missing job", "POST", "/api/tunings/424242/resume", "", 404, "not_found", nullptr},
       // Size and authorisation.
       {"oversized body", "POST", "/api/runs", RunBody(R"("label":")" + big + "\""), 413, "payload_too_large", nullptr},
       {"missing token", "POST", "/api/runs", RunBody(""), 401, "unauthorized", "Authorization", false},

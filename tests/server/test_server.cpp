@@ -25,10 +25,10 @@ TempDir::~TempDir() {
   std::filesystem::remove_all(path_, ec);
 }
 
-TestServer::TestServer(ServerOptions options) {
+TestServer::TestServer(ServerOptions options, const std::string& db_path) {
   options.host = "127.0.0.1";
   options.port = 0;
-  db_path_ = dir_.path() + "/test.db";
+  db_path_ = db_path.empty() ? dir_.path() + "/test.db" : db_path;
   options.db_path = db_path_;
   options.access_log = "";
   server_ = std::make_unique<ApiServer>(options);

@@ -26,8 +26,9 @@ class TempDir {
 
 class TestServer {
  public:
-  /// host, port, db_path and access_log of `options` are set here.
-  explicit TestServer(ServerOptions options = {});
+  /// host, port, db_path and access_log of `options` are set here; the
+  /// database is `db_path` when given (to restart on the same file), else a fresh one.
+  explicit TestServer(ServerOptions options = {}, const std::string& db_path = "");
   ~TestServer();
 
   int port() const { return port_; }
