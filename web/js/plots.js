@@ -10,7 +10,7 @@ import { downloadBlob, toCsv } from './csv.js';
 
 export const PALETTE = ['#1f77b4', '#d62728', '#2ca02c', '#ff7f0e', '#9467bd', '#8c564b', '#e377c2', '#17becf', '#7f7f7f', '#bcbd22'];
 const REFERENCE_COLOR = '#222';
-const LIMIT_COLOR = '#b00';
+const LIMIT_COLOR = '#8a8a8a';
 const SYNC_KEY = 'vesseltune-time';
 
 /** Width available for a plot inside `el` (at least 280 px for narrow windows). */
@@ -259,18 +259,19 @@ class PlotCard {
  * `limits` [{label, value}] draws horizontal saturation lines.
  */
 export class TimePlot extends PlotCard {
-  constructor(parent, { id, title, xLabel = 't (s)', yLabel, t, lines, limits = [] }) {
+  constructor(parent, { id, title, xLabel = 't (s)', yLabel, t, lines, limits = [], logY = false }) {
     super(parent, title, id);
     this.t = t;
     this.lines = lines.concat(limits.map((l) => ({
-      label: l.label, values: new Float64Array(t.length).fill(l.value), color: LIMIT_COLOR, dash: [6, 4], width: 1,
+      label: l.label, values: new Float64Array(t.length).fill(l.value), color: LIMIT_COLOR, dash: [3, 3], width: 1.5,
     })));
     const w = widthOf(this.card);
     const opts = {
       width: w,
       height: this.height(w),
       cursor: { sync: { key: SYNC_KEY }, drag: { x: true, y: false } },
-      scales: { x: { time: false } },
+      // logY: objectives spanning decades (a diverged candidate's penalty beside good ones).
+      scales: { x: { time: false }, ...(logY ? { y: { distr: 3 } } : {}) },
       axes: [
         { label: xLabel, labelSize: 16, size: 36 },
         { label: yLabel, labelSize: 18, size: 62, values: (u, ticks) => ticks.map(fmt) },

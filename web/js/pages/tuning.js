@@ -182,6 +182,7 @@ export function mount(main, query) {
         xLabel: 'evaluation',
         yLabel: 'objective',
         t: xs,
+        logY: obj.every((v) => v > 0),
         lines: [
           { label: 'objective', values: obj, color: PALETTE[0], pointsOnly: true },
           { label: 'best so far', values: best, color: PALETTE[1], width: 2 },
@@ -218,7 +219,7 @@ export function mount(main, query) {
     job = { ...job, ...j };
     const st = job.status;
     const done = Math.max(job.evaluations ?? 0, evaluations.length);
-    const total = job.spec?.max_evals ?? '?';
+    const total = job.budget ?? job.spec?.max_evals ?? '?';
     const bestObj = job.best?.objective;
     page.querySelector('.job-title').textContent = `Job ${job.id}: ${job.spec?.controller ?? ''}`;
     const status = page.querySelector('.job-status');
@@ -277,7 +278,11 @@ export function mount(main, query) {
       addEvaluation(data.evaluation || data);
       // The best so far comes with the event when the server sends it, else from our own list.
       const own = evaluations.reduce((b, e) => (Number.isFinite(e.objective) && (!b || e.objective < b.objective) ? e : b), null);
-      showJob({ best: data.best ?? (own && { objective: own.objective, params: own.params }), evaluations: data.evaluations ?? evaluations.length });
+      showJob({
+        best: own && { objective: own.objective, params: own.params },
+        evaluations: data.progress?.done ?? evaluations.length,
+        ...(data.progress?.budget ? { budget: data.progress.budget } : {}),
+      });
     };
     const onState = async (ev) => {
       const data = JSON.parse(ev.data);
