@@ -161,7 +161,8 @@ function homeRanges(seriesList, equal) {
   if (!Number.isFinite(x0)) return { x: [-1, 1], y: [-1, 1] };
   const pad = (lo, hi, span) => {
     const c = (lo + hi) / 2;
-    const w = Math.max(span, Math.abs(c) * 1e-6, 1e-9) * 1.08;
+    // All points at one value (a parameter the search has not moved yet): show ±10 % around it.
+    const w = span > Math.abs(c) * 1e-9 ? span * 1.08 : (Math.abs(c) * 0.2 || 1);
     return [c - w / 2, c + w / 2];
   };
   if (equal) {
