@@ -174,6 +174,19 @@ test('Run page: a run on paper-case1 draws the trajectory and an ITAE table equa
   const paper = await page.$$eval('table.itae td.paper', (tds) => tds.map((td) => td.dataset.value));
   if (controllerName === 'tlc') assert.deepEqual(paper.map(Number), [2.991, 2.643, 0.102], "the paper's Table 3 beside ours");
   await shot('run-1280x800');
+
+  // Figure: the dashboard's own files as this browser received them (compressed
+  // as the server chose, headers included) and decoded.
+  const assets = await page.evaluate(() => performance.getEntriesByType('resource')
+    .filter((r) => !new URL(r.name).pathname.startsWith('/api/'))
+    .map((r) => ({ path: new URL(r.name).pathname, transfer: r.transferSize, decoded: r.decodedBodySize })));
+  figures.served_assets = {
+    files: assets.length,
+    decoded_bytes: assets.reduce((n, a) => n + a.decoded, 0),
+    transferred_bytes: assets.reduce((n, a) => n + a.transfer, 0),
+    list: assets,
+  };
+  console.log(`# figure: ${assets.length} static files, ${figures.served_assets.decoded_bytes} B decoded, ${figures.served_assets.transferred_bytes} B transferred`);
 });
 
 async function download(selector) {
