@@ -177,7 +177,7 @@ test('Run page: a run on paper-case1 draws the trajectory and an ITAE table equa
 
   // Figure: the dashboard's own files as this browser received them (compressed
   // as the server chose, headers included) and decoded.
-  const assets = await page.evaluate(() => performance.getEntriesByType('resource')
+  const assets = await page.evaluate(() => [...performance.getEntriesByType('navigation'), ...performance.getEntriesByType('resource')]
     .filter((r) => !new URL(r.name).pathname.startsWith('/api/'))
     .map((r) => ({ path: new URL(r.name).pathname, transfer: r.transferSize, decoded: r.decodedBodySize })));
   figures.served_assets = {
