@@ -14,9 +14,13 @@ ParamSchema AdsmcController::Schema() {
   const char* unit_s[3] = {"m/s", "m/s", "rad/s"};
   const char* unit_k[3] = {"N", "N", "N m"};
   const char* unit_g[3] = {"N/m", "N/m", "N m/rad"};
-  // Boundary layers: the layer's equivalent gain k_max / (phi m) stays below
-  // ~0.7 / h at h = 0.01 s on CyberShip II, so the sampled loop does not chatter.
-  const double phi[3] = {0.02, 0.02, 0.05};
+  // Boundary layers at the edge of what the sampled loop supports: inside the
+  // layer the switching term is the linear gain k_max / phi, and its bandwidth
+  // k_max / (phi m) is held at 1 / h (h = 0.01 s, CyberShip II). Twice that
+  // chatters (docs/controllers.md); wider layers leave a larger residual.
+  const VesselParams model;
+  const double m[3] = {model.m11, model.m22, model.m33};
+  constexpr double kStudyStep = 0.01, kMaxGain = 10.0;
   ParamSchema s;
   for (int j = 0; j < 3; ++j) {
     const std::string n = std::to_string(j + 1);
@@ -29,8 +33,8 @@ ParamSchema AdsmcController::Schema() {
     s.push_back({"gamma_" + n, 100.0, 0.0, 1e4, std::string(unit_g[j]),
                  "adaptation rate of the switching gain, k_hat_dot = gamma |s|, " + a, true, false});
     s.push_back({"k0_" + n, 0.0, 0.0, 100.0, unit_k[j], "initial switching gain k_hat(0), " + a, false, false});
-    s.push_back({"kmax_" + n, 10.0, 0.0, 1e3, unit_k[j], "upper bound of the switching gain, " + a, true, false});
-    s.push_back({"phi_" + n, phi[j], 1e-4, 10.0, unit_s[j], "boundary-layer width of sat(s / phi), " + a, true,
+    s.push_back({"kmax_" + n, kMaxGain, 0.0, 1e3, unit_k[j], "upper bound of the switching gain, " + a, true, false});
+    s.push_back({"phi_" + n, kMaxGain * kStudyStep / m[j], 1e-4, 10.0, unit_s[j], "boundary-layer width of sat(s / phi), " + a, true,
                  true});
   }
   s.push_back({"t_f", 1.0 / b.k_pd, 1e-3, 10.0, "s",

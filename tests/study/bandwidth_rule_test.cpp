@@ -6,6 +6,7 @@
 
 #include "engine/controller_registry.h"
 #include "engine/controllers/bandwidth_rule.h"
+#include "engine/scenario.h"
 
 namespace vt {
 namespace {
@@ -46,6 +47,16 @@ TEST(BandwidthRule, AdsmcGetsBothBandwidthsAndThePseudoDifferentiatorsFilter) {
     EXPECT_DOUBLE_EQ(Default("adsmc", "k2_" + N(j)), b.w2[j]);
   }
   EXPECT_DOUBLE_EQ(Default("adsmc", "t_f"), 1.0 / b.k_pd);
+}
+
+TEST(BandwidthRule, AdsmcBoundaryLayerHoldsItsLinearGainAtOneOverTheStudyStep) {
+  const VesselParams v;
+  const double m[3] = {v.m11, v.m22, v.m33};
+  const double h = FindScenario("paper-case1").h;
+  for (int j = 0; j < 3; ++j) {
+    const double layer_bandwidth = Default("adsmc", "kmax_" + N(j)) / (Default("adsmc", "phi_" + N(j)) * m[j]);
+    EXPECT_NEAR(layer_bandwidth * h, 1.0, 1e-12) << "axis " << j;
+  }
 }
 
 TEST(BandwidthRule, PidClosedLoopHasTheKinematicPoleAndTheKineticPair) {
