@@ -115,7 +115,7 @@ std::string ComparisonTable(const std::vector<StudyRun>& runs) {
                     Cell(values[i][0], ratio[i][0]).c_str(), Cell(values[i][1], ratio[i][1]).c_str(),
                     Cell(values[i][2], ratio[i][2]).c_str());
       out += line;
-      if (with_sum) out += " " + Cell(sums[i], sum_ratio[i]);
+      if (with_sum) out.append(" ").append(Cell(sums[i], sum_ratio[i]));
       out += runs[i].result.metrics.diverged ? "  DIVERGED\n" : "\n";
     }
   }
