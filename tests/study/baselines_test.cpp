@@ -7,6 +7,7 @@
 #include <cmath>
 
 #include "engine/controller_registry.h"
+#include "engine/metrics.h"
 #include "engine/simulator.h"
 
 namespace vt {
@@ -102,6 +103,49 @@ TEST(Adsmc, BoundaryLayerShrinksChatteringAgainstANarrowOne) {
   const Metrics mw = Simulate(s, *wide, options).metrics;
   const Metrics mn = Simulate(s, *narrow, options).metrics;
   for (int a = 0; a < 3; ++a) EXPECT_LT(mw.total_variation[a], mn.total_variation[a]) << "axis " << a;
+}
+
+}  // namespace
+}  // namespace vt
+
+namespace vt {
+namespace {
+
+// The backstepping design's Lyapunov function, rebuilt from the record:
+// V = z1'z1/2 + z0'KI z0/2 + z2'z2/2 must fall at exactly
+// V_dot = -z1'K1 z1 - z2'K2 z2 on the nominal plant. A wrong sign or a missing
+// term in the analytic alpha_dot or in the coupling term shows as a cross term
+// z1'z2 in the measured rate.
+TEST(Backstepping, LyapunovFunctionFallsAtTheDesignedRateOnTheNominalPlant) {
+  Scenario s = FindScenario("calm");
+  s.eta0 = Vec3(0.1, -0.1, 0.05);  // small enough that nothing saturates
+  s.T = 60.0;
+  auto ctl = MakeController({"backstepping", {}, {}});
+  const SimResult r = Simulate(s, *ctl);
+  ASSERT_EQ(r.metrics.saturated_fraction, (Axis3{0.0, 0.0, 0.0}));
+  const ParamValues p = ParamValues::Resolve(FindController("backstepping").schema, {});
+  const Vec3 k1(p.Get("k1_1"), p.Get("k1_2"), p.Get("k1_3"));
+  const Vec3 ki(p.Get("ki_1"), p.Get("ki_2"), p.Get("ki_3"));
+  const Vec3 k2(p.Get("k2_1"), p.Get("k2_2"), p.Get("k2_3"));
+  const Record& rec = r.record;
+  Vec3 z0 = Vec3::Zero();
+  std::vector<double> v, designed_rate;
+  for (size_t i = 0; i < rec.samples; ++i) {
+    const Vec3 eta(rec[kX][i], rec[kY][i], rec[kPsi][i]);
+    const Vec3 e = -TrackingError(Vec3(rec[kXd][i], rec[kYd][i], rec[kPsid][i]), eta);
+    const Vec3 z1 = RotationJ(eta(2)).transpose() * e;
+    const Vec3 z2 = Vec3(rec[kU][i], rec[kV][i], rec[kR][i]) - Vec3(rec[kUc][i], rec[kVc][i], rec[kRc][i]);
+    v.push_back(0.5 * (z1.squaredNorm() + z0.dot(ki.cwiseProduct(z0)) + z2.squaredNorm()));
+    designed_rate.push_back(-(z1.dot(k1.cwiseProduct(z1)) + z2.dot(k2.cwiseProduct(z2))));
+    z0 += z1 * s.h;  // the controller's own integration
+  }
+  double worst = 0.0;
+  for (size_t i = 1; i + 1 < v.size(); ++i) {
+    const double measured_rate = (v[i + 1] - v[i - 1]) / (2.0 * s.h);
+    worst = std::max(worst, std::abs(measured_rate - designed_rate[i]) / std::abs(designed_rate[i]));
+  }
+  EXPECT_LT(worst, 0.02) << "measured dV/dt against -z1'K1 z1 - z2'K2 z2 (0.6% at h = 0.01 s)";
+  EXPECT_LT(v.back(), 0.05 * v.front());
 }
 
 }  // namespace
