@@ -19,5 +19,7 @@ int RunScenarios(int argc, char** argv);
 int RunControllers(int argc, char** argv);
 int RunCompare(int argc, char** argv);
 int RunReproduce(int argc, char** argv);
+int RunRuns(int argc, char** argv);
+int RunTune(int argc, char** argv);
 
 }  // namespace vt
