@@ -114,16 +114,23 @@ namespace {
 // The backstepping design's Lyapunov function, rebuilt from the record:
 // V = z1'z1/2 + z0'KI z0/2 + z2'z2/2 must fall at exactly
 // V_dot = -z1'K1 z1 - z2'K2 z2 on the nominal plant. A wrong sign or a missing
-// term in the analytic alpha_dot or in the coupling term shows as a cross term
-// z1'z2 in the measured rate.
+// term in the analytic alpha_dot or in the coupling term adds a cross term
+// z1'z2 to the rate, and V(t) drifts from V(0) + int V_dot dt.
 TEST(Backstepping, LyapunovFunctionFallsAtTheDesignedRateOnTheNominalPlant) {
   Scenario s = FindScenario("calm");
-  s.eta0 = Vec3(0.1, -0.1, 0.05);  // small enough that nothing saturates
-  s.T = 60.0;
-  auto ctl = MakeController({"backstepping", {}, {}});
+  s.reference.rate = 0.1;             // a brisker turn than the paper's, so S(r) terms matter
+  s.eta0 = Vec3(0.02, -0.02, 0.01);  // small enough that nothing saturates,
+  s.nu0 = Vec3(0.25, 0.0, 0.1);      // moving with the reference (J^T eta_d_dot at t = 0)
+  s.T = 30.0;
+  s.h = 0.001;  // the zero-order hold's deviation from continuous time shrinks with h
+  // Fixed gains, so the check does not move with tlc's defaults.
+  const std::map<std::string, double> gains = {{"k1_1", 2.0}, {"k1_2", 2.0}, {"k1_3", 2.0}, {"ki_1", 1.0},
+                                               {"ki_2", 1.0}, {"ki_3", 1.0}, {"k2_1", 4.0}, {"k2_2", 4.0},
+                                               {"k2_3", 4.0}};
+  auto ctl = MakeController({"backstepping", gains, {}});
   const SimResult r = Simulate(s, *ctl);
   ASSERT_EQ(r.metrics.saturated_fraction, (Axis3{0.0, 0.0, 0.0}));
-  const ParamValues p = ParamValues::Resolve(FindController("backstepping").schema, {});
+  const ParamValues p = ParamValues::Resolve(FindController("backstepping").schema, gains);
   const Vec3 k1(p.Get("k1_1"), p.Get("k1_2"), p.Get("k1_3"));
   const Vec3 ki(p.Get("ki_1"), p.Get("ki_2"), p.Get("ki_3"));
   const Vec3 k2(p.Get("k2_1"), p.Get("k2_2"), p.Get("k2_3"));
@@ -139,12 +146,13 @@ TEST(Backstepping, LyapunovFunctionFallsAtTheDesignedRateOnTheNominalPlant) {
     designed_rate.push_back(-(z1.dot(k1.cwiseProduct(z1)) + z2.dot(k2.cwiseProduct(z2))));
     z0 += z1 * s.h;  // the controller's own integration
   }
-  double worst = 0.0;
-  for (size_t i = 1; i + 1 < v.size(); ++i) {
-    const double measured_rate = (v[i + 1] - v[i - 1]) / (2.0 * s.h);
-    worst = std::max(worst, std::abs(measured_rate - designed_rate[i]) / std::abs(designed_rate[i]));
+  // V(t) - V(0) against the integral of the designed rate (trapezoid rule).
+  double worst = 0.0, integral = 0.0;
+  for (size_t i = 1; i < v.size(); ++i) {
+    integral += 0.5 * s.h * (designed_rate[i - 1] + designed_rate[i]);
+    worst = std::max(worst, std::abs(v[i] - v.front() - integral) / v.front());
   }
-  EXPECT_LT(worst, 0.02) << "measured dV/dt against -z1'K1 z1 - z2'K2 z2 (0.6% at h = 0.01 s)";
+  EXPECT_LT(worst, 0.005) << "V(t) - V(0) against int -z1'K1 z1 - z2'K2 z2 dt, relative to V(0) (0.0023 measured)";
   EXPECT_LT(v.back(), 0.05 * v.front());
 }
 
