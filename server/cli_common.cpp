@@ -1,5 +1,6 @@
 #include "cli_common.h"
 
+#include <algorithm>
 #include <fstream>
 #include <sstream>
 
@@ -67,7 +68,11 @@ ControllerConfig ControllerConfigFromArgs(const Args& args, const std::string& c
   config.name = controller;
   if (args.Has("params")) {
     json j = ReadJsonFile(args.Get("params"), "--params");
-    if (j.is_object() && j.contains(controller) && j[controller].is_object()) j = j[controller];
+    // Keyed by controller when every value is an object: a controller the
+    // file does not name keeps its defaults (compare/reproduce run several).
+    const bool keyed = j.is_object() && !j.empty() &&
+                       std::all_of(j.begin(), j.end(), [](const json& v) { return v.is_object(); });
+    if (keyed) j = j.contains(controller) ? j[controller] : json::object();
     if (j.is_object() && j.contains("tau_table")) {
       config.tau_table = TauTableFromJson(j["tau_table"], "tau_table");
       j.erase("tau_table");

@@ -20,7 +20,8 @@ Scenario ScenarioFromArgs(const Args& args);
 /// A built-in scenario name or a scenario JSON file (*.json); errors name `field`.
 Scenario ScenarioFromValue(const std::string& value, const std::string& field);
 /// Parameters for `controller`: the --params file, then each --param.
-/// The file may be {"name": value} or {"controller_name": {...}} keyed by controller.
+/// The file may be {"name": value} or {"controller_name": {...}} keyed by controller
+/// (every value an object); a controller a keyed file does not name keeps its defaults.
 ControllerConfig ControllerConfigFromArgs(const Args& args, const std::string& controller);
 
 /// Reads a whole file as JSON; ConfigError(field) when missing or malformed.

@@ -6,7 +6,7 @@
 #include <iostream>
 
 #include "cli.h"
-#include "cli_args.h"
+#include "cli_common.h"
 #include "engine/config_error.h"
 #include "paper_figures.h"
 #include "reproduction.h"
@@ -18,6 +18,8 @@ int RunReproduce(int argc, char** argv) {
       {"json", false, false, "print one JSON object instead of the tables"},
       {"out", true, false, "write the time series of Figs. 4-13 as CSV files into this directory"},
       {"record-every", true, false, "with --out: keep every k-th sample (default 1)"},
+      {"params", true, false,
+       "JSON file of parameters keyed by controller, e.g. {\"tlc\": {\"lag_comp\": 1}} (default: all defaults)"},
   };
   const Args args(argc, argv, 2, specs);
   if (args.Has("help")) {
@@ -33,8 +35,18 @@ int RunReproduce(int argc, char** argv) {
   if (every < 1 || every > 1'000'000) throw ConfigError("--record-every", "must be in [1, 1000000]");
   options.record_every = static_cast<int>(every);
 
+  std::vector<StudyJob> jobs = ReproductionJobs();
+  std::string overrides;
+  for (StudyJob& job : jobs) {
+    job.config = ControllerConfigFromArgs(args, job.config.name);
+    if (job.scenario.name != jobs.front().scenario.name) continue;
+    for (const auto& [key, value] : job.config.params) {
+      overrides += (overrides.empty() ? "" : ", ") + job.config.name + "." + key + " = " + FormatNumber(value);
+    }
+  }
+
   const auto start = std::chrono::steady_clock::now();
-  const std::vector<StudyRun> runs = RunStudy(ReproductionJobs(), options);
+  const std::vector<StudyRun> runs = RunStudy(jobs, options);
   const double wall_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
   std::vector<std::string> written;
   if (args.Has("out")) written = WritePaperFigures(args.Get("out"), runs, "--out");
@@ -47,6 +59,7 @@ int RunReproduce(int argc, char** argv) {
     out["files"] = written;
     std::cout << out.dump() << "\n";
   } else {
+    std::printf("configuration: %s\n\n", overrides.empty() ? "every controller at its defaults" : overrides.c_str());
     std::cout << ReproductionTable(runs);
     std::printf("%zu runs in %.1f ms%s\n", runs.size(), wall_ms, diverged ? " (some DIVERGED)" : "");
     for (const std::string& f : written) std::printf("wrote %s\n", f.c_str());

@@ -92,6 +92,23 @@ class Reproduce(unittest.TestCase):
             self.assertEqual(len(lines), 1 + 301)
 
 
+class ReproduceWithOverrides(unittest.TestCase):
+    def test_params_keyed_by_controller_override_only_the_named_one(self):
+        with tempfile.TemporaryDirectory() as d:
+            path = os.path.join(d, "p.json")
+            with open(path, "w") as f:
+                json.dump({"tlc": {"lag_comp": 1}}, f)
+            p = run("reproduce", "--params", path, "--json")
+            self.assertEqual(p.returncode, 0, p.stderr)
+            case = json.loads(p.stdout)["cases"]["paper-case1"]["controllers"]
+            self.assertEqual(case["tlc"]["params"]["lag_comp"], 1)
+            p = run("reproduce", "--params", path)
+            self.assertEqual(p.returncode, 0, p.stderr)
+            self.assertTrue(p.stdout.startswith("configuration: tlc.lag_comp = 1\n"))
+        p = run("reproduce")
+        self.assertTrue(p.stdout.startswith("configuration: every controller at its defaults\n"))
+
+
 class Compare(unittest.TestCase):
     def test_json_ratios_and_csv_dir(self):
         with tempfile.TemporaryDirectory() as d:
