@@ -13,7 +13,7 @@
 /// stays h1, and the reference is interpolated linearly from eta_d(k-1) to
 /// eta_d(k) over the sub-steps (held, the deadbeat NTD would settle on each
 /// stair within the sample and its derivative would drop to 0). The ramp delay
-/// is then h + 2 h1 instead of 2 h. With h1 = h (the default) this is exactly
+/// is then h + h1 (measured, tests/tlc/reference_filter_test.cpp) instead of 2 h. With h1 = h (the default) this is exactly
 /// eq. (18), one step per sample on eta_d(k).
 #include "../types.h"
 

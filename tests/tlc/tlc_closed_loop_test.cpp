@@ -1,0 +1,183 @@
+// tlc on the paper's cases with the default gains (docs/model.md, "Table 2"):
+// bounded, accurate, estimating, better than pid; the schema and its rules.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstring>
+
+#include "engine/config_error.h"
+#include "engine/controller_registry.h"
+#include "engine/simulator.h"
+#include "engine/tlc/tlc_controller.h"
+#include "engine/tlc/tuning_rules.h"
+
+namespace vt {
+namespace {
+
+SimResult Simulated(const std::string& scenario, const std::string& controller = "tlc",
+              std::map<std::string, double> params = {}) {
+  auto ctl = MakeController({controller, std::move(params), {}});
+  return Simulate(FindScenario(scenario), *ctl);
+}
+
+double Sum(const Axis3& a) { return a[0] + a[1] + a[2]; }
+
+// RMS over t >= t0 of (estimate - truth) of the lumped uncertainty, per axis:
+// the ESO's d_hat plus the NN's v_n against the true d + theta F1.
+Vec3 LumpedEstimateRms(const Record& r, double t0) {
+  Vec3 sum = Vec3::Zero();
+  long n = 0;
+  for (size_t i = 0; i < r.samples; ++i) {
+    if (r[kT][i] < t0) continue;
+    for (int a = 0; a < 3; ++a) {
+      const double est = r.channels[kDhat1 + a][i] + r.channels[kXihat1 + a][i];
+      const double truth = r.channels[kD1 + a][i] + r.channels[kXi1 + a][i];
+      sum(a) += (est - truth) * (est - truth);
+    }
+    ++n;
+  }
+  return (sum / static_cast<double>(n)).cwiseSqrt();
+}
+
+Vec3 Rms(const Record& r, Channel first, double t0) {
+  Vec3 sum = Vec3::Zero();
+  long n = 0;
+  for (size_t i = 0; i < r.samples; ++i) {
+    if (r[kT][i] < t0) continue;
+    for (int a = 0; a < 3; ++a) sum(a) += r.channels[first + a][i] * r.channels[first + a][i];
+    ++n;
+  }
+  return (sum / static_cast<double>(n)).cwiseSqrt();
+}
+
+void ExpectBoundedAndAccurate(const SimResult& r) {
+  EXPECT_FALSE(r.metrics.diverged);
+  EXPECT_TRUE(r.final_state.allFinite());
+  for (size_t i = 0; i < r.record.samples; ++i) {
+    for (Channel c : {kU, kV, kR, kZeta1, kPhiHat, kOmegaHat1}) ASSERT_TRUE(std::isfinite(r.record[c][i]));
+    ASSERT_LT(std::abs(r.record[kU][i]) + std::abs(r.record[kV][i]), 2.0) << "t = " << r.record[kT][i];
+  }
+  // Required: below 0.05 m and 0.05 rad after 60 s. Measured: 1.0e-3 m (x, y)
+  // and 4.1e-4 rad (psi), nearly all of it the NTD's lag.
+  EXPECT_LT(r.metrics.max_error_after_settle[0], 1.2e-3);
+  EXPECT_LT(r.metrics.max_error_after_settle[1], 1.2e-3);
+  EXPECT_LT(r.metrics.max_error_after_settle[2], 5e-4);
+}
+
+TEST(TlcClosedLoop, PaperCase1IsBoundedAccurateAndEstimatesTheLumpedDisturbance) {
+  const SimResult r = Simulated("paper-case1");
+  ExpectBoundedAndAccurate(r);
+  const Vec3 rms = LumpedEstimateRms(r.record, 60.0);
+  const Vec3 size = Rms(r.record, kD1, 60.0);
+  // Measured RMS errors [2.5e-4, 3.7e-4, 1.2e-3] m/s^2 against signals of RMS [0.021, 0.016, 0.186].
+  EXPECT_LT(rms(0), 4e-4);
+  EXPECT_LT(rms(1), 5e-4);
+  EXPECT_LT(rms(2), 1.6e-3);
+  for (int a = 0; a < 3; ++a) EXPECT_LT(rms(a), 0.025 * size(a)) << a;
+}
+
+TEST(TlcClosedLoop, PaperCase2IsBoundedAccurateAndEstimatesTheLumpedDisturbance) {
+  const SimResult r = Simulated("paper-case2");
+  ExpectBoundedAndAccurate(r);
+  const Vec3 rms = LumpedEstimateRms(r.record, 60.0);
+  const Vec3 size = Rms(r.record, kD1, 60.0);
+  // Measured RMS errors [2.0e-3, 3.7e-3, 1.1e-2] m/s^2 against signals of RMS [0.21, 0.16, 1.86].
+  EXPECT_LT(rms(0), 3e-3);
+  EXPECT_LT(rms(1), 5e-3);
+  EXPECT_LT(rms(2), 1.5e-2);
+  for (int a = 0; a < 3; ++a) EXPECT_LT(rms(a), 0.025 * size(a)) << a;
+}
+
+TEST(TlcClosedLoop, ItaeMatchesTheMeasuredFiguresOfDocsReproduction) {
+  // docs/reproduction.md: against eta_d the NTD's two-sample lag dominates.
+  const Metrics c1 = Simulated("paper-case1").metrics, c2 = Simulated("paper-case2").metrics;
+  const double measured1[3] = {27.61, 31.44, 18.21}, filtered1[3] = {0.583, 0.709, 0.323};
+  const double measured2[3] = {28.14, 40.71, 18.47}, filtered2[3] = {1.931, 10.65, 1.584};
+  for (int a = 0; a < 3; ++a) {
+    EXPECT_NEAR(c1.itae[a], measured1[a], 0.02 * measured1[a]) << a;
+    EXPECT_NEAR(c1.itae_vs_filtered[a], filtered1[a], 0.05 * filtered1[a]) << a;
+    EXPECT_NEAR(c2.itae[a], measured2[a], 0.02 * measured2[a]) << a;
+    EXPECT_NEAR(c2.itae_vs_filtered[a], filtered2[a], 0.05 * filtered2[a]) << a;
+  }
+}
+
+TEST(TlcClosedLoop, BeatsPidOnTheItaeSumInBothCases) {
+  for (const char* scenario : {"paper-case1", "paper-case2"}) {
+    const double tlc = Sum(Simulated(scenario).metrics.itae), pid = Sum(Simulated(scenario, "pid").metrics.itae);
+    EXPECT_LT(tlc, 0.1 * pid) << scenario << ": tlc " << tlc << ", pid " << pid;
+  }
+}
+
+TEST(TlcClosedLoop, TwoRunsAreBitIdentical) {
+  const SimResult a = Simulated("paper-case2"), b = Simulated("paper-case2");
+  for (int c = 0; c < kChannelCount; ++c) {
+    ASSERT_EQ(0, std::memcmp(a.record.channels[c].data(), b.record.channels[c].data(),
+                             a.record.samples * sizeof(double)))
+        << ChannelNames()[c];
+  }
+}
+
+TEST(TlcClosedLoop, TelemetryIsRecorded) {
+  const SimResult r = Simulated("paper-case2");
+  const Record& rec = r.record;
+  // eta_d* starts on eta_d and is the two-sample-delayed reference afterwards.
+  EXPECT_EQ(rec[kXf][0], rec[kXd][0]);
+  EXPECT_NEAR(rec[kXf][5000], rec[kXd][4998], 1e-12);
+  EXPECT_GT(Rms(rec, kUc, 0.0).norm(), 0.0);     // nu*
+  EXPECT_GT(Rms(rec, kDhat1, 60.0).norm(), 0.1);  // d_hat
+  EXPECT_GT(Rms(rec, kZeta1, 0.0).norm(), 0.0);  // zeta moved during the saturated start
+  double phi_max = 0.0, omega_max = 0.0;
+  for (size_t i = 0; i < rec.samples; ++i) {
+    phi_max = std::max(phi_max, rec[kPhiHat][i]);
+    omega_max = std::max(omega_max, rec[kOmegaHat2][i]);
+  }
+  EXPECT_GT(phi_max, 0.0);
+  EXPECT_GT(omega_max, 0.0);
+}
+
+TEST(TlcSchema, DefaultsObeyTheBandwidthRuleOfSectionVA) {
+  const ParamValues defaults = ParamValues::Resolve(TlcController::Schema(), {});
+  EXPECT_TRUE(tlc::SatisfiesTuningRules(defaults));
+  EXPECT_DOUBLE_EQ(tlc::MinBandwidthRatio(defaults), 4.0);
+  for (const tlc::BandwidthPair& p : tlc::kBandwidthPairs) {
+    EXPECT_GE(defaults.Get(p.kinetic), tlc::kMinBandwidthRatio * defaults.Get(p.kinematic)) << p.kinetic;
+  }
+  const ParamValues slow = ParamValues::Resolve(TlcController::Schema(), {{"omega_22", 2.0}});
+  EXPECT_FALSE(tlc::SatisfiesTuningRules(slow));
+  EXPECT_DOUBLE_EQ(tlc::MinBandwidthRatio(slow), 2.0);
+}
+
+TEST(TlcSchema, EveryParameterIsDocumentedWithBoundsAndLogScaleOnlyOnPositiveRanges) {
+  const ParamSchema s = TlcController::Schema();
+  EXPECT_GE(s.size(), 40u);
+  for (const ParamSpec& p : s) {
+    EXPECT_FALSE(p.doc.empty()) << p.name;
+    EXPECT_LE(p.min, p.default_value) << p.name;
+    EXPECT_GE(p.max, p.default_value) << p.name;
+    if (p.log_scale) {
+      EXPECT_GT(p.min, 0.0) << p.name;
+    }
+  }
+  for (const char* name : {"omega_11", "xi_23", "beta1", "gamma1", "kappa", "gamma2", "gamma", "k_zeta", "k_s",
+                           "sigma", "r1", "h1", "ntd", "eso", "nn", "robust", "aux"}) {
+    EXPECT_NE(FindParam(s, name), nullptr) << name;
+  }
+}
+
+TEST(TlcSchema, SwitchesAndCountsRejectFractionsNamingTheField) {
+  auto field = [](std::map<std::string, double> p) {
+    try {
+      MakeController({"tlc", std::move(p), {}});
+    } catch (const ConfigError& e) {
+      return e.field();
+    }
+    return std::string("<no error>");
+  };
+  EXPECT_EQ(field({{"eso", 0.5}}), "params.eso");
+  EXPECT_EQ(field({{"nn_nodes", 2.5}}), "params.nn_nodes");
+  EXPECT_EQ(field({{"beta1", -1.0}}), "params.beta1");
+  EXPECT_EQ(field({{"omega_11", std::nan("")}}), "params.omega_11");
+}
+
+}  // namespace
+}  // namespace vt
