@@ -19,9 +19,9 @@ void BM_Step(benchmark::State& state, const std::string& controller, bool record
     steps += r.metrics.steps;
     benchmark::DoNotOptimize(r.metrics.itae);
   }
+  // Inverted rate of steps/1e9: (CPU) seconds per 1e-9 steps = ns per step.
   state.counters["ns_per_step"] =
-      benchmark::Counter(static_cast<double>(steps), benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
-  state.counters["ns_per_step"] = state.counters["ns_per_step"].value * 1e9;
+      benchmark::Counter(static_cast<double>(steps) * 1e-9, benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
 }
 
 int Register() {
