@@ -19,6 +19,10 @@ struct Sums {
 };
 
 Sums Case2(std::map<std::string, double> params) {
+  // The faithful reference filter unless a row says otherwise, so the table's
+  // rows stay what they say if a default changes.
+  params.try_emplace("lag_comp", 0);
+  params.try_emplace("ref_bypass", 0);
   SimOptions options;
   options.record = false;
   auto ctl = MakeController({"tlc", std::move(params), {}});

@@ -22,6 +22,10 @@ SimResult Simulated(const std::string& scenario, const std::string& controller =
 
 double Sum(const Axis3& a) { return a[0] + a[1] + a[2]; }
 
+// The faithful reference filter (the default): lag_comp = ref_bypass = 0, stated
+// so that these figures stay what they say if a default changes.
+const std::map<std::string, double> kFaithful = {{"lag_comp", 0}, {"ref_bypass", 0}};
+
 // RMS over t >= t0 of (estimate - truth) of the lumped uncertainty, per axis:
 // the ESO's d_hat plus the NN's v_n against the true d + theta F1.
 Vec3 LumpedEstimateRms(const Record& r, double t0) {
@@ -90,7 +94,8 @@ TEST(TlcClosedLoop, PaperCase2IsBoundedAccurateAndEstimatesTheLumpedDisturbance)
 
 TEST(TlcClosedLoop, ItaeMatchesTheMeasuredFiguresOfDocsReproduction) {
   // docs/reproduction.md: against eta_d the NTD's two-sample lag dominates.
-  const Metrics c1 = Simulated("paper-case1").metrics, c2 = Simulated("paper-case2").metrics;
+  const Metrics c1 = Simulated("paper-case1", "tlc", kFaithful).metrics;
+  const Metrics c2 = Simulated("paper-case2", "tlc", kFaithful).metrics;
   const double measured1[3] = {27.61, 31.44, 18.21}, filtered1[3] = {0.583, 0.709, 0.323};
   const double measured2[3] = {28.14, 40.71, 18.47}, filtered2[3] = {1.931, 10.65, 1.584};
   for (int a = 0; a < 3; ++a) {
@@ -101,9 +106,27 @@ TEST(TlcClosedLoop, ItaeMatchesTheMeasuredFiguresOfDocsReproduction) {
   }
 }
 
-TEST(TlcClosedLoop, BeatsPidOnTheItaeSumInBothCases) {
+TEST(TlcClosedLoop, FaithfulDefaultsBeatPidInCase2ButTheNtdLagLosesCase1) {
+  // pid has tlc's bandwidths (engine/controllers/bandwidth_rule.h) and tracks the
+  // analytic eta_d with no lag. Measured ITAE sums: case 1 tlc 77.26 against
+  // pid 22.01, case 2 tlc 87.32 against pid 210.7. tlc's loop error
+  // (against eta_d*) is 1.61 and 14.16: the NTD's two-sample lag alone costs
+  // tlc case 1 (docs/reproduction.md).
+  const Metrics t1 = Simulated("paper-case1", "tlc", kFaithful).metrics;
+  const Metrics t2 = Simulated("paper-case2", "tlc", kFaithful).metrics;
+  const double pid1 = Sum(Simulated("paper-case1", "pid").metrics.itae);
+  const double pid2 = Sum(Simulated("paper-case2", "pid").metrics.itae);
+  EXPECT_LT(Sum(t2.itae), 0.5 * pid2);
+  EXPECT_GT(Sum(t1.itae), 3.0 * pid1);
+  EXPECT_LT(Sum(t1.itae_vs_filtered), 0.1 * pid1);
+  EXPECT_LT(Sum(t2.itae_vs_filtered), 0.1 * pid2);
+}
+
+TEST(TlcClosedLoop, WithLagCompensationBeatsPidInBothCases) {
+  // Measured ITAE sums with lag_comp = 1: 1.614 (case 1) and 14.18 (case 2).
   for (const char* scenario : {"paper-case1", "paper-case2"}) {
-    const double tlc = Sum(Simulated(scenario).metrics.itae), pid = Sum(Simulated(scenario, "pid").metrics.itae);
+    const double tlc = Sum(Simulated(scenario, "tlc", {{"lag_comp", 1}}).metrics.itae);
+    const double pid = Sum(Simulated(scenario, "pid").metrics.itae);
     EXPECT_LT(tlc, 0.1 * pid) << scenario << ": tlc " << tlc << ", pid " << pid;
   }
 }
@@ -118,7 +141,7 @@ TEST(TlcClosedLoop, TwoRunsAreBitIdentical) {
 }
 
 TEST(TlcClosedLoop, TelemetryIsRecorded) {
-  const SimResult r = Simulated("paper-case2");
+  const SimResult r = Simulated("paper-case2", "tlc", kFaithful);
   const Record& rec = r.record;
   // eta_d* starts on eta_d and is the two-sample-delayed reference afterwards.
   EXPECT_EQ(rec[kXf][0], rec[kXd][0]);
