@@ -7,6 +7,7 @@ figures). Per axis x, y, psi, trapezoid rule as the engine's metrics:
   loop       int t |eta_d* - eta|    the loop's own error (metrics.itae_vs_filtered)
   lag        int t |eta_d - eta_d*|  the reference filter's lag alone
   transient  the total over t < T_SPLIT, steady: over t >= T_SPLIT (default 60 s)
+  loop_transient, loop_steady   the same split of the loop's own error
 
 total <= loop + lag (triangle inequality), with equality when the loop error
 and the lag have the same sign. Usage: itae_breakdown.py RUN.csv [T_SPLIT] [--json]
@@ -46,6 +47,8 @@ def breakdown(path, split=60.0):
             "lag": itae(t, lag),
             "transient": itae(t, e, hi=split),
             "steady": itae(t, e, lo=split),
+            "loop_transient": itae(t, el, hi=split),
+            "loop_steady": itae(t, el, lo=split),
         }
     return out
 
@@ -58,6 +61,7 @@ if __name__ == "__main__":
     if "--json" in sys.argv:
         print(json.dumps(result))
     else:
-        print(f"{'':6}" + "".join(f"{k:>12}" for k in ("total", "loop", "lag", "transient", "steady")))
+        keys = ("total", "loop", "lag", "transient", "steady", "loop_transient", "loop_steady")
+        print(f"{'':6}" + "".join(f"{k:>15}" for k in keys))
         for axis, v in result.items():
-            print(f"{axis:6}" + "".join(f"{v[k]:12.4f}" for k in ("total", "loop", "lag", "transient", "steady")))
+            print(f"{axis:6}" + "".join(f"{v[k]:15.4f}" for k in keys))
