@@ -68,28 +68,27 @@ void ExpectBoundedAndAccurate(const SimResult& r) {
   EXPECT_LT(r.metrics.max_error_after_settle[2], 5e-4);
 }
 
-TEST(TlcClosedLoop, PaperCase1IsBoundedAccurateAndEstimatesTheLumpedDisturbance) {
-  const SimResult r = Simulated("paper-case1");
+// Bounded, accurate, and the lumped estimate's RMS error after 60 s below
+// `max_rms` per axis and below 2.5 % of the disturbance's own RMS.
+void ExpectClosedLoopOn(const std::string& scenario, const Vec3& max_rms) {
+  const SimResult r = Simulated(scenario);
   ExpectBoundedAndAccurate(r);
   const Vec3 rms = LumpedEstimateRms(r.record, 60.0);
   const Vec3 size = Rms(r.record, kD1, 60.0);
-  // Measured RMS errors [2.5e-4, 3.7e-4, 1.2e-3] m/s^2 against signals of RMS [0.021, 0.016, 0.186].
-  EXPECT_LT(rms(0), 4e-4);
-  EXPECT_LT(rms(1), 5e-4);
-  EXPECT_LT(rms(2), 1.6e-3);
-  for (int a = 0; a < 3; ++a) EXPECT_LT(rms(a), 0.025 * size(a)) << a;
+  for (int a = 0; a < 3; ++a) {
+    EXPECT_LT(rms(a), max_rms(a)) << scenario << " axis " << a;
+    EXPECT_LT(rms(a), 0.025 * size(a)) << scenario << " axis " << a;
+  }
+}
+
+TEST(TlcClosedLoop, PaperCase1IsBoundedAccurateAndEstimatesTheLumpedDisturbance) {
+  // Measured RMS errors [2.0e-4, 3.7e-4, 1.1e-3] m/s^2 against d of RMS [0.021, 0.016, 0.186].
+  ExpectClosedLoopOn("paper-case1", Vec3(3e-4, 5e-4, 1.5e-3));
 }
 
 TEST(TlcClosedLoop, PaperCase2IsBoundedAccurateAndEstimatesTheLumpedDisturbance) {
-  const SimResult r = Simulated("paper-case2");
-  ExpectBoundedAndAccurate(r);
-  const Vec3 rms = LumpedEstimateRms(r.record, 60.0);
-  const Vec3 size = Rms(r.record, kD1, 60.0);
-  // Measured RMS errors [2.0e-3, 3.7e-3, 1.1e-2] m/s^2 against signals of RMS [0.21, 0.16, 1.86].
-  EXPECT_LT(rms(0), 3e-3);
-  EXPECT_LT(rms(1), 5e-3);
-  EXPECT_LT(rms(2), 1.5e-2);
-  for (int a = 0; a < 3; ++a) EXPECT_LT(rms(a), 0.025 * size(a)) << a;
+  // Measured RMS errors [2.0e-3, 3.7e-3, 1.1e-2] m/s^2 against d of RMS [0.21, 0.16, 1.86].
+  ExpectClosedLoopOn("paper-case2", Vec3(3e-3, 5e-3, 1.5e-2));
 }
 
 TEST(TlcClosedLoop, ItaeMatchesTheMeasuredFiguresOfDocsReproduction) {
