@@ -21,6 +21,9 @@
 ///               applied tau(k) and v_n(k)), Phi_hat, omega_hat, zeta (dtau(k)) to k+1.
 /// Each block has an ablation switch (eso, nn, robust, aux; ntd = 0 selects SOLD):
 /// off means it contributes nothing and its state stays at its initial value.
+/// Beyond the paper (docs/model.md): anti_windup (conditional integration of
+/// both PI loops, on by default), lag_comp / ref_bypass / h1 < h for the NTD's
+/// lag (off: the faithful filter is the default), robust_eps (tanh boundary layer).
 #include "../controller.h"
 #include "auxiliary_system.h"
 #include "kinematic_loop.h"
