@@ -62,7 +62,7 @@ TEST_F(TlcAblation, TheNeuralNetworkMakesNoMeasurableDifferenceBesideTheEso) {
 TEST_F(TlcAblation, TheNeuralNetworkDoesItsJobWhenTheEsoIsOff) {
   const Sums bare = Case2({{"eso", 0}, {"nn", 0}, {"robust", 0}});
   const Sums nn = Case2({{"eso", 0}, {"robust", 0}, {"q2", 30}, {"kappa", 1e-4}});
-  EXPECT_LT(nn.loop, 0.6 * bare.loop);  // measured 26.4 against 58.0
+  EXPECT_LT(nn.loop, 0.6 * bare.loop);  // measured 26.41 against 58.03
 }
 
 TEST_F(TlcAblation, TheRobustTermMakesNoMeasurableDifferenceAtTheDefaults) {
