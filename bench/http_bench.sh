@@ -44,6 +44,7 @@ echo
 echo "== 1. GET /api/runs/$id, 64 connections, ${GET_SECONDS} s"
 echo "server RSS before: $(rss)"
 wrk -t2 -c64 -d"${GET_SECONDS}s" --latency "$base/api/runs/$id" | tee "$tmp/get.txt" | sed -n '/Latency Distribution/,$p'
+grep -qE "Non-2xx|Socket errors" "$tmp/get.txt" || echo "errors: none (no Non-2xx responses, no socket errors)"
 echo "server RSS after:  $(rss)"
 wrk -t2 -c64 -d"${GET_SECONDS}s" --latency "$base/api/runs/$id" >/dev/null
 echo "server RSS after a second ${GET_SECONDS} s run: $(rss)"
