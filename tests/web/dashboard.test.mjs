@@ -288,12 +288,13 @@ test('figure: navigation to plots drawn for a 300 s full-record run (30,001 samp
     + ` every sample gzip-only ${f.every_sample_gzip_only.median_ms} ms`);
 });
 
-test('Tuning page: a 10-evaluation job grows its progress chart live and finishes', async (t) => {
+/** Starts a job from the Tuning form; false (and a TODO naming why) when the server has no tuner. */
+async function startTuning(t, maxEvals) {
   await page.goto(`${origin}/#/tuning`);
   await page.waitForSelector('.param-table tbody tr');
   await page.selectOption('#tune-controller', controllerName);
   await page.waitForSelector('.param-table tbody tr');
-  await page.fill('[data-field=max_evals] input', '10');
+  await page.fill('[data-field=max_evals] input', String(maxEvals));
   await page.fill('[data-field=threads] input', '1');
   await page.selectOption('#tune-algorithm', 'GN_DIRECT_L');
   const answer = page.waitForResponse((r) => r.url().endsWith('/api/tunings') && r.request().method() === 'POST');
@@ -302,10 +303,14 @@ test('Tuning page: a 10-evaluation job grows its progress chart live and finishe
   if (response.status() === 501) {
     expectedErrors.push([501, '/api/tunings']);
     t.todo(`NOT TESTED: the server answers 501 to POST /api/tunings (${(await response.json()).error.message})`);
-    await shot('tuning-501');
-    return;
+    return false;
   }
   assert.equal(response.status(), 202, `POST /api/tunings answered ${response.status()}: ${await response.text()}`);
+  return true;
+}
+
+test('Tuning page: a 10-evaluation job grows its progress chart live and finishes', async (t) => {
+  if (!(await startTuning(t, 10))) return;
   const seen = new Set();
   const until = Date.now() + 120000;
   let status = '';
@@ -330,20 +335,7 @@ test('Tuning page: a 10-evaluation job grows its progress chart live and finishe
 });
 
 test('Tuning page: Cancel stops a running job', async (t) => {
-  await page.goto(`${origin}/#/tuning`);
-  await page.waitForSelector('.param-table tbody tr');
-  await page.selectOption('#tune-controller', controllerName);
-  await page.fill('[data-field=max_evals] input', '5000');
-  await page.fill('[data-field=threads] input', '1');
-  const answer = page.waitForResponse((r) => r.url().endsWith('/api/tunings') && r.request().method() === 'POST');
-  await page.click('#tune-start');
-  const response = await answer;
-  if (response.status() === 501) {
-    expectedErrors.push([501, '/api/tunings']);
-    t.todo('NOT TESTED: the server answers 501 to POST /api/tunings (no tuner wired in)');
-    return;
-  }
-  assert.equal(response.status(), 202);
+  if (!(await startTuning(t, 5000))) return;
   await page.waitForFunction(() => Number(document.querySelector('[data-plot=tuning-progress]')?.dataset.points || 0) >= 1, null, { timeout: 60000 });
   await page.click('#tune-cancel');
   await page.waitForSelector('.job-status[data-status=cancelled]', { timeout: 60000 });
