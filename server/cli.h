@@ -23,5 +23,6 @@ int RunRuns(int argc, char** argv);
 int RunTune(int argc, char** argv);
 int RunServe(int argc, char** argv);
 int RunHealth(int argc, char** argv);
+int RunNightly(int argc, char** argv);
 
 }  // namespace vt

@@ -8,6 +8,7 @@
 
 #include <atomic>
 #include <cstdio>
+#include <cstdlib>
 #include <iostream>
 #include <memory>
 
@@ -16,6 +17,7 @@
 #include "db/database.h"
 #include "tuning_store.h"
 #include "engine/config_error.h"
+#include "remote_tuning.h"
 #include "tuning_json.h"
 
 namespace vt {
@@ -40,6 +42,8 @@ std::vector<OptionSpec> TuneOptions() {
       {"resume", true, false, "continue the interrupted job with this id (needs --db)"},
       {"json", false, false, "print one JSON object"},
       {"fail-if-worse-than", true, false, "exit 4 when the best objective is above this value"},
+      {"server", true, false, "run the job on this vesseltune server (URL) instead of here, and follow it"},
+      {"token", true, false, "Bearer token for --server (default $VESSELTUNE_TOKEN)"},
   };
 }
 
@@ -130,6 +134,18 @@ int RunTune(int argc, char** argv) {
   }
   const bool has_threshold = args.Has("fail-if-worse-than");
   const double threshold = args.GetNumber("fail-if-worse-than", 0.0);
+
+  if (args.Has("server")) {
+    for (const char* flag : {"db", "resume"}) {
+      if (args.Has(flag)) throw ConfigError(std::string("--") + flag, "not with --server: the server stores the job");
+    }
+    const char* env_token = std::getenv("VESSELTUNE_TOKEN");
+    const RemoteServer server{args.Get("server"), args.Get("token", env_token ? env_token : "")};
+    const TuningSpec spec = SpecFromArgs(args);  // validated here first: errors name the flag or field
+    const RemoteTuningOutcome outcome = RunRemoteTuning(server, TuningSpecToJson(spec), args.Get("label", "cli"));
+    return ReportRemoteOutcome(outcome, args.Has("json"),
+                               has_threshold ? std::optional<double>(threshold) : std::nullopt);
+  }
 
   std::unique_ptr<db::Database> database;
   if (args.Has("db")) database = std::make_unique<db::Database>(db::ResolveDatabasePath(args.Get("db")));

@@ -20,6 +20,7 @@ const std::vector<vt::Command>& CommandTable() {
       {"tune", "auto-tune a controller's parameters with NLopt (nightly jobs)", vt::RunTune},
       {"serve", "serve the HTTP/JSON API and the dashboard", vt::RunServe},
       {"health", "probe a server's /api/health (exit 0 when ok)", vt::RunHealth},
+      {"nightly", "submit a tuning job to a server every day at a time of day", vt::RunNightly},
   };
   return table;
 }
