@@ -21,5 +21,8 @@ int RunCompare(int argc, char** argv);
 int RunReproduce(int argc, char** argv);
 int RunRuns(int argc, char** argv);
 int RunTune(int argc, char** argv);
+int RunServe(int argc, char** argv);
+int RunHealth(int argc, char** argv);
+int RunNightly(int argc, char** argv);
 
 }  // namespace vt

@@ -8,13 +8,16 @@
 
 #include <atomic>
 #include <cstdio>
+#include <cstdlib>
 #include <iostream>
 #include <memory>
 
 #include "cli.h"
 #include "cli_common.h"
 #include "db/database.h"
+#include "tuning_store.h"
 #include "engine/config_error.h"
+#include "remote_tuning.h"
 #include "tuning_json.h"
 
 namespace vt {
@@ -39,6 +42,8 @@ std::vector<OptionSpec> TuneOptions() {
       {"resume", true, false, "continue the interrupted job with this id (needs --db)"},
       {"json", false, false, "print one JSON object"},
       {"fail-if-worse-than", true, false, "exit 4 when the best objective is above this value"},
+      {"server", true, false, "run the job on this vesseltune server (URL) instead of here, and follow it"},
+      {"token", true, false, "Bearer token for --server (default $VESSELTUNE_TOKEN)"},
   };
 }
 
@@ -92,14 +97,7 @@ class CliSink final : public TuningSink {
   }
 
   void OnEvaluation(const EvaluationRecord& e, const TuningProgress& p) override {
-    if (db_) {
-      db::NewEvaluation row;
-      row.index = e.index;
-      row.params_json = json(e.params).dump();
-      row.objective = e.objective;
-      row.metrics_json = EvaluationToJson(e).dump();
-      db_->AppendEvaluation(job_, row);
-    }
+    if (db_) db_->AppendEvaluation(job_, EvaluationRow(e));
     if (p.done % step_ == 0 || p.done == p.budget) {
       std::fprintf(stderr, "tune: %ld/%ld evaluations, best %.6g (evaluation %ld), %.1f s, eta %.0f s\n", p.done,
                    p.budget, p.best_objective, p.best_index, p.elapsed_seconds, p.eta_seconds);
@@ -111,23 +109,6 @@ class CliSink final : public TuningSink {
   int64_t job_;
   long step_;
 };
-
-/// The stored evaluations and baseline of a job, for the replay.
-void LoadPrior(db::Database& database, const db::JobRow& job, TuneControl& control) {
-  for (const db::EvaluationRow& row : database.AllEvaluations(job.id)) {
-    EvaluationRecord e = EvaluationFromJson(json::parse(row.metrics_json));
-    e.index = row.index;
-    e.objective = row.objective;
-    control.prior.push_back(std::move(e));
-  }
-  if (!job.result_json.empty()) {
-    const json r = json::parse(job.result_json);
-    if (r.contains("baseline")) control.prior_baseline = EvaluationFromJson(r["baseline"]);
-  }
-  // Compute time of the earlier attempts (the gap while the job lay dead is not counted).
-  if (control.prior_baseline) control.prior_seconds = control.prior_baseline->seconds;
-  for (const EvaluationRecord& e : control.prior) control.prior_seconds += e.seconds;
-}
 
 /// A running job whose recorded owner process is gone was killed.
 bool OwnerIsGone(const db::JobRow& job) {
@@ -154,6 +135,18 @@ int RunTune(int argc, char** argv) {
   const bool has_threshold = args.Has("fail-if-worse-than");
   const double threshold = args.GetNumber("fail-if-worse-than", 0.0);
 
+  if (args.Has("server")) {
+    for (const char* flag : {"db", "resume"}) {
+      if (args.Has(flag)) throw ConfigError(std::string("--") + flag, "not with --server: the server stores the job");
+    }
+    const char* env_token = std::getenv("VESSELTUNE_TOKEN");
+    const RemoteServer server{args.Get("server"), args.Get("token", env_token ? env_token : "")};
+    const TuningSpec spec = SpecFromArgs(args);  // validated here first: errors name the flag or field
+    const RemoteTuningOutcome outcome = RunRemoteTuning(server, TuningSpecToJson(spec), args.Get("label", "cli"));
+    return ReportRemoteOutcome(outcome, args.Has("json"),
+                               has_threshold ? std::optional<double>(threshold) : std::nullopt);
+  }
+
   std::unique_ptr<db::Database> database;
   if (args.Has("db")) database = std::make_unique<db::Database>(db::ResolveDatabasePath(args.Get("db")));
   TuningSpec spec;
@@ -176,7 +169,7 @@ int RunTune(int argc, char** argv) {
     json stored = json::parse(job->spec_json);
     if (args.Has("threads")) stored["threads"] = args.GetNumber("threads", 1.0);  // results do not depend on it
     spec = TuningSpecFromJson(stored);
-    LoadPrior(*database, *job, control);
+    LoadPriorEvaluations(*database, *job, control);
     database->SetJobStatus(job_id, db::JobStatus::kRunning);
     database->SetJobResult(job_id, [&] {
       json r = job->result_json.empty() ? json::object() : json::parse(job->result_json);

@@ -18,6 +18,9 @@ const std::vector<vt::Command>& CommandTable() {
       {"reproduce", "the paper's study: Tables 3 and 4 beside ours, Figs. 4-13 as CSV", vt::RunReproduce},
       {"runs", "list, show, export or delete stored runs", vt::RunRuns},
       {"tune", "auto-tune a controller's parameters with NLopt (nightly jobs)", vt::RunTune},
+      {"serve", "serve the HTTP/JSON API and the dashboard", vt::RunServe},
+      {"health", "probe a server's /api/health (exit 0 when ok)", vt::RunHealth},
+      {"nightly", "submit a tuning job to a server every day at a time of day", vt::RunNightly},
   };
   return table;
 }
