@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <optional>
 #include <set>
 #include <sstream>
 
@@ -12,6 +13,7 @@
 #include "comparison.h"
 #include "csv_export.h"
 #include "engine/config_error.h"
+#include "study_storage.h"
 
 namespace vt {
 namespace {
@@ -23,6 +25,7 @@ std::vector<OptionSpec> CompareOptions() {
   specs.push_back({"params", true, false, "JSON file of parameters keyed by controller: {\"pid\": {...}}"});
   specs.push_back({"json", false, false, "print one JSON object"});
   specs.push_back({"csv-dir", true, false, "write each run's record to DIR/<controller>.csv"});
+  specs.push_back({"db", true, false, "store every run with its series and the comparison in this database"});
   return specs;
 }
 
@@ -76,18 +79,28 @@ int RunCompare(int argc, char** argv) {
   for (const std::string& name : ControllerNames(args)) jobs.push_back({scenario, ControllerConfigFromArgs(args, name)});
 
   SimOptions options;
-  options.record = args.Has("csv-dir");
+  options.record = args.Has("csv-dir") || args.Has("db");
+  std::optional<db::Database> database;  // opened first so a bad path fails before the runs
+  if (args.Has("db")) database.emplace(args.Get("db"));
   const std::vector<StudyRun> runs = RunStudy(jobs, options);
   if (args.Has("csv-dir")) WriteRunRecords(args.Get("csv-dir"), runs, "--csv-dir");
+  std::optional<StoredStudy> stored;
+  if (database) stored = StoreStudy(*database, runs, "compare");
 
   bool diverged = false;
   for (const StudyRun& r : runs) diverged = diverged || r.result.metrics.diverged;
   if (args.Has("json")) {
-    std::cout << ComparisonToJson(runs).dump() << "\n";
+    json out = ComparisonToJson(runs);
+    if (stored) {
+      out["ids"] = stored->run_ids;
+      out["comparison_id"] = stored->comparison_id;
+    }
+    std::cout << out.dump() << "\n";
   } else {
     std::printf("compare on %s: %zu controllers, T = %g s, h = %g s; (ratio to the best of each column)\n",
                 scenario.name.c_str(), runs.size(), scenario.T, scenario.h);
     std::cout << ComparisonTable(runs);
+    if (stored) PrintStoredStudy(*stored, args.Get("db"));
   }
   return diverged ? 3 : 0;
 }

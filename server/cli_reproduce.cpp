@@ -4,10 +4,12 @@
 #include <chrono>
 #include <cstdio>
 #include <iostream>
+#include <optional>
 
 #include "cli.h"
 #include "cli_common.h"
 #include "engine/config_error.h"
+#include "study_storage.h"
 #include "paper_figures.h"
 #include "reproduction.h"
 
@@ -20,6 +22,7 @@ int RunReproduce(int argc, char** argv) {
       {"record-every", true, false, "with --out: keep every k-th sample (default 1)"},
       {"params", true, false,
        "JSON file of parameters keyed by controller, e.g. {\"tlc\": {\"lag_comp\": 1}} (default: all defaults)"},
+      {"db", true, false, "store the eight runs with their series and the comparison in this database"},
   };
   const Args args(argc, argv, 2, specs);
   if (args.Has("help")) {
@@ -30,7 +33,7 @@ int RunReproduce(int argc, char** argv) {
     return 0;
   }
   SimOptions options;
-  options.record = args.Has("out");
+  options.record = args.Has("out") || args.Has("db");
   const long every = args.GetInteger("record-every", 1);
   if (every < 1 || every > 1'000'000) throw ConfigError("--record-every", "must be in [1, 1000000]");
   options.record_every = static_cast<int>(every);
@@ -45,11 +48,15 @@ int RunReproduce(int argc, char** argv) {
     }
   }
 
+  std::optional<db::Database> database;  // opened first so a bad path fails before the runs
+  if (args.Has("db")) database.emplace(args.Get("db"));
   const auto start = std::chrono::steady_clock::now();
   const std::vector<StudyRun> runs = RunStudy(jobs, options);
   const double wall_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
   std::vector<std::string> written;
   if (args.Has("out")) written = WritePaperFigures(args.Get("out"), runs, "--out");
+  std::optional<StoredStudy> stored;
+  if (database) stored = StoreStudy(*database, runs, "reproduce");
 
   bool diverged = false;
   for (const StudyRun& r : runs) diverged = diverged || r.result.metrics.diverged;
@@ -57,12 +64,17 @@ int RunReproduce(int argc, char** argv) {
     json out = ReproductionToJson(runs);
     out["wall_ms"] = wall_ms;
     out["files"] = written;
+    if (stored) {
+      out["ids"] = stored->run_ids;
+      out["comparison_id"] = stored->comparison_id;
+    }
     std::cout << out.dump() << "\n";
   } else {
     std::printf("configuration: %s\n\n", overrides.empty() ? "every controller at its defaults" : overrides.c_str());
     std::cout << ReproductionTable(runs);
     std::printf("%zu runs in %.1f ms%s\n", runs.size(), wall_ms, diverged ? " (some DIVERGED)" : "");
     for (const std::string& f : written) std::printf("wrote %s\n", f.c_str());
+    if (stored) PrintStoredStudy(*stored, args.Get("db"));
   }
   return diverged ? 3 : 0;
 }

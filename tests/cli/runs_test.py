@@ -47,6 +47,28 @@ class StoredRuns(unittest.TestCase):
         self.assertEqual(shown["scenario_spec"]["T"], 5)
         self.assertTrue(shown["engine_version"])
 
+    def test_compare_and_reproduce_store_every_run(self):
+        p = run("compare", "--scenario", "calm", "--T", "5", "--controllers", "pid,backstepping",
+                "--db", self.db, "--json")
+        self.assertEqual(p.returncode, 0, p.stderr)
+        out = json.loads(p.stdout)
+        self.assertEqual(len(out["ids"]), 2)
+        self.assertIsInstance(out["comparison_id"], int)
+        for run_id, controller in zip(out["ids"], ["pid", "backstepping"]):
+            shown = json.loads(run("runs", "show", str(run_id), "--db", self.db, "--json").stdout)
+            self.assertEqual(shown["controller"], controller)
+            self.assertEqual(shown["samples"], 501)
+        p = run("reproduce", "--db", self.db, "--json")
+        self.assertEqual(p.returncode, 0, p.stderr)
+        out = json.loads(p.stdout)
+        self.assertEqual(len(out["ids"]), 8)
+        listed = json.loads(run("runs", "list", "--db", self.db, "--json", "--tag", "reproduce",
+                                "--limit", "100").stdout)["runs"]
+        self.assertEqual(sorted(r["id"] for r in listed), sorted(out["ids"]))
+        tlc1 = out["cases"]["paper-case1"]["controllers"]["tlc"]["itae"]
+        stored = [r for r in listed if r["controller"] == "tlc" and r["scenario"] == "paper-case1"]
+        self.assertEqual(stored[0]["itae"], tlc1)
+
     def test_text_output_names_the_stored_id(self):
         p = run("simulate", "--scenario", "calm", "--controller", "pid", "--T", "2", "--db", self.db)
         self.assertEqual(p.returncode, 0, p.stderr)
