@@ -4,7 +4,6 @@
 // process died (or was interrupted with Ctrl-C / SIGTERM) continues with
 // `vesseltune tune --resume ID --db PATH`.
 #include <signal.h>
-#include <unistd.h>
 
 #include <atomic>
 #include <cstdio>
@@ -84,7 +83,7 @@ class CliSink final : public TuningSink {
 
   void OnBaseline(const EvaluationRecord& b) override {
     std::fprintf(stderr, "tune: baseline (defaults) objective %.6g\n", b.objective);
-    if (db_) db_->SetJobResult(job_, json{{"baseline", EvaluationToJson(b)}, {"owner_pid", getpid()}}.dump());
+    if (db_) db_->SetJobResult(job_, json{{"baseline", EvaluationToJson(b)}}.dump());
   }
 
   void OnStage(const std::string& stage, const std::string& algorithm, long end) override {
@@ -129,15 +128,6 @@ void LoadPrior(db::Database& database, const db::JobRow& job, TuneControl& contr
   for (const EvaluationRecord& e : control.prior) control.prior_seconds += e.seconds;
 }
 
-/// A running job whose recorded owner process is gone was killed.
-bool OwnerIsGone(const db::JobRow& job) {
-  if (job.result_json.empty()) return true;
-  const json r = json::parse(job.result_json, nullptr, false);
-  if (!r.is_object() || !r.contains("owner_pid") || !r["owner_pid"].is_number_integer()) return true;
-  const pid_t pid = r["owner_pid"].get<pid_t>();
-  return pid != getpid() && kill(pid, 0) != 0;
-}
-
 }  // namespace
 
 int RunTune(int argc, char** argv) {
@@ -165,24 +155,21 @@ int RunTune(int argc, char** argv) {
       if (args.Has(flag)) throw ConfigError(std::string("--") + flag, "a resumed job keeps its stored spec");
     }
     job_id = args.GetInteger("resume", 0);
+    database->RecoverInterruptedJobs();  // a killed job still says running; its dead owner makes it interrupted
     const auto job = database->GetJob(job_id);
     if (!job) throw ConfigError("--resume", "no tuning job " + std::to_string(job_id));
-    const bool resumable = job->status == db::JobStatus::kInterrupted ||
-                           (job->status == db::JobStatus::kRunning && OwnerIsGone(*job));
-    if (!resumable) {
+    if (job->status != db::JobStatus::kInterrupted) {
       throw ConfigError("--resume", "job " + std::to_string(job_id) + " is " + std::string(db::ToString(job->status)) +
-                                        " (only an interrupted job, or a running one whose process died, resumes)");
+                                        " (only an interrupted job resumes)");
     }
     json stored = json::parse(job->spec_json);
     if (args.Has("threads")) stored["threads"] = args.GetNumber("threads", 1.0);  // results do not depend on it
     spec = TuningSpecFromJson(stored);
     LoadPrior(*database, *job, control);
-    database->SetJobStatus(job_id, db::JobStatus::kRunning);
-    database->SetJobResult(job_id, [&] {
-      json r = job->result_json.empty() ? json::object() : json::parse(job->result_json);
-      r["owner_pid"] = getpid();
-      return r.dump();
-    }());
+    const db::JobStatus from[] = {db::JobStatus::kInterrupted};
+    if (!database->SetJobStatus(job_id, db::JobStatus::kRunning, from)) {
+      throw std::runtime_error("job " + std::to_string(job_id) + " was resumed by another process meanwhile");
+    }
     std::fprintf(stderr, "tune: resuming job %lld with %zu stored evaluations\n", static_cast<long long>(job_id),
                  control.prior.size());
   } else {
@@ -191,8 +178,9 @@ int RunTune(int argc, char** argv) {
       db::NewJob job;
       job.label = args.Get("label", "cli");
       job.spec_json = TuningSpecToJson(spec).dump();
-      job.status = db::JobStatus::kRunning;
+      job.status = db::JobStatus::kQueued;
       job_id = database->CreateJob(job);
+      database->SetJobStatus(job_id, db::JobStatus::kRunning);  // records this process as the owner
       std::fprintf(stderr, "tune: job %lld\n", static_cast<long long>(job_id));
     }
   }

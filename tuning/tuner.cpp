@@ -142,8 +142,11 @@ class TuningRun {
     }
     if (IsStochastic(stage.algorithm)) nlopt::srand(p_.seed + stage_index);
 
+    // A refinement starts from the best point so far, or from the defaults
+    // when the baseline beat every evaluation (the result is then never worse).
+    const bool best_beats_defaults = result_.best && result_.best->objective <= result_.baseline.objective;
     std::vector<double> x =
-        p_.space.ToUnit(stage.from_best && result_.best ? WithBase(result_.best->params) : p_.space.base());
+        p_.space.ToUnit(stage.from_best && best_beats_defaults ? WithBase(result_.best->params) : p_.space.base());
     double f = 0.0;
     stop_ = StopCause::kNone;
     try {

@@ -4,7 +4,8 @@
 /// Stages. A local algorithm runs alone from the defaults. A global one
 /// (GN_*) with local_refine, and `auto` (GN_DIRECT_L then LN_BOBYQA), spend
 /// kGlobalShare of the budget globally, then refine locally from the best point
-/// (LN_BOBYQA, or LN_COBYLA when the spec has constraints).
+/// (LN_BOBYQA, or LN_COBYLA when the spec has constraints), or from the
+/// defaults when their baseline beat every global evaluation.
 ///
 /// Constraints. Every simulated point is within the bounds and meets every
 /// constraint: a request that violates one is projected onto the constraint

@@ -68,3 +68,21 @@ TEST(Tuner, AutoRunsAGlobalThenALocalStage) {
 
 }  // namespace
 }  // namespace vt
+
+namespace vt {
+namespace {
+
+TEST(Tuner, RefinementStartsFromTheDefaultsWhenTheyBeatTheGlobalStage) {
+  // Defaults at the bowl's minimum: no global point can beat them.
+  TuningProblem p = testing::BowlProblem(Algorithm::kAuto, 60);
+  p.space = SearchSpace(p.space.dimensions(), {{"a", 2.0}, {"b", 1.5}, {"c", 7.0}}, {});
+  testing::BowlObjective objective;
+  const TuningResult r = Tune(p, objective);
+  ASSERT_TRUE(r.best);
+  EXPECT_EQ(r.baseline.objective, 0.0);
+  EXPECT_EQ(r.best->objective, 0.0);
+  EXPECT_EQ(r.best->stage, "local");
+}
+
+}  // namespace
+}  // namespace vt
