@@ -21,7 +21,8 @@ void BM_TwoCaseObjective(benchmark::State& state, const std::string& controller)
     auto out = objective.Evaluate(params, false, no_cancel);
     benchmark::DoNotOptimize(out);
   }
-  state.counters["evals_per_s"] = benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+  state.counters["evals_per_s"] =
+      benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
 }
 
 int Register() {

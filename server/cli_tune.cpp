@@ -30,7 +30,8 @@ std::vector<OptionSpec> TuneOptions() {
       {"scenario", true, true, "scenario name or scenario JSON file (instead of --spec)"},
       {"max-evals", true, false, "evaluation budget (default 200, or the spec's)"},
       {"max-seconds", true, false, "time limit in seconds (0: none)"},
-      {"algorithm", true, false, "GN_DIRECT_L, GN_CRS2_LM, GN_ISRES, GN_ESCH, LN_BOBYQA, LN_NELDERMEAD, LN_SBPLX, LN_COBYLA, auto"},
+      {"algorithm", true, false,
+       "GN_DIRECT_L, GN_CRS2_LM, GN_ISRES, GN_ESCH, LN_BOBYQA, LN_NELDERMEAD, LN_SBPLX, LN_COBYLA, auto"},
       {"seed", true, false, "seed of the stochastic algorithms (default 1)"},
       {"threads", true, false, "threads running the scenarios of a candidate (default 1)"},
       {"db", true, false, "store the job and every evaluation in this database"},
@@ -55,7 +56,8 @@ TuningSpec SpecFromArgs(const Args& args) {
     if (!args.Has("scenario")) throw ConfigError("--scenario", "is required at least once (or --spec FILE.json)");
     j["controller"] = args.Get("controller");
     j["scenarios"] = json::array();
-    for (const std::string& s : args.GetAll("scenario")) j["scenarios"].push_back(ScenarioToJson(ScenarioFromValue(s, "--scenario")));
+    for (const std::string& s : args.GetAll("scenario"))
+      j["scenarios"].push_back(ScenarioToJson(ScenarioFromValue(s, "--scenario")));
   }
   const std::vector<std::pair<std::string, std::string>> numeric = {
       {"max-evals", "max_evals"}, {"max-seconds", "max_seconds"}, {"seed", "seed"}, {"threads", "threads"}};
@@ -205,8 +207,8 @@ int RunTune(int argc, char** argv) {
     stored["baseline"] = EvaluationToJson(result.baseline);
     stored["stop_reason"] = result.stop_reason;
     database->SetJobResult(job_id, stored.dump());
-    database->SetJobStatus(job_id, result.status == TuningStatus::kCancelled ? db::JobStatus::kInterrupted
-                                                                             : db::JobStatus::kDone);
+    database->SetJobStatus(
+        job_id, result.status == TuningStatus::kCancelled ? db::JobStatus::kInterrupted : db::JobStatus::kDone);
   }
   if (result.status == TuningStatus::kCancelled) {
     std::fprintf(stderr, "tune: interrupted after %ld evaluations%s\n", result.evaluations,

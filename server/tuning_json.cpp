@@ -25,8 +25,8 @@ bool BoolField(const json& j, const std::string& field) {
 long IntegerField(const json& j, const std::string& field, long lo, long hi) {
   const double v = NumberFromJson(j, field);
   if (v != std::floor(v) || v < static_cast<double>(lo) || v > static_cast<double>(hi)) {
-    throw ConfigError(field, "must be an integer in [" + std::to_string(lo) + ", " + std::to_string(hi) + "], got " +
-                                 j.dump());
+    throw ConfigError(
+        field, "must be an integer in [" + std::to_string(lo) + ", " + std::to_string(hi) + "], got " + j.dump());
   }
   return static_cast<long>(v);
 }
@@ -48,11 +48,16 @@ ParameterRange RangeFromJson(const json& j, const std::string& field) {
   if (!j.contains("name")) throw ConfigError(field + ".name", "is required");
   for (const auto& [key, value] : j.items()) {
     const std::string f = field + "." + key;
-    if (key == "name") r.name = StringField(value, f);
-    else if (key == "min") r.min = NumberFromJson(value, f);
-    else if (key == "max") r.max = NumberFromJson(value, f);
-    else if (key == "scale") r.scale = ScaleFromJson(value, f);
-    else throw ConfigError(f, "unknown field");
+    if (key == "name")
+      r.name = StringField(value, f);
+    else if (key == "min")
+      r.min = NumberFromJson(value, f);
+    else if (key == "max")
+      r.max = NumberFromJson(value, f);
+    else if (key == "scale")
+      r.scale = ScaleFromJson(value, f);
+    else
+      throw ConfigError(f, "unknown field");
   }
   return r;
 }
@@ -69,9 +74,12 @@ ObjectiveSpec ObjectiveFromJson(const json& j, const std::string& field) {
       for (size_t i = 0; i < 3; ++i) o.weights[i] = NumberFromJson(value[i], f + "[" + std::to_string(i) + "]");
     } else if (key == "aggregate") {
       const std::string a = StringField(value, f);
-      if (a == "sum") o.aggregate = Aggregate::kSum;
-      else if (a == "max") o.aggregate = Aggregate::kMax;
-      else throw ConfigError(f, "must be \"sum\" or \"max\", got \"" + a + "\"");
+      if (a == "sum")
+        o.aggregate = Aggregate::kSum;
+      else if (a == "max")
+        o.aggregate = Aggregate::kMax;
+      else
+        throw ConfigError(f, "must be \"sum\" or \"max\", got \"" + a + "\"");
     } else if (key == "effort_weight") {
       o.effort_weight = NumberFromJson(value, f);
     } else if (key == "saturation_weight") {
@@ -189,9 +197,12 @@ json TuningSpecToJson(const TuningSpec& spec) {
       {"scenarios", scenarios},
       {"parameters", parameters},
       {"fixed", ParamsToJson(spec.fixed)},
-      {"objective", {{"metric", o.metric}, {"weights", AxisToJson(o.weights)},
-                     {"aggregate", o.aggregate == Aggregate::kMax ? "max" : "sum"},
-                     {"effort_weight", o.effort_weight}, {"saturation_weight", o.saturation_weight}}},
+      {"objective",
+       {{"metric", o.metric},
+        {"weights", AxisToJson(o.weights)},
+        {"aggregate", o.aggregate == Aggregate::kMax ? "max" : "sum"},
+        {"effort_weight", o.effort_weight},
+        {"saturation_weight", o.saturation_weight}}},
       {"constraints", spec.constraints},
       {"algorithm", AlgorithmName(spec.algorithm)},
       {"local_refine", spec.local_refine},
@@ -208,10 +219,17 @@ json EvaluationToJson(const EvaluationRecord& e) {
   for (const ScenarioOutcome& s : e.scenarios) {
     scenarios.push_back({{"scenario", s.scenario}, {"cost", s.cost}, {"metrics", MetricsToJson(s.metrics)}});
   }
-  json j = {{"index", e.index},         {"stage", e.stage},           {"params", ParamsToJson(e.params)},
-            {"objective", e.objective}, {"search_value", e.search_value}, {"feasible", e.feasible},
-            {"diverged", e.diverged},   {"seconds", e.seconds},       {"best_index", e.best_index},
-            {"best_objective", e.best_objective}, {"scenarios", scenarios}};
+  json j = {{"index", e.index},
+            {"stage", e.stage},
+            {"params", ParamsToJson(e.params)},
+            {"objective", e.objective},
+            {"search_value", e.search_value},
+            {"feasible", e.feasible},
+            {"diverged", e.diverged},
+            {"seconds", e.seconds},
+            {"best_index", e.best_index},
+            {"best_objective", e.best_objective},
+            {"scenarios", scenarios}};
   if (!e.requested.empty()) j["requested"] = ParamsToJson(e.requested);
   return j;
 }

@@ -12,22 +12,22 @@ namespace vt {
 
 struct EvaluationRecord {
   long index{0};
-  std::string stage;     ///< "global", "local", "restart" (resume from best), "baseline"
-  ParamMap params;       ///< the searched parameters as simulated: within bounds, constraints met
-  ParamMap requested;    ///< what the optimiser asked for when a constraint projection moved it, else empty
-  double objective{0.0}; ///< the objective at `params` (finite)
+  std::string stage;         ///< "global", "local", "restart" (resume from best), "baseline"
+  ParamMap params;           ///< the searched parameters as simulated: within bounds, constraints met
+  ParamMap requested;        ///< what the optimiser asked for when a constraint projection moved it, else empty
+  double objective{0.0};     ///< the objective at `params` (finite)
   double search_value{0.0};  ///< what NLopt was given: objective, plus the penalty where constraints are penalised
-  bool feasible{true};   ///< false: no feasible point near the request, nothing simulated, search_value is a penalty
+  bool feasible{true};  ///< false: no feasible point near the request, nothing simulated, search_value is a penalty
   bool diverged{false};
   std::vector<ScenarioOutcome> scenarios;  ///< per-scenario metrics (records only when runs are kept)
-  double seconds{0.0};   ///< wall time of this evaluation
-  long best_index{-1};   ///< best so far, this one included
+  double seconds{0.0};                     ///< wall time of this evaluation
+  long best_index{-1};                     ///< best so far, this one included
   double best_objective{0.0};
 };
 
 /// What a progress display needs after each evaluation.
 struct TuningProgress {
-  long done{0};           ///< evaluations counted so far (replayed ones included)
+  long done{0};  ///< evaluations counted so far (replayed ones included)
   long budget{0};
   double best_objective{0.0};
   long best_index{-1};

@@ -31,8 +31,8 @@ ParamMap SearchSpace::ToParams(const double* u) const {
   for (size_t i = 0; i < dims_.size(); ++i) {
     const SearchDimension& d = dims_[i];
     const double ui = std::clamp(u[i], 0.0, 1.0);
-    const double v = d.log ? std::exp(std::log(d.min) + ui * (std::log(d.max) - std::log(d.min)))
-                           : d.min + ui * (d.max - d.min);
+    const double v =
+        d.log ? std::exp(std::log(d.min) + ui * (std::log(d.max) - std::log(d.min))) : d.min + ui * (d.max - d.min);
     p[d.name] = std::clamp(v, d.min, d.max);
   }
   return p;
@@ -44,7 +44,8 @@ std::vector<double> SearchSpace::ToUnit(const ParamMap& params) const {
     const SearchDimension& d = dims_[i];
     const auto it = params.find(d.name);
     const double v = std::clamp(it == params.end() ? base_.at(d.name) : it->second, d.min, d.max);
-    u[i] = d.log ? (std::log(v) - std::log(d.min)) / (std::log(d.max) - std::log(d.min)) : (v - d.min) / (d.max - d.min);
+    u[i] =
+        d.log ? (std::log(v) - std::log(d.min)) / (std::log(d.max) - std::log(d.min)) : (v - d.min) / (d.max - d.min);
     u[i] = std::clamp(u[i], 0.0, 1.0);
   }
   return u;
@@ -112,7 +113,8 @@ std::vector<RatioConstraint> ParseConstraint(const std::string& text, const Para
     op = text.find("<=");
     at_least = false;
   }
-  if (op == std::string::npos) throw ConfigError(field, "expected 'A/B>=r', 'A/B<=r' or 'kinetic_bandwidth_ratio>=r', got '" + text + "'");
+  if (op == std::string::npos)
+    throw ConfigError(field, "expected 'A/B>=r', 'A/B<=r' or 'kinetic_bandwidth_ratio>=r', got '" + text + "'");
   const std::string left = Trim(text.substr(0, op)), right = Trim(text.substr(op + 2));
   double bound = 0.0;
   try {
@@ -132,10 +134,12 @@ std::vector<RatioConstraint> ParseConstraint(const std::string& text, const Para
         pairs.emplace_back(pair.kinetic, pair.kinematic);
       }
     }
-    if (pairs.empty()) throw ConfigError(field, "this controller has no kinetic/kinematic bandwidth pairs (omega_2j, omega_1j)");
+    if (pairs.empty())
+      throw ConfigError(field, "this controller has no kinetic/kinematic bandwidth pairs (omega_2j, omega_1j)");
   } else {
     const auto slash = left.find('/');
-    if (slash == std::string::npos) throw ConfigError(field, "unknown rule '" + left + "' (a ratio 'A/B' or kinetic_bandwidth_ratio)");
+    if (slash == std::string::npos)
+      throw ConfigError(field, "unknown rule '" + left + "' (a ratio 'A/B' or kinetic_bandwidth_ratio)");
     pairs.emplace_back(Trim(left.substr(0, slash)), Trim(left.substr(slash + 1)));
   }
   std::vector<RatioConstraint> out;
@@ -193,7 +197,8 @@ SearchSpace BuildSearchSpace(const TuningSpec& spec, const ParamSchema& schema) 
       for (const std::string& name : {c.numerator, c.denominator}) {
         const auto d = std::find_if(dims.begin(), dims.end(), [&](const SearchDimension& x) { return x.name == name; });
         const double low = d != dims.end() ? d->min : base[name];
-        if (low <= 0.0) throw ConfigError(f, "a ratio needs '" + name + "' > 0 over its range (min " + FormatNumber(low) + ")");
+        if (low <= 0.0)
+          throw ConfigError(f, "a ratio needs '" + name + "' > 0 over its range (min " + FormatNumber(low) + ")");
       }
       constraints.push_back(std::move(c));
     }

@@ -17,15 +17,24 @@ using Clock = std::chrono::steady_clock;
 
 nlopt::algorithm NloptAlgorithm(Algorithm a) {
   switch (a) {
-    case Algorithm::kDirectL: return nlopt::GN_DIRECT_L;
-    case Algorithm::kCrs2Lm: return nlopt::GN_CRS2_LM;
-    case Algorithm::kIsres: return nlopt::GN_ISRES;
-    case Algorithm::kEsch: return nlopt::GN_ESCH;
-    case Algorithm::kBobyqa: return nlopt::LN_BOBYQA;
-    case Algorithm::kNelderMead: return nlopt::LN_NELDERMEAD;
-    case Algorithm::kSbplx: return nlopt::LN_SBPLX;
-    case Algorithm::kCobyla: return nlopt::LN_COBYLA;
-    case Algorithm::kAuto: break;
+    case Algorithm::kDirectL:
+      return nlopt::GN_DIRECT_L;
+    case Algorithm::kCrs2Lm:
+      return nlopt::GN_CRS2_LM;
+    case Algorithm::kIsres:
+      return nlopt::GN_ISRES;
+    case Algorithm::kEsch:
+      return nlopt::GN_ESCH;
+    case Algorithm::kBobyqa:
+      return nlopt::LN_BOBYQA;
+    case Algorithm::kNelderMead:
+      return nlopt::LN_NELDERMEAD;
+    case Algorithm::kSbplx:
+      return nlopt::LN_SBPLX;
+    case Algorithm::kCobyla:
+      return nlopt::LN_COBYLA;
+    case Algorithm::kAuto:
+      break;
   }
   return nlopt::GN_DIRECT_L;
 }
@@ -66,7 +75,8 @@ class TuningRun {
       for (size_t i = replay_next_; i < control_.prior.size(); ++i) CountPrior(control_.prior[i]);
       replay_next_ = control_.prior.size();
       result_.restarted_from_best = true;
-      cause = done_ < p_.max_evals ? RunStage({"restart", LocalAlgorithm(), p_.max_evals, true}, 99) : StopCause::kBudget;
+      const Stage restart{"restart", LocalAlgorithm(), p_.max_evals, true};
+      cause = done_ < p_.max_evals ? RunStage(restart, static_cast<unsigned>(stages.size())) : StopCause::kBudget;
     }
     if (cause == StopCause::kError) std::rethrow_exception(error_);
     return Finish(cause);
@@ -78,7 +88,8 @@ class TuningRun {
     try {
       if (cancel_.load()) return Stop(StopCause::kCancel);
       if (done_ >= p_.max_evals) return Stop(StopCause::kBudget);
-      if (p_.max_seconds > 0.0 && control_.prior_seconds + Seconds(start_) >= p_.max_seconds) return Stop(StopCause::kTime);
+      if (p_.max_seconds > 0.0 && control_.prior_seconds + Seconds(start_) >= p_.max_seconds)
+        return Stop(StopCause::kTime);
       return Evaluate(x, stage, native_constraints);
     } catch (const nlopt::forced_stop&) {
       throw;
@@ -247,7 +258,8 @@ class TuningRun {
     pr.best_objective = result_.best ? result_.best->objective : 0.0;
     const double elapsed = Seconds(start_);
     pr.elapsed_seconds = control_.prior_seconds + elapsed;
-    pr.eta_seconds = fresh_ > 0 ? elapsed / static_cast<double>(fresh_) * static_cast<double>(p_.max_evals - done_) : 0.0;
+    pr.eta_seconds =
+        fresh_ > 0 ? elapsed / static_cast<double>(fresh_) * static_cast<double>(p_.max_evals - done_) : 0.0;
     pr.stage = stage;
     return pr;
   }
@@ -255,8 +267,8 @@ class TuningRun {
   TuningResult Finish(StopCause cause) {
     result_.evaluations = done_;
     result_.status = cause == StopCause::kCancel ? TuningStatus::kCancelled : TuningStatus::kDone;
-    result_.stop_reason = cause == StopCause::kCancel ? "cancelled"
-                          : cause == StopCause::kTime ? "time_limit"
+    result_.stop_reason = cause == StopCause::kCancel          ? "cancelled"
+                          : cause == StopCause::kTime          ? "time_limit"
                           : converged_ && done_ < p_.max_evals ? "converged"
                                                                : "budget";
     if (result_.best) {
@@ -264,7 +276,8 @@ class TuningRun {
       for (const auto& [k, v] : p_.fixed) result_.best_params[k] = v;
       if (p_.keep_runs == KeepRuns::kBest && cause != StopCause::kCancel && control_.sink) {
         EvaluationRecord kept = *result_.best;
-        if (auto out = objective_.Evaluate(WithBase(kept.params), true, cancel_)) kept.scenarios = std::move(out->scenarios);
+        if (auto out = objective_.Evaluate(WithBase(kept.params), true, cancel_))
+          kept.scenarios = std::move(out->scenarios);
         control_.sink->OnBestRuns(kept);
       }
     }

@@ -78,14 +78,14 @@ enum class TuningStatus { kDone, kCancelled };
 
 struct TuningResult {
   TuningStatus status{TuningStatus::kDone};
-  std::string stop_reason;  ///< "budget", "converged", "time_limit", "cancelled"
+  std::string stop_reason;               ///< "budget", "converged", "time_limit", "cancelled"
   std::optional<EvaluationRecord> best;  ///< lowest objective among feasible evaluations
   EvaluationRecord baseline;             ///< the objective at the defaults
-  ParamMap best_params;  ///< best's searched parameters plus the fixed ones (what to run with)
-  long evaluations{0};   ///< counted evaluations, replayed ones included
+  ParamMap best_params;                  ///< best's searched parameters plus the fixed ones (what to run with)
+  long evaluations{0};                   ///< counted evaluations, replayed ones included
   long replayed{0};
   bool restarted_from_best{false};
-  double seconds{0.0};   ///< wall time, earlier attempts included
+  double seconds{0.0};  ///< wall time, earlier attempts included
 };
 
 /// Runs the search; throws ConfigError / std::runtime_error on failure (the

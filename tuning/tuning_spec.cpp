@@ -9,9 +9,11 @@ namespace vt {
 
 const std::vector<std::pair<Algorithm, std::string>>& AlgorithmNames() {
   static const std::vector<std::pair<Algorithm, std::string>> names = {
-      {Algorithm::kDirectL, "GN_DIRECT_L"},   {Algorithm::kCrs2Lm, "GN_CRS2_LM"}, {Algorithm::kIsres, "GN_ISRES"},
-      {Algorithm::kEsch, "GN_ESCH"},          {Algorithm::kBobyqa, "LN_BOBYQA"},  {Algorithm::kNelderMead, "LN_NELDERMEAD"},
-      {Algorithm::kSbplx, "LN_SBPLX"},        {Algorithm::kCobyla, "LN_COBYLA"},  {Algorithm::kAuto, "auto"},
+      {Algorithm::kDirectL, "GN_DIRECT_L"}, {Algorithm::kCrs2Lm, "GN_CRS2_LM"},
+      {Algorithm::kIsres, "GN_ISRES"},      {Algorithm::kEsch, "GN_ESCH"},
+      {Algorithm::kBobyqa, "LN_BOBYQA"},    {Algorithm::kNelderMead, "LN_NELDERMEAD"},
+      {Algorithm::kSbplx, "LN_SBPLX"},      {Algorithm::kCobyla, "LN_COBYLA"},
+      {Algorithm::kAuto, "auto"},
   };
   return names;
 }

@@ -54,7 +54,7 @@ struct TuningSpec {
   std::vector<ParameterRange> parameters;  ///< empty: every tunable parameter of the schema
   std::map<std::string, double> fixed;     ///< held at these values, never searched
   ObjectiveSpec objective;
-  std::vector<std::string> constraints;    ///< "kinetic_bandwidth_ratio>=3", "omega_21/omega_11>=3"
+  std::vector<std::string> constraints;  ///< "kinetic_bandwidth_ratio>=3", "omega_21/omega_11>=3"
   Algorithm algorithm{Algorithm::kAuto};
   bool local_refine{true};  ///< after a global algorithm, refine locally from its best point
   long max_evals{200};

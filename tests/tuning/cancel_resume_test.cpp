@@ -117,7 +117,7 @@ TEST_P(Resume, FinishesTheBudgetOnTheUninterruptedPath) {
   EXPECT_EQ(resumed.evaluations, budget);
   EXPECT_EQ(resumed.replayed, static_cast<long>(c.interrupt_after));
   EXPECT_FALSE(resumed.restarted_from_best);
-  EXPECT_FALSE(second.baseline.has_value());  // not evaluated again
+  EXPECT_FALSE(second.baseline.has_value());                              // not evaluated again
   EXPECT_EQ(second_objective.points.size(), budget - c.interrupt_after);  // nothing simulated twice
   ASSERT_EQ(first.evaluations.size() + second.evaluations.size(), whole.evaluations.size());
   for (size_t i = 0; i < second.evaluations.size(); ++i) {

@@ -92,7 +92,10 @@ TEST(TuningSpec, ErrorsNameTheField) {
   };
   EXPECT_EQ(with([](TuningSpec& s) { s.controller = "nope"; }), "controller");
   EXPECT_EQ(with([](TuningSpec& s) { s.scenarios.clear(); }), "scenarios");
-  EXPECT_EQ(with([](TuningSpec& s) { s.scenarios.push_back(FindScenario("paper-case2")); s.scenarios[1].h = -1; }),
+  EXPECT_EQ(with([](TuningSpec& s) {
+              s.scenarios.push_back(FindScenario("paper-case2"));
+              s.scenarios[1].h = -1;
+            }),
             "scenarios[1].h");
   EXPECT_EQ(with([](TuningSpec& s) { s.parameters = {{"kp_1"}, {"kd_1"}, {"kp_2", 5.0, 1.0}}; }), "parameters[2].max");
   EXPECT_EQ(with([](TuningSpec& s) { s.parameters = {{"kp_1", -1.0}}; }), "parameters[0].min");

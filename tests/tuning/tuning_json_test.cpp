@@ -1,9 +1,10 @@
 // The spec's JSON form: the issue's shape parses, prints back the same, and
 // every bad field is named.
+#include "server/tuning_json.h"
+
 #include <gtest/gtest.h>
 
 #include "engine/config_error.h"
-#include "server/tuning_json.h"
 
 namespace vt {
 namespace {
@@ -51,8 +52,10 @@ TEST(TuningJson, PrintsBackWhatItParsed) {
 
 std::string FieldOf(const std::string& key, const json& value) {
   json j = IssueSpec();
-  if (value.is_null()) j.erase(key);
-  else j[key] = value;
+  if (value.is_null())
+    j.erase(key);
+  else
+    j[key] = value;
   try {
     TuningSpecFromJson(j);
   } catch (const ConfigError& e) {
@@ -67,8 +70,9 @@ TEST(TuningJson, ErrorsNameTheField) {
   EXPECT_EQ(FieldOf("scenarios", "paper-case1"), "scenarios");
   EXPECT_EQ(FieldOf("scenarios", json::array({"paper-case1", "nowhere"})), "scenarios[1]");
   EXPECT_EQ(FieldOf("scenarios", json::parse(R"(["paper-case1", {"h": -1}])")), "scenarios[1].h");
-  EXPECT_EQ(FieldOf("parameters", json::parse(R"([{"name":"omega_11"},{"name":"omega_21"},{"name":"xi_11","min":"a"}])")),
-            "parameters[2].min");
+  EXPECT_EQ(
+      FieldOf("parameters", json::parse(R"([{"name":"omega_11"},{"name":"omega_21"},{"name":"xi_11","min":"a"}])")),
+      "parameters[2].min");
   EXPECT_EQ(FieldOf("parameters", json::parse(R"([{"name":"omega_11","scale":"cubic"}])")), "parameters[0].scale");
   EXPECT_EQ(FieldOf("parameters", json::parse(R"([{"min":1}])")), "parameters[0].name");
   EXPECT_EQ(FieldOf("parameters", json::parse(R"([{"name":"omega_11","step":1}])")), "parameters[0].step");
