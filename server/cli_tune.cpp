@@ -13,6 +13,7 @@
 #include "cli.h"
 #include "cli_common.h"
 #include "db/database.h"
+#include "tuning_store.h"
 #include "engine/config_error.h"
 #include "tuning_json.h"
 
@@ -93,14 +94,7 @@ class CliSink final : public TuningSink {
   }
 
   void OnEvaluation(const EvaluationRecord& e, const TuningProgress& p) override {
-    if (db_) {
-      db::NewEvaluation row;
-      row.index = e.index;
-      row.params_json = json(e.params).dump();
-      row.objective = e.objective;
-      row.metrics_json = EvaluationToJson(e).dump();
-      db_->AppendEvaluation(job_, row);
-    }
+    if (db_) db_->AppendEvaluation(job_, EvaluationRow(e));
     if (p.done % step_ == 0 || p.done == p.budget) {
       std::fprintf(stderr, "tune: %ld/%ld evaluations, best %.6g (evaluation %ld), %.1f s, eta %.0f s\n", p.done,
                    p.budget, p.best_objective, p.best_index, p.elapsed_seconds, p.eta_seconds);
@@ -112,23 +106,6 @@ class CliSink final : public TuningSink {
   int64_t job_;
   long step_;
 };
-
-/// The stored evaluations and baseline of a job, for the replay.
-void LoadPrior(db::Database& database, const db::JobRow& job, TuneControl& control) {
-  for (const db::EvaluationRow& row : database.AllEvaluations(job.id)) {
-    EvaluationRecord e = EvaluationFromJson(json::parse(row.metrics_json));
-    e.index = row.index;
-    e.objective = row.objective;
-    control.prior.push_back(std::move(e));
-  }
-  if (!job.result_json.empty()) {
-    const json r = json::parse(job.result_json);
-    if (r.contains("baseline")) control.prior_baseline = EvaluationFromJson(r["baseline"]);
-  }
-  // Compute time of the earlier attempts (the gap while the job lay dead is not counted).
-  if (control.prior_baseline) control.prior_seconds = control.prior_baseline->seconds;
-  for (const EvaluationRecord& e : control.prior) control.prior_seconds += e.seconds;
-}
 
 }  // namespace
 
@@ -167,7 +144,7 @@ int RunTune(int argc, char** argv) {
     json stored = json::parse(job->spec_json);
     if (args.Has("threads")) stored["threads"] = args.GetNumber("threads", 1.0);  // results do not depend on it
     spec = TuningSpecFromJson(stored);
-    LoadPrior(*database, *job, control);
+    LoadPriorEvaluations(*database, *job, control);
     const db::JobStatus from[] = {db::JobStatus::kInterrupted};
     if (!database->SetJobStatus(job_id, db::JobStatus::kRunning, from)) {
       throw std::runtime_error("job " + std::to_string(job_id) + " was resumed by another process meanwhile");
