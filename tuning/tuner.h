@@ -4,7 +4,8 @@
 /// Stages. A local algorithm runs alone from the defaults. A global one
 /// (GN_*) with local_refine, and `auto` (GN_DIRECT_L then LN_BOBYQA), spend
 /// kGlobalShare of the budget globally, then refine locally from the best point
-/// (LN_BOBYQA, or LN_COBYLA when the spec has constraints).
+/// (LN_BOBYQA, or LN_COBYLA when the spec has constraints), or from the
+/// defaults when their baseline beat every global evaluation.
 ///
 /// Constraints. Every simulated point is within the bounds and meets every
 /// constraint: a request that violates one is projected onto the constraint
@@ -77,14 +78,14 @@ enum class TuningStatus { kDone, kCancelled };
 
 struct TuningResult {
   TuningStatus status{TuningStatus::kDone};
-  std::string stop_reason;  ///< "budget", "converged", "time_limit", "cancelled"
+  std::string stop_reason;               ///< "budget", "converged", "time_limit", "cancelled"
   std::optional<EvaluationRecord> best;  ///< lowest objective among feasible evaluations
   EvaluationRecord baseline;             ///< the objective at the defaults
-  ParamMap best_params;  ///< best's searched parameters plus the fixed ones (what to run with)
-  long evaluations{0};   ///< counted evaluations, replayed ones included
+  ParamMap best_params;                  ///< best's searched parameters plus the fixed ones (what to run with)
+  long evaluations{0};                   ///< counted evaluations, replayed ones included
   long replayed{0};
   bool restarted_from_best{false};
-  double seconds{0.0};   ///< wall time, earlier attempts included
+  double seconds{0.0};  ///< wall time, earlier attempts included
 };
 
 /// Runs the search; throws ConfigError / std::runtime_error on failure (the
