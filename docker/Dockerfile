@@ -14,7 +14,10 @@ RUN ./scripts/setup \
 
 FROM debian:bookworm-slim AS runtime
 RUN apt-get update \
- && apt-get install -y --no-install-recommends libsqlite3-0 libnlopt-cxx0 libstdc++6 tzdata \
+# The shared libraries the binary links (tests/deploy/docker_files_test.py checks
+# this list against `ldd vesseltune`), and the time zones for the nightly job.
+ && apt-get install -y --no-install-recommends \
+      libsqlite3-0 libnlopt0 libcpp-httplib0.11 libssl3 libbrotli1 zlib1g libstdc++6 tzdata \
  && rm -rf /var/lib/apt/lists/* \
  && useradd --system --uid 10001 --home-dir /data --shell /usr/sbin/nologin vesseltune \
  && mkdir -p /data && chown vesseltune:vesseltune /data

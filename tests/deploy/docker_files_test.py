@@ -7,12 +7,16 @@ Usage: docker_files_test.py REPO_ROOT"""
 import json
 import os
 import re
+import subprocess
 import sys
 import unittest
 
 import yaml
 
 ROOT = sys.argv.pop(1) if len(sys.argv) > 1 else "."
+BINARY = sys.argv.pop(1) if len(sys.argv) > 1 else None
+# Packages every Debian image has (Essential or required by the base system).
+BASE_PACKAGES = {"libc6", "libgcc-s1"}
 
 
 def read(*parts):
@@ -96,6 +100,21 @@ class Dockerfile(unittest.TestCase):
         self.assertRegex(rt, r"HEALTHCHECK .*\n?.*vesseltune\", \"health\"")
         self.assertIn('"--host", "0.0.0.0"', rt)
         self.assertIn("/data/vesseltune.db", rt)
+
+
+    @unittest.skipUnless(BINARY, "needs the built binary's path")
+    def test_runtime_stage_installs_every_library_the_binary_links(self):
+        rt = self.stages[1]
+        installed = set(re.findall(r"\b(lib[\w.+-]+|zlib1g|tzdata)\b", rt.split("apt-get install", 1)[1].split("&&", 1)[0]))
+        ldd = subprocess.run(["ldd", BINARY], capture_output=True, text=True, check=True).stdout
+        libs = [line.split()[0] for line in ldd.splitlines() if "=>" in line]
+        self.assertTrue(libs)
+        for lib in libs:
+            owner = subprocess.run(["dpkg", "-S", "*/" + lib], capture_output=True, text=True)
+            self.assertEqual(owner.returncode, 0, "no Debian package owns " + lib)
+            packages = {entry.split(":")[0] for entry in owner.stdout.splitlines()}
+            self.assertTrue(packages & (installed | BASE_PACKAGES),
+                            "%s (package %s) is not installed in the runtime stage" % (lib, ", ".join(sorted(packages))))
 
 
 if __name__ == "__main__":
