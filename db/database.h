@@ -68,6 +68,8 @@ class Database {
   /// points, against the channel named "t" (sample index when there is none).
   std::optional<DecimatedSeries> GetSeriesDecimated(int64_t run_id, const std::vector<std::string>& channels,
                                                     size_t max_points);
+  /// Replaces the run's tags (one transaction). false when it does not exist.
+  bool SetRunTags(int64_t id, const std::vector<std::string>& tags);
   /// Deletes the run, its series and its comparison memberships; evaluations
   /// that kept it lose their run id. false when it did not exist.
   bool DeleteRun(int64_t id);

@@ -400,6 +400,28 @@ std::optional<DecimatedSeries> Database::GetSeriesDecimated(int64_t run_id, cons
   return out;
 }
 
+bool Database::SetRunTags(int64_t id, const std::vector<std::string>& tags) {
+  Transaction tx(conn_);
+  {
+    auto q = conn_.Prepare("SELECT 1 FROM runs WHERE id = ?");
+    q->Bind(1, id);
+    if (!q->Step()) return false;
+  }
+  {
+    auto q = conn_.Prepare("DELETE FROM run_tags WHERE run_id = ?");
+    q->Bind(1, id);
+    q->Run();
+  }
+  for (const std::string& tag : tags) {
+    auto q = conn_.Prepare("INSERT OR IGNORE INTO run_tags (run_id, tag) VALUES (?, ?)");
+    q->Bind(1, id);
+    q->Bind(2, tag);
+    q->Run();
+  }
+  tx.Commit();
+  return true;
+}
+
 bool Database::DeleteRun(int64_t id) {
   Transaction tx(conn_);
   {
