@@ -10,7 +10,7 @@ info:
     token), 404, 405, 409 (state conflict), 413 (body over the limit, default
     1 MiB), 422 (valid JSON, invalid value: the field is named), 501 (not built
     in), 503 (a limit reached, or the server is stopping). A 500 is a bug.
-    Writes (POST, DELETE) need `Authorization: Bearer TOKEN` when the server was
+    Writes (POST, PATCH, DELETE) need `Authorization: Bearer TOKEN` when the server was
     started with --token or VESSELTUNE_TOKEN; reads are open.
 servers:
   - url: http://127.0.0.1:8080
@@ -174,6 +174,28 @@ paths:
             application/json:
               schema: {$ref: "#/components/schemas/Run"}
         "404": {$ref: "#/components/responses/Error"}
+    patch:
+      summary: Replace the run's tags (nothing else of a run changes)
+      requestBody:
+        required: true
+        content:
+          application/json:
+            schema:
+              type: object
+              required: [tags]
+              additionalProperties: false
+              properties:
+                tags: {type: array, maxItems: 32, items: {type: string, minLength: 1, maxLength: 64}}
+      responses:
+        "200":
+          description: The run with its new tags
+          content:
+            application/json:
+              schema: {$ref: "#/components/schemas/Run"}
+        "400": {$ref: "#/components/responses/Error"}
+        "401": {$ref: "#/components/responses/Error"}
+        "404": {$ref: "#/components/responses/Error"}
+        "422": {$ref: "#/components/responses/Error"}
     delete:
       summary: Delete the run and its series
       responses:

@@ -27,6 +27,7 @@ void HandleListRuns(ApiContext& ctx, const Request& req, Response& res);
 void HandleGetRun(ApiContext& ctx, const Request& req, Response& res);
 void HandleGetRunSeries(ApiContext& ctx, const Request& req, Response& res);
 void HandleGetRunCsv(ApiContext& ctx, const Request& req, Response& res);
+void HandleUpdateRun(ApiContext& ctx, const Request& req, Response& res);
 void HandleDeleteRun(ApiContext& ctx, const Request& req, Response& res);
 
 // http_compare.cpp

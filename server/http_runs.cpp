@@ -1,6 +1,6 @@
 // Runs: create (simulate on the request thread under the step budget, then
 // store with its whole record in one transaction), list, get, series
-// (decimated for plots), CSV, delete.
+// (decimated for plots), CSV, retag, delete.
 #include <charconv>
 #include <cmath>
 #include <sstream>
@@ -121,6 +121,19 @@ void HandleGetRunCsv(ApiContext& ctx, const Request& req, Response& res) {
   if (!ExportRunCsv(ctx.db.Get(), id, csv)) throw ApiError(ErrorCode::kNotFound, "no run " + std::to_string(id));
   res.set_header("Content-Disposition", "attachment; filename=\"run-" + std::to_string(id) + ".csv\"");
   res.set_content(csv.str(), "text/csv; charset=utf-8");
+}
+
+void HandleUpdateRun(ApiContext& ctx, const Request& req, Response& res) {
+  const int64_t id = PathId(req, "run");
+  const json body = ParseJsonObjectBody(req);
+  // Only the tags change: everything else of a run is what it ran with.
+  RequireKnownKeys(body, {"tags"});
+  if (!body.contains("tags")) throw ConfigError("tags", "is required (the run's new list of tags)");
+  db::Database& database = ctx.db.Get();
+  if (!database.SetRunTags(id, TagsFromJson(body["tags"], "tags"))) {
+    throw ApiError(ErrorCode::kNotFound, "no run " + std::to_string(id));
+  }
+  SendJson(res, StoredRunJson(database, id, false));
 }
 
 void HandleDeleteRun(ApiContext& ctx, const Request& req, Response& res) {

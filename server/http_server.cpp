@@ -43,6 +43,7 @@ const std::vector<Route>& RouteTable() {
       {"GET",    "/api/runs/{id}.csv",             R"(/api/runs/([^/]+)\.csv)",               HandleGetRunCsv},
       {"GET",    "/api/runs/{id}/series",          R"(/api/runs/([^/]+)/series)",             HandleGetRunSeries},
       {"GET",    "/api/runs/{id}",                 R"(/api/runs/([^/]+))",                    HandleGetRun},
+      {"PATCH",  "/api/runs/{id}",                 R"(/api/runs/([^/]+))",                    HandleUpdateRun},
       {"DELETE", "/api/runs/{id}",                 R"(/api/runs/([^/]+))",                    HandleDeleteRun},
       {"POST",   "/api/compare",                   R"(/api/compare)",                         HandleCompare},
       {"GET",    "/api/comparisons/{id}",          R"(/api/comparisons/([^/]+))",             HandleGetComparison},
@@ -219,6 +220,7 @@ void ApiServer::RegisterRoutes() {
     const std::string method = r.method;
     if (method == "GET") http_->Get(r.regex, handler);
     else if (method == "POST") http_->Post(r.regex, handler);
+    else if (method == "PATCH") http_->Patch(r.regex, handler);
     else if (method == "DELETE") http_->Delete(r.regex, handler);
     if (!methods_by_regex.count(r.regex)) regex_order.push_back(r.regex);
     methods_by_regex[r.regex].insert(method);
@@ -232,8 +234,8 @@ void ApiServer::RegisterRoutes() {
     if (!have.count("GET")) http_->Get(regex, not_allowed);
     if (!have.count("POST")) http_->Post(regex, not_allowed);
     if (!have.count("DELETE")) http_->Delete(regex, not_allowed);
+    if (!have.count("PATCH")) http_->Patch(regex, not_allowed);
     http_->Put(regex, not_allowed);
-    http_->Patch(regex, not_allowed);
   }
   http_->Get(kStaticRoute.regex, [ctx](const Request& req, Response& res) { Dispatch(*ctx, kStaticRoute, req, res); });
 }

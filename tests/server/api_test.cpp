@@ -173,6 +173,21 @@ TEST(Api, CsvHasTheHeaderAndEverySample) {
   EXPECT_EQ(std::count(r->body.begin(), r->body.end(), '\n'), 1 + 1001);
 }
 
+TEST(Api, PatchReplacesTheTagsOnly) {
+  TestServer server;
+  auto client = server.Client();
+  const json run = Body(client->Post("/api/runs", ShortRun().dump(), kJson));
+  const std::string self = run["links"]["self"];
+  auto r = client->Patch(self.c_str(), R"({"tags":["keep","best"]})", kJson);
+  ASSERT_TRUE(r);
+  ASSERT_EQ(r->status, 200) << r->body;
+  const json patched = Body(r);
+  EXPECT_EQ(patched["tags"], json::array({"best", "keep"}));
+  EXPECT_EQ(patched["metrics"], run["metrics"]);
+  EXPECT_EQ(Body(client->Get("/api/runs?tag=keep"))["items"].size(), 1u);
+  EXPECT_EQ(Body(client->Get("/api/runs?tag=api-test"))["items"].size(), 0u);
+}
+
 TEST(Api, DeleteRemovesTheRunAndItsSeries) {
   TestServer server;
   auto client = server.Client();
@@ -261,6 +276,7 @@ TEST(Api, KnownPathWithAnotherMethodIs405WithAllow) {
   ASSERT_TRUE(r);
   EXPECT_EQ(r->status, 405);
   EXPECT_EQ(r->get_header_value("Allow"), "GET, POST");
+  EXPECT_EQ(server.Client()->Put("/api/runs/1", "{}", kJson)->get_header_value("Allow"), "DELETE, GET, PATCH");
   EXPECT_EQ(Body(r)["error"]["code"], "method_not_allowed");
 }
 

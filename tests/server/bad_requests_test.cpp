@@ -105,7 +105,11 @@ std::vector<BadRequest> Table() {
       {"unknown route with POST", "POST", "/api/nothing", "{}", 404, "not_found", nullptr},
       {"missing tuning job", "GET", "/api/tunings/424242", "", 404, "not_found", nullptr},
       {"bad tuning filter", "GET", "/api/tunings?colour=red", "", 400, "bad_request", "colour"},
-      {"wrong method", "PATCH", "/api/runs/1", "{}", 405, "method_not_allowed", nullptr},
+      {"wrong method", "PATCH", "/api/runs", "{}", 405, "method_not_allowed", nullptr},
+      {"retag a missing run", "PATCH", "/api/runs/424242", R"({"tags":["a"]})", 404, "not_found", nullptr},
+      {"retag with a wrong type", "PATCH", "/api/runs/1", R"({"tags":"a"})", 422, "invalid_field", "tags"},
+      {"retag another field", "PATCH", "/api/runs/1", R"({"tags":[],"controller":"pid"})", 422, "invalid_field", "controller"},
+      {"retag without a token", "PATCH", "/api/runs/1", R"({"tags":[]})", 401, "unauthorized", "Authorization", false},
       // Static files: traversal in every spelling, and symlinks out of --web.
       {"dot-dot", "GET", "/../secret.txt", "", 404, "not_found", nullptr, true, true},
       {"encoded dot-dot", "GET", "/%2e%2e/secret.txt", "", 404, "not_found", nullptr, true, true},
