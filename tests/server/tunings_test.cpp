@@ -90,7 +90,13 @@ TEST(Tunings, JobRunsOnThePoolStreamsEveryEvaluationAndStoresThem) {
 
 TEST(Tunings, CancelStopsARunningJobWithinAnEvaluation) {
   TestServer server;
-  const int64_t id = Start(server, SmallSpec(100000));
+  // A global search of slow evaluations: it cannot converge and finish on its
+  // own before the cancel arrives.
+  json spec = SmallSpec(100000);
+  spec["algorithm"] = "GN_DIRECT_L";
+  spec["local_refine"] = false;
+  spec["scenarios"][0]["T"] = 60.0;
+  const int64_t id = Start(server, spec);
   const std::string self = "/api/tunings/" + std::to_string(id);
   while (Get(server, self)["evaluations"].get<long>() < 2) std::this_thread::sleep_for(std::chrono::milliseconds(10));
   auto r = server.Client()->Post((self + "/cancel").c_str(), "", "application/json");
