@@ -4,6 +4,7 @@
 #include <iostream>
 #include <map>
 #include <set>
+#include <sstream>
 #include <thread>
 
 #include "http_lib.h"
@@ -240,10 +241,34 @@ void ApiServer::RegisterRoutes() {
   http_->Get(kStaticRoute.regex, [ctx](const Request& req, Response& res) { Dispatch(*ctx, kStaticRoute, req, res); });
 }
 
+namespace {
+
+/// Debian's libcpp-httplib 0.11.4 compresses with brotli at quality 11 whenever
+/// the client accepts it, as every browser does: 6.4 s for a 1.4 MB series
+/// where gzip takes 0.5 s (docs/dashboard.md). The library has no setting for
+/// it, so "br" is taken out of Accept-Encoding before the library reads it and
+/// responses fall back to gzip. The request is the library's own non-const
+/// object, only handed to the hook as const.
+void DropBrotli(Request& req) {
+  for (auto [it, end] = req.headers.equal_range("Accept-Encoding"); it != end; ++it) {
+    std::string kept;
+    std::stringstream tokens(it->second);
+    for (std::string token; std::getline(tokens, token, ',');) {
+      const size_t start = token.find_first_not_of(' ');
+      if (start == std::string::npos || token.compare(start, 2, "br") == 0) continue;
+      kept += (kept.empty() ? "" : ", ") + token.substr(start);
+    }
+    it->second = kept;
+  }
+}
+
+}  // namespace
+
 void ApiServer::InstallHooks() {
   ApiContext* ctx = context_.get();
-  http_->set_pre_routing_handler([](const Request&, Response&) {
+  http_->set_pre_routing_handler([](const Request& req, Response&) {
     t_trace = {std::chrono::steady_clock::now(), "unmatched", true};
+    DropBrotli(const_cast<Request&>(req));
     return httplib::Server::HandlerResponse::Unhandled;
   });
   // Responses the library makes itself (404 without a route, 413, 400) get the

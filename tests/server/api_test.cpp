@@ -61,6 +61,20 @@ TEST(Api, HealthSaysOkWithVersionAndDatabase) {
   EXPECT_EQ(body["schema_version"], db::kSchemaVersion);
 }
 
+TEST(Api, BrowsersGetGzipNotQuality11Brotli) {
+  TestServer server;
+  auto client = server.Client();
+  client->set_decompress(false);
+  auto r = client->Get("/api/scenarios", {{"Accept-Encoding", "gzip, deflate, br"}});
+  ASSERT_TRUE(r);
+  EXPECT_EQ(r->status, 200);
+  EXPECT_EQ(r->get_header_value("Content-Encoding"), "gzip");
+  auto only_br = client->Get("/api/scenarios", {{"Accept-Encoding", "br"}});
+  ASSERT_TRUE(only_br);
+  EXPECT_EQ(only_br->get_header_value("Content-Encoding"), "");
+  EXPECT_EQ(ParseJson(only_br->body)["items"].size(), 3u);
+}
+
 TEST(Api, ScenariosListAndOne) {
   TestServer server;
   auto client = server.Client();
