@@ -264,12 +264,7 @@ std::vector<EvaluationRow> Database::AllEvaluations(int64_t job_id) {
 
 bool Database::DeleteJob(int64_t job_id) {
   Transaction tx(conn_);
-  {
-    auto q = conn_.Prepare("DELETE FROM tuning_jobs WHERE id = ?");
-    q->Bind(1, job_id);
-    q->Run();
-  }
-  const bool deleted = conn_.Changes() > 0;
+  const bool deleted = conn_.RunForId("DELETE FROM tuning_jobs WHERE id = ?", job_id) > 0;
   tx.Commit();
   return deleted;
 }

@@ -424,12 +424,7 @@ bool Database::SetRunTags(int64_t id, const std::vector<std::string>& tags) {
 
 bool Database::DeleteRun(int64_t id) {
   Transaction tx(conn_);
-  {
-    auto q = conn_.Prepare("DELETE FROM runs WHERE id = ?");
-    q->Bind(1, id);
-    q->Run();
-  }
-  const bool deleted = conn_.Changes() > 0;
+  const bool deleted = conn_.RunForId("DELETE FROM runs WHERE id = ?", id) > 0;
   tx.Commit();
   return deleted;
 }
@@ -524,12 +519,7 @@ Page<ComparisonRow> Database::ListComparisons(int limit, const std::string& curs
 
 bool Database::DeleteComparison(int64_t id) {
   Transaction tx(conn_);
-  {
-    auto q = conn_.Prepare("DELETE FROM comparisons WHERE id = ?");
-    q->Bind(1, id);
-    q->Run();
-  }
-  const bool deleted = conn_.Changes() > 0;
+  const bool deleted = conn_.RunForId("DELETE FROM comparisons WHERE id = ?", id) > 0;
   tx.Commit();
   return deleted;
 }

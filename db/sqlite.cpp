@@ -114,6 +114,13 @@ std::string Connection::QueryText(std::string_view sql) {
 int64_t Connection::LastInsertId() const { return sqlite3_last_insert_rowid(db_); }
 int Connection::Changes() const { return sqlite3_changes(db_); }
 
+int Connection::RunForId(std::string_view sql, int64_t id) {
+  auto q = Prepare(sql);
+  q->Bind(1, id);
+  q->Run();
+  return Changes();
+}
+
 Transaction::Transaction(Connection& c, Mode mode) : c_(c), nested_(sqlite3_get_autocommit(c.handle()) == 0) {
   if (nested_) {
     c_.Prepare("SAVEPOINT nested")->Run();

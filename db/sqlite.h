@@ -94,6 +94,8 @@ class Connection {
   std::string QueryText(std::string_view sql);
   int64_t LastInsertId() const;
   int Changes() const;
+  /// Runs a statement whose one parameter is `id` (a delete by key); returns the rows changed.
+  int RunForId(std::string_view sql, int64_t id);
   sqlite3* handle() const { return db_; }
 
  private:

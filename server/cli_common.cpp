@@ -1,6 +1,7 @@
 #include "cli_common.h"
 
 #include <algorithm>
+#include <cstdlib>
 #include <fstream>
 #include <sstream>
 
@@ -21,6 +22,12 @@ std::vector<OptionSpec> ParamOptions() {
       {"param", true, true, "controller parameter key=value"},
       {"params", true, false, "JSON file of controller parameters"},
   };
+}
+
+std::string TokenFromArgs(const Args& args) {
+  if (args.Has("token")) return args.Get("token");
+  const char* env = std::getenv("VESSELTUNE_TOKEN");
+  return env != nullptr ? env : "";
 }
 
 json ReadJsonFile(const std::string& path, const std::string& field) {

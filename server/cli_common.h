@@ -24,6 +24,9 @@ Scenario ScenarioFromValue(const std::string& value, const std::string& field);
 /// (every value an object); a controller a keyed file does not name keeps its defaults.
 ControllerConfig ControllerConfigFromArgs(const Args& args, const std::string& controller);
 
+/// The Bearer token: --token, else $VESSELTUNE_TOKEN, else none ("").
+std::string TokenFromArgs(const Args& args);
+
 /// Reads a whole file as JSON; ConfigError(field) when missing or malformed.
 json ReadJsonFile(const std::string& path, const std::string& field);
 

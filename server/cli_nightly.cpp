@@ -56,8 +56,7 @@ int RunNightly(int argc, char** argv) {
   const char* env_at = std::getenv("NIGHTLY_AT");
   const std::string at_text = args.Get("at", env_at && *env_at ? env_at : "02:00");
   const TimeOfDay at = ParseTimeOfDay(at_text, args.Has("at") ? "--at" : "NIGHTLY_AT");
-  const char* env_token = std::getenv("VESSELTUNE_TOKEN");
-  const RemoteServer server{args.Get("server"), args.Get("token", env_token ? env_token : "")};
+  const RemoteServer server{args.Get("server"), TokenFromArgs(args)};
   const std::string label = args.Get("label", "nightly");
   const json spec = ReadJsonFile(args.Get("spec"), "--spec");
   std::optional<double> threshold;

@@ -11,6 +11,7 @@
 
 #include "cli.h"
 #include "cli_args.h"
+#include "cli_common.h"
 #include "db/database.h"
 #include "engine/config_error.h"
 #include "http_server.h"
@@ -49,8 +50,7 @@ ServerOptions ServerOptionsFromArgs(const Args& args) {
   o.db_path = db::ResolveDatabasePath(args.Get("db"));
   o.web_dir = args.Get("web");
   o.threads = static_cast<int>(args.GetInteger("threads", o.threads));
-  const char* env_token = std::getenv("VESSELTUNE_TOKEN");
-  o.token = args.Has("token") ? args.Get("token") : (env_token != nullptr ? env_token : "");
+  o.token = TokenFromArgs(args);
   const long body_limit = args.GetInteger("body-limit", static_cast<long>(o.body_limit));
   if (body_limit < 1) throw ConfigError("--body-limit", "must be positive");
   o.body_limit = static_cast<size_t>(body_limit);

@@ -131,8 +131,7 @@ int RunTune(int argc, char** argv) {
     for (const char* flag : {"db", "resume"}) {
       if (args.Has(flag)) throw ConfigError(std::string("--") + flag, "not with --server: the server stores the job");
     }
-    const char* env_token = std::getenv("VESSELTUNE_TOKEN");
-    const RemoteServer server{args.Get("server"), args.Get("token", env_token ? env_token : "")};
+    const RemoteServer server{args.Get("server"), TokenFromArgs(args)};
     const TuningSpec spec = SpecFromArgs(args);  // validated here first: errors name the flag or field
     const RemoteTuningOutcome outcome = RunRemoteTuning(server, TuningSpecToJson(spec), args.Get("label", "cli"));
     return ReportRemoteOutcome(outcome, args.Has("json"),
