@@ -53,4 +53,5 @@ endif()
 
 install(TARGETS vesseltune RUNTIME DESTINATION bin)
 install(DIRECTORY web/ DESTINATION share/vesseltune/web
-        PATTERN "node_modules" EXCLUDE PATTERN "tests" EXCLUDE)
+        PATTERN "node_modules" EXCLUDE PATTERN "scripts" EXCLUDE
+        PATTERN "package.json" EXCLUDE PATTERN "package-lock.json" EXCLUDE)
