@@ -20,7 +20,7 @@ std::vector<OptionSpec> SimulateOptions() {
   std::vector<OptionSpec> specs = ScenarioOptions();
   specs.push_back({"controller", true, false, "controller name (vesseltune controllers)"});
   for (const OptionSpec& p : ParamOptions()) specs.push_back(p);
-  specs.push_back({"record-every", true, false, "keep every k-th sample in the record (default 1)"});
+  specs.push_back({"record-every", true, false, "keep every k-th sample in the record of --csv / --db (default 1)"});
   specs.push_back({"json", false, false, "print one JSON object"});
   specs.push_back({"csv", true, false, "write the recorded series to this CSV file"});
   specs.push_back({"db", true, false, "store the run with its series in this SQLite database and print its id"});
@@ -51,6 +51,8 @@ int RunSimulate(int argc, char** argv) {
   const long every = args.GetInteger("record-every", 1);
   if (every < 1 || every > 1'000'000) throw ConfigError("--record-every", "must be in [1, 1000000]");
   options.record_every = static_cast<int>(every);
+  // The 10 MB record of a 300 s run is only worth its page faults when it is kept.
+  options.record = args.Has("csv") || args.Has("db");
   if ((args.Has("tag") || args.Has("label")) && !args.Has("db")) {
     throw ConfigError(args.Has("tag") ? "--tag" : "--label", "only applies to a stored run: add --db PATH");
   }
@@ -69,6 +71,7 @@ int RunSimulate(int argc, char** argv) {
   if (args.Has("json")) {
     json summary = SimulationSummaryToJson(scenario, config, result);
     if (id) summary["id"] = *id;
+    if (!options.record) summary.erase("samples");  // no record was kept (see --csv, --db)
     std::cout << summary.dump() << "\n";
   } else {
     const Metrics& m = result.metrics;
