@@ -1,7 +1,5 @@
 #include "tuning_job.h"
 
-#include <unistd.h>
-
 #include "engine/controller_registry.h"
 #include "http_errors.h"
 #include "run_storage.h"
@@ -17,8 +15,7 @@ class ServerSink final : public TuningSink {
   ServerSink(db::Database& database, Job& job, const TuningSpec& spec) : db_(database), job_(job), spec_(spec) {}
 
   void OnBaseline(const EvaluationRecord& b) override {
-    // owner_pid as `vesseltune tune` writes it, so either can tell a dead owner.
-    db_.SetJobResult(job_.id(), json{{"baseline", EvaluationToJson(b)}, {"owner_pid", getpid()}}.dump());
+    db_.SetJobResult(job_.id(), json{{"baseline", EvaluationToJson(b)}}.dump());
     job_.events().Append("baseline", json{{"objective", b.objective}, {"params", b.params}}.dump());
   }
 
