@@ -12,7 +12,7 @@
 #include "db/database.h"
 #include "engine/controller_registry.h"
 #include "engine/simulator.h"
-#include "server/run_storage.h"
+#include "server/store/run_storage.h"
 
 namespace {
 

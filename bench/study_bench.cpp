@@ -4,7 +4,7 @@
 //   ./build/bench/study_bench --benchmark_filter=Reproduce
 #include <benchmark/benchmark.h>
 
-#include "server/reproduction.h"
+#include "server/study/reproduction.h"
 
 namespace {
 

@@ -1,28 +1,43 @@
-# The HTTP/JSON API and the `vesseltune` CLI. JSON lives here only: the engine
-# never sees it. Sources are globbed so sub-commands are added by creating files.
-file(GLOB SERVER_LIB_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
-list(REMOVE_ITEM SERVER_LIB_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/main.cpp)
-add_library(vesseltune_server STATIC ${SERVER_LIB_SOURCES})
+# The HTTP/JSON API and the `vesseltune` CLI, one library per layer (lowest
+# first). JSON lives here only: the engine never sees it. Each layer links only
+# the layers it may use (docs/architecture.md, "Allowed includes"), and the
+# layering check below fails the build when a file includes a header of a
+# layer it may not use.
+add_subdirectory(codec)
+add_subdirectory(study)
+add_subdirectory(store)
+add_subdirectory(jobs)
+add_subdirectory(http)
+add_subdirectory(http/routes)
+add_subdirectory(cli)
+
+# Everything above, for the tests and benchmarks that reach into several layers.
+add_library(vesseltune_server INTERFACE)
 add_library(vesseltune::server ALIAS vesseltune_server)
-target_include_directories(vesseltune_server PUBLIC ${CMAKE_SOURCE_DIR})
-target_link_libraries(vesseltune_server PUBLIC vesseltune::engine vesseltune::tuning vesseltune::db
-                      nlohmann_json::nlohmann_json Threads::Threads)
-target_compile_definitions(vesseltune_server PUBLIC VESSELTUNE_VERSION="${VESSELTUNE_GIT_DESCRIBE}")
+target_link_libraries(vesseltune_server INTERFACE vesseltune::cli)
 
-add_executable(vesseltune main.cpp)
-target_link_libraries(vesseltune PRIVATE vesseltune::server)
+# Here (not in cli/) so that the binary stays at build/server/vesseltune.
+add_executable(vesseltune cli/main.cpp)
+target_link_libraries(vesseltune PRIVATE vesseltune::cli)
 
-# cpp-httplib: Debian ships the split build (declarations in httplib.h, the code
-# in libcpp-httplib.so compiled with OpenSSL, zlib and brotli support), so the
-# header must be compiled with the same CPPHTTPLIB_* defines as the library:
-# pkg-config gives both, keeping the class layouts identical on both sides.
-find_package(PkgConfig REQUIRED)
-pkg_check_modules(HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)
-target_link_libraries(vesseltune_server PUBLIC PkgConfig::HTTPLIB)
-
-# docs/openapi.yaml compiled in, served at /api/openapi.yaml (CMake re-runs the
-# generation whenever the file changes).
-set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/docs/openapi.yaml)
-file(READ ${CMAKE_SOURCE_DIR}/docs/openapi.yaml VESSELTUNE_OPENAPI_YAML)
-configure_file(openapi_embed.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/openapi_embed.cpp @ONLY)
-target_sources(vesseltune_server PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/openapi_embed.cpp)
+# The layering check: every #include in server/ (and engine/, tuning/, db/)
+# against the allowed-edges table in docs/architecture.md. It runs whenever a
+# source or the table changes, and the binary depends on it, so a forbidden
+# include fails the build.
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+file(GLOB_RECURSE VESSELTUNE_LAYERED_SOURCES CONFIGURE_DEPENDS
+     ${CMAKE_SOURCE_DIR}/server/*.h ${CMAKE_SOURCE_DIR}/server/*.cpp ${CMAKE_SOURCE_DIR}/server/*.in
+     ${CMAKE_SOURCE_DIR}/engine/*.h ${CMAKE_SOURCE_DIR}/engine/*.cpp
+     ${CMAKE_SOURCE_DIR}/tuning/*.h ${CMAKE_SOURCE_DIR}/tuning/*.cpp
+     ${CMAKE_SOURCE_DIR}/db/*.h ${CMAKE_SOURCE_DIR}/db/*.cpp)
+set(VESSELTUNE_LAYERS_STAMP ${CMAKE_CURRENT_BINARY_DIR}/layers_checked.stamp)
+add_custom_command(
+  OUTPUT ${VESSELTUNE_LAYERS_STAMP}
+  COMMAND ${Python3_EXECUTABLE} ${CMAKE_SOURCE_DIR}/scripts/check_layers.py --root ${CMAKE_SOURCE_DIR}
+  COMMAND ${CMAKE_COMMAND} -E touch ${VESSELTUNE_LAYERS_STAMP}
+  DEPENDS ${CMAKE_SOURCE_DIR}/scripts/check_layers.py ${CMAKE_SOURCE_DIR}/docs/architecture.md
+          ${VESSELTUNE_LAYERED_SOURCES}
+  COMMENT "Checking the include layering against docs/architecture.md"
+  VERBATIM)
+add_custom_target(vesseltune_layers ALL DEPENDS ${VESSELTUNE_LAYERS_STAMP})
+add_dependencies(vesseltune vesseltune_layers)

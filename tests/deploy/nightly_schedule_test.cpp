@@ -4,7 +4,7 @@
 #include <ctime>
 
 #include "engine/config_error.h"
-#include "server/nightly_schedule.h"
+#include "server/cli/nightly_schedule.h"
 
 namespace vt {
 namespace {

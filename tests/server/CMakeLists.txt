@@ -1,15 +1,11 @@
-# The HTTP API over a real loopback socket: an in-process server on port 0 for
-# most tests, the `vesseltune serve` binary as a child process for the crash
-# and signal tests, and the docs' Python example run against a test server.
-file(GLOB SERVER_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
-add_executable(server_tests ${SERVER_TEST_SOURCES} ${CMAKE_CURRENT_SOURCE_DIR}/test_server.cpp)
-target_link_libraries(server_tests PRIVATE vesseltune::server GTest::gtest_main)
-target_compile_definitions(server_tests PRIVATE VESSELTUNE_EXE="$<TARGET_FILE:vesseltune>")
-add_dependencies(server_tests vesseltune)
-gtest_discover_tests(server_tests DISCOVERY_TIMEOUT 60)
+# The server's tests, one folder per layer of server/ (codec, study, jobs,
+# http, cli), and the layering check on the real tree and on a planted
+# forbidden include.
+add_subdirectory(codec)
+add_subdirectory(study)
+add_subdirectory(http)
+add_subdirectory(cli)
 
 find_package(Python3 REQUIRED COMPONENTS Interpreter)
-add_test(NAME server.api_example_script
-         COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/run_api_example.py $<TARGET_FILE:vesseltune>
-                 ${CMAKE_SOURCE_DIR}/docs/api_example.py)
-set_tests_properties(server.api_example_script PROPERTIES TIMEOUT 300)
+add_test(NAME architecture.layering
+         COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/layering_test.py ${CMAKE_SOURCE_DIR})

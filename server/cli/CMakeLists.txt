@@ -1,0 +1,19 @@
+# The `vesseltune` sub-commands (one file each) and what only they use; main.cpp
+# is the binary (server/CMakeLists.txt).
+add_library(vesseltune_cli STATIC
+  args.cpp args.h
+  catalog.cpp
+  commands.h
+  common.cpp common.h
+  compare.cpp
+  nightly.cpp
+  nightly_schedule.cpp nightly_schedule.h
+  remote_tuning.cpp remote_tuning.h
+  reproduce.cpp
+  runs.cpp
+  serve.cpp
+  simulate.cpp
+  tune.cpp)
+add_library(vesseltune::cli ALIAS vesseltune_cli)
+target_link_libraries(vesseltune_cli PUBLIC vesseltune::routes vesseltune::http vesseltune::jobs vesseltune::store
+                      vesseltune::study vesseltune::codec)

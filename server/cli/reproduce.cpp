@@ -1,0 +1,82 @@
+// vesseltune reproduce: the paper's study in one command. Eight runs (two
+// cases x four controllers) in parallel threads; our ITAE beside the paper's
+// Tables 3 and 4, JSON with --json, the series of Figs. 4-13 with --out.
+#include <chrono>
+#include <cstdio>
+#include <iostream>
+#include <optional>
+
+#include "server/cli/commands.h"
+#include "server/cli/common.h"
+#include "engine/config_error.h"
+#include "server/store/study_storage.h"
+#include "server/study/paper_figures.h"
+#include "server/study/reproduction.h"
+
+namespace vt {
+
+int RunReproduce(int argc, char** argv) {
+  const std::vector<OptionSpec> specs = {
+      {"json", false, false, "print one JSON object instead of the tables"},
+      {"out", true, false, "write the time series of Figs. 4-13 as CSV files into this directory"},
+      {"record-every", true, false, "with --out: keep every k-th sample (default 1)"},
+      {"params", true, false,
+       "JSON file of parameters keyed by controller, e.g. {\"tlc\": {\"lag_comp\": 1}} (default: all defaults)"},
+      {"db", true, false, "store the eight runs with their series and the comparison in this database"},
+  };
+  const Args args(argc, argv, 2, specs);
+  if (args.Has("help")) {
+    std::cout << Usage("reproduce",
+                       "Runs paper-case1 and paper-case2 with tlc, backstepping, adsmc and pid and prints our "
+                       "ITAE beside the paper's Tables 3 and 4.",
+                       specs);
+    return 0;
+  }
+  SimOptions options;
+  options.record = args.Has("out") || args.Has("db");
+  const long every = args.GetInteger("record-every", 1);
+  if (every < 1 || every > 1'000'000) throw ConfigError("--record-every", "must be in [1, 1000000]");
+  options.record_every = static_cast<int>(every);
+
+  std::vector<StudyJob> jobs = ReproductionJobs();
+  std::string overrides;
+  for (StudyJob& job : jobs) {
+    job.config = ControllerConfigFromArgs(args, job.config.name);
+    if (job.scenario.name != jobs.front().scenario.name) continue;
+    for (const auto& [key, value] : job.config.params) {
+      overrides += (overrides.empty() ? "" : ", ") + job.config.name + "." + key + " = " + FormatNumber(value);
+    }
+  }
+
+  std::optional<db::Database> database;  // opened first so a bad path fails before the runs
+  if (args.Has("db")) database.emplace(args.Get("db"));
+  const auto start = std::chrono::steady_clock::now();
+  const std::vector<StudyRun> runs = RunStudy(jobs, options);
+  const double wall_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  std::vector<std::string> written;
+  if (args.Has("out")) written = WritePaperFigures(args.Get("out"), runs, "--out");
+  std::optional<StoredStudy> stored;
+  if (database) stored = StoreStudy(*database, runs, "reproduce");
+
+  bool diverged = false;
+  for (const StudyRun& r : runs) diverged = diverged || r.result.metrics.diverged;
+  if (args.Has("json")) {
+    json out = ReproductionToJson(runs);
+    out["wall_ms"] = wall_ms;
+    out["files"] = written;
+    if (stored) {
+      out["ids"] = stored->run_ids;
+      out["comparison_id"] = stored->comparison_id;
+    }
+    std::cout << out.dump() << "\n";
+  } else {
+    std::printf("configuration: %s\n\n", overrides.empty() ? "every controller at its defaults" : overrides.c_str());
+    std::cout << ReproductionTable(runs);
+    std::printf("%zu runs in %.1f ms%s\n", runs.size(), wall_ms, diverged ? " (some DIVERGED)" : "");
+    for (const std::string& f : written) std::printf("wrote %s\n", f.c_str());
+    if (stored) PrintStoredStudy(*stored, args.Get("db"));
+  }
+  return diverged ? 3 : 0;
+}
+
+}  // namespace vt

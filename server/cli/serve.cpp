@@ -1,0 +1,148 @@
+// vesseltune serve: the HTTP/JSON API and the dashboard; vesseltune health:
+// the probe the Docker HEALTHCHECK runs (exit 0 when /api/health says ok).
+#include <csignal>
+#include <cstdlib>
+#include <iostream>
+#include <pthread.h>
+#include <thread>
+#include <unistd.h>
+
+#include "server/http/http_lib.h"
+
+#include "server/cli/commands.h"
+#include "server/cli/args.h"
+#include "server/cli/common.h"
+#include "db/database.h"
+#include "engine/config_error.h"
+#include "server/http/routes/routes.h"
+#include "server/http/server.h"
+#include "server/codec/json_io.h"
+
+namespace vt {
+namespace {
+
+/// A stop that takes longer than this is a bug; the process exits anyway so
+/// that an orchestrator's grace period (docker: 10 s) is never needed.
+constexpr int kStopDeadlineMs = 4500;
+
+std::vector<OptionSpec> ServeOptions() {
+  return {
+      {"host", true, false, "address to listen on (default 127.0.0.1; 0.0.0.0 for every interface)"},
+      {"port", true, false, "TCP port (default 8080; 0 = any free port, printed on stdout)"},
+      {"db", true, false, "SQLite database file (default $VESSELTUNE_DB or ./data/vesseltune.db)"},
+      {"web", true, false, "folder of the dashboard's static files (default: none)"},
+      {"threads", true, false, "HTTP worker threads (default 32; each open event stream holds one)"},
+      {"token", true, false, "bearer token required for writes (default $VESSELTUNE_TOKEN; none: open)"},
+      {"body-limit", true, false, "largest request body in bytes (default 1048576)"},
+      {"max-steps", true, false, "step budget T/h of one POST /api/runs simulation (default 1000000)"},
+      {"max-streams", true, false, "concurrent event streams, 503 beyond (default threads/4)"},
+      {"job-workers", true, false, "tuning jobs run at once (default 1)"},
+      {"keep-alive", true, false, "seconds an idle keep-alive connection stays open (default 3)"},
+      {"access-log", true, false, "access log: - for stderr (default), a file, or 'off'"},
+  };
+}
+
+ServerOptions ServerOptionsFromArgs(const Args& args) {
+  ServerOptions o;
+  o.host = args.Get("host", o.host);
+  const long port = args.GetInteger("port", o.port);
+  if (port < 0 || port > 65535) throw ConfigError("--port", "must be in [0, 65535]");
+  o.port = static_cast<int>(port);
+  o.db_path = db::ResolveDatabasePath(args.Get("db"));
+  o.web_dir = args.Get("web");
+  o.threads = static_cast<int>(args.GetInteger("threads", o.threads));
+  o.token = TokenFromArgs(args);
+  const long body_limit = args.GetInteger("body-limit", static_cast<long>(o.body_limit));
+  if (body_limit < 1) throw ConfigError("--body-limit", "must be positive");
+  o.body_limit = static_cast<size_t>(body_limit);
+  o.max_steps = args.GetInteger("max-steps", o.max_steps);
+  o.max_streams = static_cast<int>(args.GetInteger("max-streams", o.max_streams));
+  o.job_workers = static_cast<int>(args.GetInteger("job-workers", o.job_workers));
+  o.keep_alive_seconds = static_cast<int>(args.GetInteger("keep-alive", o.keep_alive_seconds));
+  if (o.keep_alive_seconds < 1 || o.keep_alive_seconds > 60) throw ConfigError("--keep-alive", "must be in [1, 60]");
+  const std::string log = args.Get("access-log", "-");
+  o.access_log = log == "off" ? "" : log;
+  return o;
+}
+
+}  // namespace
+
+int RunServe(int argc, char** argv) {
+  const auto specs = ServeOptions();
+  const Args args(argc, argv, 2, specs);
+  if (args.Has("help")) {
+    std::cout << Usage("serve", "Serves the HTTP/JSON API (docs/api.md) and the dashboard until SIGTERM or SIGINT.",
+                       specs);
+    return 0;
+  }
+  const ServerOptions options = ServerOptionsFromArgs(args);
+
+  // SIGTERM/SIGINT are taken by one thread with sigwait: blocked here before
+  // any other thread exists, so every thread inherits the mask.
+  sigset_t stop_signals;
+  sigemptyset(&stop_signals);
+  sigaddset(&stop_signals, SIGTERM);
+  sigaddset(&stop_signals, SIGINT);
+  pthread_sigmask(SIG_BLOCK, &stop_signals, nullptr);
+  std::signal(SIGPIPE, SIG_IGN);
+
+  ApiServer server(options, ApiRoutes());
+  const int port = server.Bind();
+  std::cerr << "vesseltune serve: database " << options.db_path << (options.web_dir.empty() ? "" : ", dashboard ")
+            << options.web_dir << ", " << options.threads << " threads" << (options.token.empty() ? "" : ", token set")
+            << "\n";
+  std::cout << "listening on http://" << options.host << ":" << port << std::endl;
+
+  std::thread signal_thread([&server, stop_signals] {
+    int sig = 0;
+    sigwait(&stop_signals, &sig);
+    if (server.context().stopping) return;  // woken by the main thread: already stopped
+    std::cerr << "vesseltune serve: " << (sig == SIGINT ? "SIGINT" : "SIGTERM") << ", stopping\n";
+    std::thread([] {
+      std::this_thread::sleep_for(std::chrono::milliseconds(kStopDeadlineMs));
+      std::cerr << "vesseltune serve: stop took over " << kStopDeadlineMs << " ms, exiting anyway\n";
+      std::_Exit(1);
+    }).detach();
+    server.Stop();
+  });
+  server.Listen();
+  if (!server.context().stopping) {
+    server.Stop();
+    pthread_kill(signal_thread.native_handle(), SIGTERM);
+  }
+  signal_thread.join();
+  std::cerr << "vesseltune serve: stopped\n";
+  return 0;  // the server's destructor joins the job workers and closes the database
+}
+
+int RunHealth(int argc, char** argv) {
+  const std::vector<OptionSpec> specs = {
+      {"url", true, false, "the server (default http://127.0.0.1:8080)"},
+      {"timeout", true, false, "seconds to wait for the answer (default 5)"},
+  };
+  const Args args(argc, argv, 2, specs);
+  if (args.Has("help")) {
+    std::cout << Usage("health", "Exits 0 when the server's /api/health answers status ok (a HEALTHCHECK probe).",
+                       specs);
+    return 0;
+  }
+  const std::string url = args.Get("url", "http://127.0.0.1:8080");
+  const long timeout = args.GetInteger("timeout", 5);
+  if (timeout < 1 || timeout > 300) throw ConfigError("--timeout", "must be in [1, 300] seconds");
+  httplib::Client client(url);
+  if (!client.is_valid()) throw ConfigError("--url", "not a server address: '" + url + "'");
+  client.set_connection_timeout(static_cast<time_t>(timeout));
+  client.set_read_timeout(static_cast<time_t>(timeout));
+  const auto res = client.Get("/api/health");
+  if (!res) {
+    std::cerr << "vesseltune health: " << url << " did not answer (" << httplib::to_string(res.error()) << ")\n";
+    return 1;
+  }
+  const json body = json::parse(res->body, nullptr, false);
+  const bool ok = res->status == 200 && body.is_object() && body.value("status", "") == "ok";
+  std::cout << res->body << "\n";
+  if (!ok) std::cerr << "vesseltune health: " << url << " answered " << res->status << "\n";
+  return ok ? 0 : 1;
+}
+
+}  // namespace vt

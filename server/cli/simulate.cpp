@@ -1,0 +1,94 @@
+// vesseltune simulate: one scenario, one controller; metrics to stdout
+// (a table, or one JSON object with --json), the full record to --csv, and
+// with --db the run stored (its id printed, "id" in the JSON).
+#include <cstdio>
+#include <fstream>
+#include <iostream>
+#include <optional>
+
+#include "server/cli/commands.h"
+#include "server/cli/common.h"
+#include "server/codec/csv_export.h"
+#include "engine/config_error.h"
+#include "engine/simulator.h"
+#include "server/store/run_storage.h"
+
+namespace vt {
+namespace {
+
+std::vector<OptionSpec> SimulateOptions() {
+  std::vector<OptionSpec> specs = ScenarioOptions();
+  specs.push_back({"controller", true, false, "controller name (vesseltune controllers)"});
+  for (const OptionSpec& p : ParamOptions()) specs.push_back(p);
+  specs.push_back({"record-every", true, false, "keep every k-th sample in the record of --csv / --db (default 1)"});
+  specs.push_back({"json", false, false, "print one JSON object"});
+  specs.push_back({"csv", true, false, "write the recorded series to this CSV file"});
+  specs.push_back({"db", true, false, "store the run with its series in this SQLite database and print its id"});
+  specs.push_back({"tag", true, true, "tag of the stored run (with --db)"});
+  specs.push_back({"label", true, false, "label of the stored run (with --db)"});
+  return specs;
+}
+
+void PrintAxisRow(const char* label, const Axis3& a) {
+  std::printf("  %-24s %14.6g %14.6g %14.6g\n", label, a[0], a[1], a[2]);
+}
+
+}  // namespace
+
+int RunSimulate(int argc, char** argv) {
+  const auto specs = SimulateOptions();
+  const Args args(argc, argv, 2, specs);
+  if (args.Has("help")) {
+    std::cout << Usage("simulate", "Runs one scenario with one controller and prints its metrics.", specs);
+    return 0;
+  }
+  const Scenario scenario = ScenarioFromArgs(args);
+  if (!args.Has("controller")) throw ConfigError("--controller", "is required (see vesseltune controllers)");
+  const ControllerConfig config = ControllerConfigFromArgs(args, args.Get("controller"));
+  auto controller = MakeController(config);
+
+  SimOptions options;
+  const long every = args.GetInteger("record-every", 1);
+  if (every < 1 || every > 1'000'000) throw ConfigError("--record-every", "must be in [1, 1000000]");
+  options.record_every = static_cast<int>(every);
+  // The 10 MB record of a 300 s run is only worth its page faults when it is kept.
+  options.record = args.Has("csv") || args.Has("db");
+  if ((args.Has("tag") || args.Has("label")) && !args.Has("db")) {
+    throw ConfigError(args.Has("tag") ? "--tag" : "--label", "only applies to a stored run: add --db PATH");
+  }
+  // Opened before the simulation so a bad path fails fast.
+  std::optional<db::Database> database;
+  if (args.Has("db")) database.emplace(args.Get("db"));
+  const SimResult result = Simulate(scenario, *controller, options);
+  std::optional<int64_t> id;
+  if (database) id = StoreSimulation(*database, scenario, config, result, args.GetAll("tag"), args.Get("label"));
+
+  if (args.Has("csv")) {
+    std::ofstream out(args.Get("csv"));
+    if (!out) throw ConfigError("--csv", "cannot write '" + args.Get("csv") + "'");
+    WriteRecordCsv(out, result.record);
+  }
+  if (args.Has("json")) {
+    json summary = SimulationSummaryToJson(scenario, config, result);
+    if (id) summary["id"] = *id;
+    if (!options.record) summary.erase("samples");  // no record was kept (see --csv, --db)
+    std::cout << summary.dump() << "\n";
+  } else {
+    const Metrics& m = result.metrics;
+    std::printf("%s on %s: %ld steps, %.2f ms%s\n", config.name.c_str(), scenario.name.c_str(), m.steps, m.wall_ms,
+                m.diverged ? " (DIVERGED)" : "");
+    std::printf("  %-24s %14s %14s %14s\n", "metric", "x / surge", "y / sway", "psi / yaw");
+    PrintAxisRow("ITAE", m.itae);
+    PrintAxisRow("ITAE vs eta_d*", m.itae_vs_filtered);
+    PrintAxisRow("IAE", m.iae);
+    PrintAxisRow("ISE", m.ise);
+    PrintAxisRow("max |e| after settle", m.max_error_after_settle);
+    PrintAxisRow("int |tau| dt", m.control_energy);
+    PrintAxisRow("total variation tau", m.total_variation);
+    PrintAxisRow("saturated fraction", m.saturated_fraction);
+    if (id) std::printf("stored run %lld in %s\n", static_cast<long long>(*id), database->path().c_str());
+  }
+  return result.metrics.diverged ? 3 : 0;
+}
+
+}  // namespace vt

@@ -1,0 +1,231 @@
+// vesseltune tune: one tuning job from a spec file or flags; progress to
+// stderr, the result to stdout (a summary, or one JSON object with --json).
+// With --db every evaluation is stored as it completes, and a job whose
+// process died (or was interrupted with Ctrl-C / SIGTERM) continues with
+// `vesseltune tune --resume ID --db PATH`.
+#include <signal.h>
+
+#include <atomic>
+#include <cstdio>
+#include <cstdlib>
+#include <iostream>
+#include <memory>
+
+#include "server/cli/commands.h"
+#include "server/cli/common.h"
+#include "db/database.h"
+#include "server/store/tuning_store.h"
+#include "engine/config_error.h"
+#include "server/cli/remote_tuning.h"
+#include "server/codec/tuning_json.h"
+
+namespace vt {
+namespace {
+
+std::atomic<bool> g_interrupted{false};
+
+extern "C" void OnSignal(int) { g_interrupted.store(true); }
+
+std::vector<OptionSpec> TuneOptions() {
+  return {
+      {"spec", true, false, "tuning spec JSON file (the /api/tunings body)"},
+      {"controller", true, false, "controller to tune (instead of --spec)"},
+      {"scenario", true, true, "scenario name or scenario JSON file (instead of --spec)"},
+      {"max-evals", true, false, "evaluation budget (default 200, or the spec's)"},
+      {"max-seconds", true, false, "time limit in seconds (0: none)"},
+      {"algorithm", true, false,
+       "GN_DIRECT_L, GN_CRS2_LM, GN_ISRES, GN_ESCH, LN_BOBYQA, LN_NELDERMEAD, LN_SBPLX, LN_COBYLA, auto"},
+      {"seed", true, false, "seed of the stochastic algorithms (default 1)"},
+      {"threads", true, false, "threads running the scenarios of a candidate (default 1)"},
+      {"db", true, false, "store the job and every evaluation in this database"},
+      {"label", true, false, "job label in the database (default \"cli\")"},
+      {"resume", true, false, "continue the interrupted job with this id (needs --db)"},
+      {"json", false, false, "print one JSON object"},
+      {"fail-if-worse-than", true, false, "exit 4 when the best objective is above this value"},
+      {"server", true, false, "run the job on this vesseltune server (URL) instead of here, and follow it"},
+      {"token", true, false, "Bearer token for --server (default $VESSELTUNE_TOKEN)"},
+  };
+}
+
+/// The spec from --spec or the flags, with the flag overrides applied.
+TuningSpec SpecFromArgs(const Args& args) {
+  json j;
+  if (args.Has("spec")) {
+    for (const char* flag : {"controller", "scenario"}) {
+      if (args.Has(flag)) throw ConfigError(std::string("--") + flag, "give it in the spec file, not beside --spec");
+    }
+    j = ReadJsonFile(args.Get("spec"), "--spec");
+    if (!j.is_object()) throw ConfigError("--spec", "must hold a JSON object");
+  } else {
+    if (!args.Has("controller")) throw ConfigError("--controller", "is required (or --spec FILE.json)");
+    if (!args.Has("scenario")) throw ConfigError("--scenario", "is required at least once (or --spec FILE.json)");
+    j["controller"] = args.Get("controller");
+    j["scenarios"] = json::array();
+    for (const std::string& s : args.GetAll("scenario"))
+      j["scenarios"].push_back(ScenarioToJson(ScenarioFromValue(s, "--scenario")));
+  }
+  const std::vector<std::pair<std::string, std::string>> numeric = {
+      {"max-evals", "max_evals"}, {"max-seconds", "max_seconds"}, {"seed", "seed"}, {"threads", "threads"}};
+  for (const auto& [flag, key] : numeric) {
+    if (args.Has(flag)) j[key] = args.GetNumber(flag, 0.0);
+  }
+  if (args.Has("algorithm")) j["algorithm"] = args.Get("algorithm");
+  try {
+    return TuningSpecFromJson(j);
+  } catch (const ConfigError& e) {
+    for (const auto& [flag, key] : numeric) {
+      if (e.field() == key && args.Has(flag)) throw ConfigError("--" + flag, e.message());
+    }
+    if (e.field() == "algorithm" && args.Has("algorithm")) throw ConfigError("--algorithm", e.message());
+    throw;
+  }
+}
+
+/// Progress lines on stderr and, with a database, every evaluation stored as
+/// it completes (one transaction each, best-so-far updated with it).
+class CliSink final : public TuningSink {
+ public:
+  CliSink(db::Database* database, int64_t job_id, long budget)
+      : db_(database), job_(job_id), step_(std::max<long>(1, budget / 20)) {}
+
+  void OnBaseline(const EvaluationRecord& b) override {
+    std::fprintf(stderr, "tune: baseline (defaults) objective %.6g\n", b.objective);
+    if (db_) db_->SetJobResult(job_, json{{"baseline", EvaluationToJson(b)}}.dump());
+  }
+
+  void OnStage(const std::string& stage, const std::string& algorithm, long end) override {
+    std::fprintf(stderr, "tune: %s stage, %s, up to evaluation %ld\n", stage.c_str(), algorithm.c_str(), end);
+  }
+
+  void OnEvaluation(const EvaluationRecord& e, const TuningProgress& p) override {
+    if (db_) db_->AppendEvaluation(job_, EvaluationRow(e));
+    if (p.done % step_ == 0 || p.done == p.budget) {
+      std::fprintf(stderr, "tune: %ld/%ld evaluations, best %.6g (evaluation %ld), %.1f s, eta %.0f s\n", p.done,
+                   p.budget, p.best_objective, p.best_index, p.elapsed_seconds, p.eta_seconds);
+    }
+  }
+
+ private:
+  db::Database* db_;
+  int64_t job_;
+  long step_;
+};
+
+}  // namespace
+
+int RunTune(int argc, char** argv) {
+  const auto specs = TuneOptions();
+  const Args args(argc, argv, 2, specs);
+  if (args.Has("help")) {
+    std::cout << Usage("tune",
+                       "Tunes a controller's parameters over one or more scenarios (docs/tuning.md).\n"
+                       "Exit 0 on success, 2 for bad input, 1 on failure, 4 with --fail-if-worse-than\n"
+                       "when the best objective is above it, 130 when interrupted (resumable with --db).",
+                       specs);
+    return 0;
+  }
+  const bool has_threshold = args.Has("fail-if-worse-than");
+  const double threshold = args.GetNumber("fail-if-worse-than", 0.0);
+
+  if (args.Has("server")) {
+    for (const char* flag : {"db", "resume"}) {
+      if (args.Has(flag)) throw ConfigError(std::string("--") + flag, "not with --server: the server stores the job");
+    }
+    const RemoteServer server{args.Get("server"), TokenFromArgs(args)};
+    const TuningSpec spec = SpecFromArgs(args);  // validated here first: errors name the flag or field
+    const RemoteTuningOutcome outcome = RunRemoteTuning(server, TuningSpecToJson(spec), args.Get("label", "cli"));
+    return ReportRemoteOutcome(outcome, args.Has("json"),
+                               has_threshold ? std::optional<double>(threshold) : std::nullopt);
+  }
+
+  std::unique_ptr<db::Database> database;
+  if (args.Has("db")) database = std::make_unique<db::Database>(db::ResolveDatabasePath(args.Get("db")));
+  TuningSpec spec;
+  TuneControl control;
+  int64_t job_id = 0;
+  if (args.Has("resume")) {
+    if (!database) throw ConfigError("--resume", "needs --db PATH (the database holding the job)");
+    for (const char* flag : {"spec", "controller", "scenario", "max-evals", "max-seconds", "algorithm", "seed"}) {
+      if (args.Has(flag)) throw ConfigError(std::string("--") + flag, "a resumed job keeps its stored spec");
+    }
+    job_id = args.GetInteger("resume", 0);
+    database->RecoverInterruptedJobs();  // a killed job still says running; its dead owner makes it interrupted
+    const auto job = database->GetJob(job_id);
+    if (!job) throw ConfigError("--resume", "no tuning job " + std::to_string(job_id));
+    if (job->status != db::JobStatus::kInterrupted) {
+      throw ConfigError("--resume", "job " + std::to_string(job_id) + " is " + std::string(db::ToString(job->status)) +
+                                        " (only an interrupted job resumes)");
+    }
+    json stored = json::parse(job->spec_json);
+    if (args.Has("threads")) stored["threads"] = args.GetNumber("threads", 1.0);  // results do not depend on it
+    spec = TuningSpecFromJson(stored);
+    LoadPriorEvaluations(*database, *job, control);
+    const db::JobStatus from[] = {db::JobStatus::kInterrupted};
+    if (!database->SetJobStatus(job_id, db::JobStatus::kRunning, from)) {
+      throw std::runtime_error("job " + std::to_string(job_id) + " was resumed by another process meanwhile");
+    }
+    std::fprintf(stderr, "tune: resuming job %lld with %zu stored evaluations\n", static_cast<long long>(job_id),
+                 control.prior.size());
+  } else {
+    spec = SpecFromArgs(args);
+    if (database) {
+      db::NewJob job;
+      job.label = args.Get("label", "cli");
+      job.spec_json = TuningSpecToJson(spec).dump();
+      job.status = db::JobStatus::kQueued;
+      job_id = database->CreateJob(job);
+      database->SetJobStatus(job_id, db::JobStatus::kRunning);  // records this process as the owner
+      std::fprintf(stderr, "tune: job %lld\n", static_cast<long long>(job_id));
+    }
+  }
+
+  CliSink sink(database.get(), job_id, spec.max_evals);
+  control.sink = &sink;
+  control.cancel = &g_interrupted;
+  signal(SIGINT, OnSignal);
+  signal(SIGTERM, OnSignal);
+
+  TuningResult result;
+  try {
+    result = RunTuning(spec, control);
+  } catch (const std::exception& e) {
+    if (database) database->SetJobStatus(job_id, db::JobStatus::kFailed, {}, e.what());
+    throw;
+  }
+  const json id = database ? json(job_id) : json(nullptr);
+  const json out = TuningResultToJson(result, id);
+  if (database) {
+    json stored = out;
+    stored["baseline"] = EvaluationToJson(result.baseline);
+    stored["stop_reason"] = result.stop_reason;
+    database->SetJobResult(job_id, stored.dump());
+    database->SetJobStatus(
+        job_id, result.status == TuningStatus::kCancelled ? db::JobStatus::kInterrupted : db::JobStatus::kDone);
+  }
+  if (result.status == TuningStatus::kCancelled) {
+    std::fprintf(stderr, "tune: interrupted after %ld evaluations%s\n", result.evaluations,
+                 database ? " (resume with --resume and the same --db)" : "");
+    return 130;
+  }
+
+  if (args.Has("json")) {
+    std::cout << out.dump() << "\n";
+  } else {
+    std::printf("%s: %ld evaluations in %.1f s (%s)\n", spec.controller.c_str(), result.evaluations, result.seconds,
+                result.stop_reason.c_str());
+    std::printf("  baseline (defaults) objective %.6g\n", result.baseline.objective);
+    if (result.best) {
+      std::printf("  best objective %.6g at evaluation %ld\n", result.best->objective, result.best->index);
+      for (const auto& [k, v] : result.best_params) std::printf("    %s = %.10g\n", k.c_str(), v);
+    }
+    if (database) std::printf("  job %lld\n", static_cast<long long>(job_id));
+  }
+  if (has_threshold && (!result.best || result.best->objective > threshold)) {
+    std::fprintf(stderr, "tune: best objective %.6g is worse than --fail-if-worse-than %.6g\n",
+                 result.best ? result.best->objective : std::nan(""), threshold);
+    return 4;
+  }
+  return 0;
+}
+
+}  // namespace vt

@@ -1,0 +1,103 @@
+#include "server/codec/run_request.h"
+
+#include <cmath>
+
+#include "engine/config_error.h"
+#include "engine/controller_registry.h"
+
+namespace vt {
+namespace {
+
+constexpr size_t kMaxTags = 32;
+constexpr size_t kMaxTagLength = 64;
+constexpr size_t kMaxLabelLength = 200;
+
+/// The first path segment of a scenario field ("vessel" of "vessel.m11").
+std::string TopSegment(const std::string& field) { return field.substr(0, field.find_first_of(".[")); }
+
+}  // namespace
+
+void RequireKnownKeys(const json& body, std::initializer_list<const char*> allowed) {
+  for (const auto& [key, value] : body.items()) {
+    bool known = false;
+    for (const char* a : allowed) known = known || key == a;
+    if (!known) throw ConfigError(key, "unknown field");
+  }
+}
+
+Scenario ScenarioFromRequest(const json& body, long max_steps) {
+  if (!body.contains("scenario")) throw ConfigError("scenario", "is required (a scenario name or object)");
+  Scenario s = ScenarioFromJson(body["scenario"], "scenario");
+  const json overrides = body.contains("overrides") ? body["overrides"] : json::object();
+  if (!overrides.is_null()) ApplyScenarioOverrides(s, overrides, "overrides");
+  // The engine names scenario fields bare ("h"): say where the client wrote them.
+  const auto prefix_for = [&](const std::string& field) {
+    return overrides.is_object() && overrides.contains(TopSegment(field)) ? "overrides." : "scenario.";
+  };
+  try {
+    ValidateScenario(s);
+  } catch (const ConfigError& e) {
+    throw ConfigError(prefix_for(e.field()) + e.field(), e.message());
+  }
+  const long steps = StepCount(s);
+  if (steps > max_steps) {
+    throw ConfigError(prefix_for("T") + std::string("T"),
+                      "T / h = " + std::to_string(steps) + " steps is over this server's budget of " +
+                          std::to_string(max_steps) + " steps per run");
+  }
+  return s;
+}
+
+std::vector<std::string> TagsFromJson(const json& j, const std::string& field) {
+  std::vector<std::string> tags;
+  if (j.is_null()) return tags;
+  if (!j.is_array()) throw ConfigError(field, std::string("must be an array of strings, got ") + j.type_name());
+  if (j.size() > kMaxTags) throw ConfigError(field, "at most " + std::to_string(kMaxTags) + " tags");
+  for (size_t i = 0; i < j.size(); ++i) {
+    const std::string f = field + "[" + std::to_string(i) + "]";
+    if (!j[i].is_string()) throw ConfigError(f, std::string("must be a string, got ") + j[i].type_name());
+    const std::string tag = j[i].get<std::string>();
+    if (tag.empty() || tag.size() > kMaxTagLength) {
+      throw ConfigError(f, "must be 1 to " + std::to_string(kMaxTagLength) + " characters");
+    }
+    tags.push_back(tag);
+  }
+  return tags;
+}
+
+std::string LabelFromJson(const json& j, const std::string& field) {
+  if (j.is_null()) return "";
+  if (!j.is_string()) throw ConfigError(field, std::string("must be a string, got ") + j.type_name());
+  std::string label = j.get<std::string>();
+  if (label.size() > kMaxLabelLength) throw ConfigError(field, "at most " + std::to_string(kMaxLabelLength) + " characters");
+  return label;
+}
+
+int RecordEveryFromJson(const json& j, const std::string& field) {
+  if (j.is_null()) return 1;
+  const double v = NumberFromJson(j, field);
+  if (v != std::floor(v) || v < 1 || v > 1'000'000) {
+    throw ConfigError(field, "must be an integer in [1, 1000000], got " + FormatNumber(v));
+  }
+  return static_cast<int>(v);
+}
+
+RunRequest ParseRunRequest(const json& body, long max_steps) {
+  RequireKnownKeys(body, {"scenario", "controller", "params", "tau_table", "overrides", "tags", "label", "record_every"});
+  RunRequest r;
+  r.scenario = ScenarioFromRequest(body, max_steps);
+  if (!body.contains("controller")) throw ConfigError("controller", "is required (see GET /api/controllers)");
+  if (!body["controller"].is_string()) {
+    throw ConfigError("controller", std::string("must be a string, got ") + body["controller"].type_name());
+  }
+  r.controller.name = body["controller"].get<std::string>();
+  r.controller.params = ParamsFromJson(body.value("params", json()), "params");
+  r.controller.tau_table = TauTableFromJson(body.value("tau_table", json()), "tau_table");
+  MakeController(r.controller);  // validates the name and every parameter against the schema
+  r.tags = TagsFromJson(body.value("tags", json()), "tags");
+  r.label = LabelFromJson(body.value("label", json()), "label");
+  r.sim.record_every = RecordEveryFromJson(body.value("record_every", json()), "record_every");
+  return r;
+}
+
+}  // namespace vt

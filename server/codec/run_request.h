@@ -1,0 +1,40 @@
+#pragma once
+/// The body of POST /api/runs (and the shared parts of POST /api/compare)
+/// turned into engine inputs, every value validated before anything runs:
+/// errors are ConfigError naming the field as the client wrote it
+/// ("overrides.h", "scenario.vessel.m11", "params.kp_x", "tags[2]").
+#include <string>
+#include <vector>
+
+#include "engine/controller.h"
+#include "engine/scenario.h"
+#include "engine/simulator.h"
+#include "server/codec/json_io.h"
+
+namespace vt {
+
+struct RunRequest {
+  Scenario scenario;
+  ControllerConfig controller;
+  SimOptions sim;
+  std::vector<std::string> tags;
+  std::string label;
+};
+
+/// body.scenario (a name or an object) with body.overrides applied, validated,
+/// and at most `max_steps` steps (field "overrides.T", or "scenario.T" when
+/// the scenario object set it).
+Scenario ScenarioFromRequest(const json& body, long max_steps);
+/// An array of at most 32 strings of 1..64 characters.
+std::vector<std::string> TagsFromJson(const json& j, const std::string& field);
+/// An optional string of at most 200 characters.
+std::string LabelFromJson(const json& j, const std::string& field);
+/// An integer in [1, 1000000].
+int RecordEveryFromJson(const json& j, const std::string& field);
+/// Unknown top-level keys are errors: a typo must not be ignored silently.
+void RequireKnownKeys(const json& body, std::initializer_list<const char*> allowed);
+
+/// {"scenario","controller","params","tau_table","overrides","tags","label","record_every"}.
+RunRequest ParseRunRequest(const json& body, long max_steps);
+
+}  // namespace vt

@@ -1,0 +1,31 @@
+# The HTTP transport: the server and its route wrapper, errors, request
+# helpers, server-sent events, static files, metrics, the access log.
+add_library(vesseltune_http STATIC
+  access_log.cpp access_log.h
+  context.h
+  errors.cpp errors.h
+  http_lib.h
+  metrics.cpp metrics.h
+  openapi_embed.h
+  request.cpp request.h
+  route.h
+  server.cpp server.h
+  sse.cpp sse.h
+  static_files.cpp static_files.h)
+add_library(vesseltune::http ALIAS vesseltune_http)
+target_link_libraries(vesseltune_http PUBLIC vesseltune::jobs vesseltune::codec vesseltune::db Threads::Threads)
+
+# cpp-httplib: Debian ships the split build (declarations in httplib.h, the code
+# in libcpp-httplib.so compiled with OpenSSL, zlib and brotli support), so the
+# header must be compiled with the same CPPHTTPLIB_* defines as the library:
+# pkg-config gives both, keeping the class layouts identical on both sides.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)
+target_link_libraries(vesseltune_http PUBLIC PkgConfig::HTTPLIB)
+
+# docs/openapi.yaml compiled in, served at /api/openapi.yaml (CMake re-runs the
+# generation whenever the file changes).
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/docs/openapi.yaml)
+file(READ ${CMAKE_SOURCE_DIR}/docs/openapi.yaml VESSELTUNE_OPENAPI_YAML)
+configure_file(openapi_embed.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/openapi_embed.cpp @ONLY)
+target_sources(vesseltune_http PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/openapi_embed.cpp)

@@ -1,0 +1,52 @@
+#pragma once
+/// What every route handler is given: the options, the database (one
+/// connection per HTTP thread), the metrics, the job pool and the stream slots.
+#include <atomic>
+#include <chrono>
+#include <cstddef>
+#include <memory>
+#include <string>
+
+#include "server/http/http_lib.h"
+
+#include "db/database.h"
+#include "server/http/metrics.h"
+#include "server/http/sse.h"
+#include "server/http/access_log.h"
+#include "server/http/static_files.h"
+#include "server/jobs/job_pool.h"
+
+namespace vt {
+
+struct ServerOptions {
+  std::string host{"127.0.0.1"};
+  int port{8080};                     ///< 0: any free port
+  std::string db_path{db::kDefaultPath};
+  std::string web_dir;                ///< empty: no dashboard
+  int threads{32};                    ///< HTTP worker threads (each open SSE stream holds one)
+  std::string token;                  ///< non-empty: writes need "Authorization: Bearer TOKEN"
+  size_t body_limit{1 << 20};         ///< bytes; larger bodies are 413
+  long max_steps{1'000'000};          ///< step budget (T / h) of one POST /api/runs simulation
+  int max_streams{0};                 ///< concurrent SSE streams (503 beyond); 0: threads / 4
+  int job_workers{1};                 ///< tuning jobs run at once
+  int max_queued_jobs{16};            ///< jobs waiting beyond that are 503
+  int keep_alive_seconds{3};          ///< idle keep-alive connections close after this
+  int heartbeat_ms{10'000};           ///< SSE comment line when no event came for this long
+  std::string access_log{"-"};        ///< "-": stderr; "": none; else a file appended to
+};
+
+struct ApiContext {
+  ServerOptions options;
+  db::DatabasePool db;
+  ServerMetrics metrics;
+  JobPool jobs;
+  StreamSlots streams;
+  std::unique_ptr<StaticFiles> web;   ///< null without --web
+  AccessLog access_log;
+  std::atomic<bool> stopping{false};
+  std::chrono::steady_clock::time_point started{std::chrono::steady_clock::now()};
+
+  explicit ApiContext(ServerOptions o);
+};
+
+}  // namespace vt

@@ -1,0 +1,145 @@
+// Runs: create (simulate on the request thread under the step budget, then
+// store with its whole record in one transaction), list, get, series
+// (decimated for plots), CSV, retag, delete.
+#include <charconv>
+#include <cmath>
+#include <sstream>
+
+#include "db/errors.h"
+#include "engine/config_error.h"
+#include "engine/controller_registry.h"
+#include "server/http/errors.h"
+#include "server/http/routes/routes.h"
+#include "server/http/request.h"
+#include "server/codec/run_request.h"
+#include "server/store/run_storage.h"
+
+namespace vt {
+namespace {
+
+json RunLinks(int64_t id) {
+  const std::string self = "/api/runs/" + std::to_string(id);
+  return {{"self", self}, {"series", self + "/series"}, {"csv", self + ".csv"}};
+}
+
+json StoredRunJson(db::Database& database, int64_t id, bool include_scenario) {
+  const auto row = database.GetRun(id);
+  if (!row) throw ApiError(ErrorCode::kNotFound, "no run " + std::to_string(id));
+  json body = RunToJson(*row, include_scenario);
+  body["links"] = RunLinks(id);
+  return body;
+}
+
+/// Numbers in shortest round-trip form, non-finite ones as null: the series is
+/// the biggest response there is, so it is written directly, not through a json tree.
+void AppendNumbers(std::string& out, const std::vector<double>& values) {
+  out += '[';
+  char buffer[32];
+  for (size_t i = 0; i < values.size(); ++i) {
+    if (i > 0) out += ',';
+    if (!std::isfinite(values[i])) {
+      out += "null";
+      continue;
+    }
+    const auto res = std::to_chars(buffer, buffer + sizeof(buffer), values[i]);
+    out.append(buffer, res.ptr);
+  }
+  out += ']';
+}
+
+std::vector<std::string> ChannelList(const Request& req) {
+  std::vector<std::string> names;
+  if (!req.has_param("channels")) return names;
+  std::stringstream list(req.get_param_value("channels"));
+  std::string name;
+  while (std::getline(list, name, ',')) {
+    if (name.empty()) throw ApiError(ErrorCode::kBadRequest, "an empty channel name in the list", "channels");
+    names.push_back(name);
+  }
+  if (names.empty()) throw ApiError(ErrorCode::kBadRequest, "an empty channel list", "channels");
+  return names;
+}
+
+}  // namespace
+
+void HandleCreateRun(ApiContext& ctx, const Request& req, Response& res) {
+  const RunRequest run = ParseRunRequest(ParseJsonObjectBody(req), ctx.options.max_steps);
+  auto controller = MakeController(run.controller);
+  const SimResult result = Simulate(run.scenario, *controller, run.sim);
+  ctx.metrics.CountSimulation(result.metrics.steps, result.metrics.wall_ms / 1e3);
+  db::Database& database = ctx.db.Get();
+  const int64_t id = StoreSimulation(database, run.scenario, run.controller, result, run.tags, run.label);
+  res.set_header("Location", "/api/runs/" + std::to_string(id));
+  SendJson(res, StoredRunJson(database, id, false), 201);
+}
+
+void HandleListRuns(ApiContext& ctx, const Request& req, Response& res) {
+  const db::RunQuery query = db::RunQuery::FromParams(QueryParams(req));
+  const db::Page<db::RunRow> page = ctx.db.Get().ListRuns(query);
+  json items = json::array();
+  for (const db::RunRow& row : page.items) {
+    json item = RunToJson(row, false);
+    item["links"] = RunLinks(row.id);
+    items.push_back(std::move(item));
+  }
+  SendJson(res, {{"items", items}, {"next_cursor", page.next_cursor.empty() ? json() : json(page.next_cursor)}});
+}
+
+void HandleGetRun(ApiContext& ctx, const Request& req, Response& res) {
+  RequireKnownParams(req, {});
+  SendJson(res, StoredRunJson(ctx.db.Get(), PathId(req, "run"), true));
+}
+
+void HandleGetRunSeries(ApiContext& ctx, const Request& req, Response& res) {
+  RequireKnownParams(req, {"channels", "max_points"});
+  const int64_t id = PathId(req, "run");
+  const std::vector<std::string> channels = ChannelList(req);
+  // Without max_points every sample is returned (nothing is decimated).
+  const long max_points = QueryInteger(req, "max_points", 100'000'000, 2, 100'000'000);
+  const auto series = ctx.db.Get().GetSeriesDecimated(id, channels, static_cast<size_t>(max_points));
+  if (!series) throw ApiError(ErrorCode::kNotFound, "no run " + std::to_string(id));
+
+  std::string out = "{\"run_id\":" + std::to_string(id) + ",\"source_samples\":" +
+                    std::to_string(series->source_samples) +
+                    ",\"decimated\":" + (series->decimated ? "true" : "false") + ",\"channels\":[";
+  for (size_t c = 0; c < series->channels.size(); ++c) {
+    const db::DecimatedChannel& ch = series->channels[c];
+    if (c > 0) out += ',';
+    out += "{\"name\":" + json(ch.name).dump() + ",\"t\":";
+    AppendNumbers(out, ch.t);
+    out += ",\"values\":";
+    AppendNumbers(out, ch.values);
+    out += '}';
+  }
+  out += "]}";
+  res.set_content(std::move(out), "application/json");
+}
+
+void HandleGetRunCsv(ApiContext& ctx, const Request& req, Response& res) {
+  const int64_t id = PathId(req, "run");
+  std::ostringstream csv;
+  if (!ExportRunCsv(ctx.db.Get(), id, csv)) throw ApiError(ErrorCode::kNotFound, "no run " + std::to_string(id));
+  res.set_header("Content-Disposition", "attachment; filename=\"run-" + std::to_string(id) + ".csv\"");
+  res.set_content(csv.str(), "text/csv; charset=utf-8");
+}
+
+void HandleUpdateRun(ApiContext& ctx, const Request& req, Response& res) {
+  const int64_t id = PathId(req, "run");
+  const json body = ParseJsonObjectBody(req);
+  // Only the tags change: everything else of a run is what it ran with.
+  RequireKnownKeys(body, {"tags"});
+  if (!body.contains("tags")) throw ConfigError("tags", "is required (the run's new list of tags)");
+  db::Database& database = ctx.db.Get();
+  if (!database.SetRunTags(id, TagsFromJson(body["tags"], "tags"))) {
+    throw ApiError(ErrorCode::kNotFound, "no run " + std::to_string(id));
+  }
+  SendJson(res, StoredRunJson(database, id, false));
+}
+
+void HandleDeleteRun(ApiContext& ctx, const Request& req, Response& res) {
+  const int64_t id = PathId(req, "run");
+  if (!ctx.db.Get().DeleteRun(id)) throw ApiError(ErrorCode::kNotFound, "no run " + std::to_string(id));
+  res.status = 204;
+}
+
+}  // namespace vt

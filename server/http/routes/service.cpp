@@ -1,0 +1,48 @@
+// The service itself: health, metrics, the API description and the
+// dashboard's static files.
+#include <chrono>
+
+#include "server/http/errors.h"
+#include "server/http/openapi_embed.h"
+#include "server/http/request.h"
+#include "server/http/routes/routes.h"
+#include "server/store/run_storage.h"
+
+namespace vt {
+
+void HandleHealth(ApiContext& ctx, const Request&, Response& res) {
+  // PRAGMA user_version proves the connection and the file answer; a full
+  // quick_check would read the whole file on every container health probe.
+  json body = {{"status", "ok"}, {"version", EngineVersion()}, {"db", "ok"}};
+  try {
+    body["schema_version"] = ctx.db.Get().schema_version();
+  } catch (const std::exception& e) {
+    body["status"] = "degraded";
+    body["db"] = e.what();
+  }
+  body["uptime_s"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - ctx.started).count();
+  body["stopping"] = ctx.stopping.load();
+  SendJson(res, body, body["status"] == "ok" ? 200 : 503);
+}
+
+void HandleMetrics(ApiContext& ctx, const Request&, Response& res) {
+  res.set_content(ctx.metrics.RenderPrometheus(), "text/plain; version=0.0.4; charset=utf-8");
+}
+
+void HandleOpenApi(ApiContext&, const Request&, Response& res) {
+  res.set_content(OpenApiYaml(), "application/yaml");
+}
+
+void HandleStatic(ApiContext& ctx, const Request& req, Response& res) {
+  if (req.path == "/api" || req.path.rfind("/api/", 0) == 0) {
+    throw ApiError(ErrorCode::kNotFound, "no route for " + req.method + " " + req.path);
+  }
+  if (ctx.web == nullptr) throw ApiError(ErrorCode::kNotFound, "no dashboard is served (start with --web DIR)");
+  auto file = ctx.web->Find(req.path);
+  if (!file) throw ApiError(ErrorCode::kNotFound, "no file " + req.path);
+  res.set_header("Cache-Control", file->cache_control);
+  res.set_header("X-Content-Type-Options", "nosniff");
+  res.set_content(std::move(file->body), file->content_type);
+}
+
+}  // namespace vt

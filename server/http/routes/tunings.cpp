@@ -1,0 +1,150 @@
+// Tuning jobs: start and resume (on the worker pool, server/jobs/tuning_job.h), cancel,
+// listing, state, evaluations, and live events from the job pool.
+#include <chrono>
+
+#include "db/errors.h"
+#include "server/http/errors.h"
+#include "server/http/routes/routes.h"
+#include "server/http/request.h"
+#include "server/codec/run_request.h"
+#include "server/jobs/tuning_job.h"
+#include "server/codec/tuning_json.h"
+
+namespace vt {
+namespace {
+
+json ParsedOrNull(const std::string& text) {
+  if (text.empty()) return nullptr;
+  json j = json::parse(text, nullptr, false);
+  return j.is_discarded() ? json() : j;
+}
+
+int64_t NowMs() {
+  using namespace std::chrono;
+  return duration_cast<milliseconds>(system_clock::now().time_since_epoch()).count();
+}
+
+json JobJson(const db::JobRow& job) {
+  const std::string self = "/api/tunings/" + std::to_string(job.id);
+  json best = nullptr;
+  if (job.best_objective) {
+    best = {{"objective", *job.best_objective},
+            {"params", ParsedOrNull(job.best_params_json)},
+            {"index", job.best_index ? json(*job.best_index) : json()},
+            {"run_id", job.best_run_id ? json(*job.best_run_id) : json()}};
+  }
+  const auto time_or_null = [](const std::optional<int64_t>& ms) { return ms ? json(db::FormatTimeMs(*ms)) : json(); };
+  double elapsed = 0.0;
+  if (job.started_at_ms) elapsed = static_cast<double>(job.finished_at_ms.value_or(NowMs()) - *job.started_at_ms) / 1e3;
+  return {{"id", job.id},
+          {"label", job.label},
+          {"status", std::string(db::ToString(job.status))},
+          {"error", job.error.empty() ? json() : json(job.error)},
+          {"spec", ParsedOrNull(job.spec_json)},
+          {"created_at", db::FormatTimeMs(job.created_at_ms)},
+          {"started_at", time_or_null(job.started_at_ms)},
+          {"finished_at", time_or_null(job.finished_at_ms)},
+          {"updated_at", db::FormatTimeMs(job.updated_at_ms)},
+          {"elapsed_s", elapsed},
+          {"evaluations", job.evaluations},
+          {"best", best},
+          {"result", ParsedOrNull(job.result_json)},
+          {"links",
+           {{"self", self}, {"evaluations", self + "/evaluations"}, {"events", self + "/events"},
+            {"cancel", self + "/cancel"}, {"resume", self + "/resume"}}}};
+}
+
+db::JobRow RequireJob(ApiContext& ctx, int64_t id) {
+  auto job = ctx.db.Get().GetJob(id);
+  if (!job) throw ApiError(ErrorCode::kNotFound, "no tuning job " + std::to_string(id));
+  return *job;
+}
+
+}  // namespace
+
+void HandleCreateTuning(ApiContext& ctx, const Request& req, Response& res) {
+  json body = ParseJsonObjectBody(req);
+  // "label" belongs to the job (GET /api/tunings?label=nightly), the rest is the tuner's spec.
+  const std::string label = LabelFromJson(body.value("label", json()), "label");
+  body.erase("label");
+  const TuningSpec spec = TuningSpecFromJson(body);
+  const int64_t id = SubmitTuningJob({ctx.db, ctx.jobs}, spec, label);
+  res.set_header("Location", "/api/tunings/" + std::to_string(id));
+  SendJson(res, JobJson(RequireJob(ctx, id)), 202);
+}
+
+void HandleListTunings(ApiContext& ctx, const Request& req, Response& res) {
+  const db::JobQuery query = db::JobQuery::FromParams(QueryParams(req));
+  const db::Page<db::JobRow> page = ctx.db.Get().ListJobs(query);
+  json items = json::array();
+  for (const db::JobRow& job : page.items) items.push_back(JobJson(job));
+  SendJson(res, {{"items", items}, {"next_cursor", page.next_cursor.empty() ? json() : json(page.next_cursor)}});
+}
+
+void HandleGetTuning(ApiContext& ctx, const Request& req, Response& res) {
+  SendJson(res, JobJson(RequireJob(ctx, PathId(req, "tuning job"))));
+}
+
+void HandleListEvaluations(ApiContext& ctx, const Request& req, Response& res) {
+  RequireKnownParams(req, {"limit", "cursor"});
+  const int64_t id = PathId(req, "tuning job");
+  RequireJob(ctx, id);
+  const long limit = QueryInteger(req, "limit", db::kDefaultPageSize, 1, db::kMaxPageSize);
+  const std::string cursor = req.has_param("cursor") ? req.get_param_value("cursor") : "";
+  const auto page = ctx.db.Get().ListEvaluations(id, static_cast<int>(limit), cursor);
+  json items = json::array();
+  for (const db::EvaluationRow& e : page.items) {
+    items.push_back({{"index", e.index},
+                     {"params", ParsedOrNull(e.params_json)},
+                     {"objective", e.objective},
+                     {"metrics", ParsedOrNull(e.metrics_json)},
+                     {"run_id", e.run_id ? json(*e.run_id) : json()},
+                     {"created_at", db::FormatTimeMs(e.created_at_ms)}});
+  }
+  SendJson(res, {{"items", items}, {"next_cursor", page.next_cursor.empty() ? json() : json(page.next_cursor)}});
+}
+
+void HandleTuningEvents(ApiContext& ctx, const Request& req, Response& res) {
+  RequireKnownParams(req, {"after"});
+  const int64_t id = PathId(req, "tuning job");
+  std::shared_ptr<Job> live = ctx.jobs.Find(id);
+  std::shared_ptr<const EventLog> log;
+  if (live) {
+    log = std::shared_ptr<const EventLog>(live, &live->events());
+  } else {
+    // Not running in this process: its stored state is the one event, then the stream ends.
+    const db::JobRow job = RequireJob(ctx, id);
+    auto stored = std::make_shared<EventLog>();
+    stored->Append("state", json({{"id", id}, {"state", std::string(db::ToString(job.status))}}).dump());
+    stored->Close();
+    log = stored;
+  }
+  ServeEventStream(log, ctx.streams, {ctx.options.heartbeat_ms, &ctx.stopping}, req, res);
+}
+
+void HandleCancelTuning(ApiContext& ctx, const Request& req, Response& res) {
+  const int64_t id = PathId(req, "tuning job");
+  const db::JobRow job = RequireJob(ctx, id);
+  if (db::IsTerminal(job.status)) {
+    throw ApiError(ErrorCode::kConflict, "the job is already " + std::string(db::ToString(job.status)), "status");
+  }
+  if (std::shared_ptr<Job> live = ctx.jobs.Find(id); live && !live->Finished()) {
+    live->RequestCancel();  // the job stops within one evaluation and records `cancelled` itself
+    SendJson(res, {{"id", id}, {"status", "cancelling"}}, 202);
+    return;
+  }
+  // Queued or interrupted with nothing running it here: cancelled at once.
+  const db::JobStatus from[] = {db::JobStatus::kQueued, db::JobStatus::kInterrupted};
+  if (!ctx.db.Get().SetJobStatus(id, db::JobStatus::kCancelled, from)) {
+    throw ApiError(ErrorCode::kConflict, "the job changed state meanwhile; read it again", "status");
+  }
+  SendJson(res, {{"id", id}, {"status", "cancelled"}}, 202);
+}
+
+void HandleResumeTuning(ApiContext& ctx, const Request& req, Response& res) {
+  const int64_t id = PathId(req, "tuning job");
+  ResumeTuningJob({ctx.db, ctx.jobs}, id);
+  SendJson(res, JobJson(RequireJob(ctx, id)), 202);
+}
+
+}  // namespace vt

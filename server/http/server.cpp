@@ -1,0 +1,307 @@
+#include "server/http/server.h"
+
+#include <chrono>
+#include <iostream>
+#include <map>
+#include <set>
+#include <sstream>
+#include <thread>
+
+#include "server/http/http_lib.h"
+
+#include "db/errors.h"
+#include "engine/config_error.h"
+#include "server/http/errors.h"
+#include "server/http/request.h"
+#include "server/jobs/job_error.h"
+
+namespace vt {
+namespace {
+
+/// Per HTTP thread: the request in progress (cpp-httplib calls the pre-routing
+/// hook, the handler and the logger on the same thread, in that order).
+struct RequestTrace {
+  std::chrono::steady_clock::time_point start;
+  const char* route{"unmatched"};
+  bool active{false};
+};
+thread_local RequestTrace t_trace;
+
+bool IsWrite(const std::string& method) {
+  return method == "POST" || method == "PUT" || method == "PATCH" || method == "DELETE";
+}
+
+/// Compares in time independent of where the strings differ.
+bool TokenMatches(const std::string& expected, const Request& req) {
+  const std::string header = req.get_header_value("Authorization");
+  const std::string prefix = "Bearer ";
+  if (header.compare(0, prefix.size(), prefix) != 0) return false;
+  const std::string given = header.substr(prefix.size());
+  unsigned diff = given.size() == expected.size() ? 0u : 1u;
+  for (size_t i = 0; i < expected.size(); ++i) {
+    diff |= static_cast<unsigned char>(expected[i]) ^ static_cast<unsigned char>(i < given.size() ? given[i] : 0);
+  }
+  return diff == 0;
+}
+
+ErrorCode CodeForStatus(int status) {
+  switch (status) {
+    case 400: return ErrorCode::kBadRequest;
+    case 401: return ErrorCode::kUnauthorized;
+    case 404: return ErrorCode::kNotFound;
+    case 405: return ErrorCode::kMethodNotAllowed;
+    case 409: return ErrorCode::kConflict;
+    case 413: return ErrorCode::kPayloadTooLarge;
+    case 422: return ErrorCode::kInvalidField;
+    case 501: return ErrorCode::kNotImplemented;
+    case 503: return ErrorCode::kUnavailable;
+    default: return ErrorCode::kInternal;
+  }
+}
+
+std::string DefaultMessage(int status, const Request& req, size_t body_limit) {
+  switch (status) {
+    case 404: return "no route for " + req.method + " " + req.path;
+    case 413: return "the body is over the limit of " + std::to_string(body_limit) + " bytes";
+    case 400: return "the request could not be parsed";
+    default: return "HTTP error " + std::to_string(status);
+  }
+}
+
+ErrorCode JobErrorCode(JobError::Kind kind) {
+  switch (kind) {
+    case JobError::Kind::kNotFound: return ErrorCode::kNotFound;
+    case JobError::Kind::kConflict: return ErrorCode::kConflict;
+    case JobError::Kind::kUnavailable: return ErrorCode::kUnavailable;
+  }
+  return ErrorCode::kInternal;
+}
+
+/// Runs a handler so that nothing it throws escapes: every error becomes its
+/// status and the one error body; anything unexpected is a logged 500.
+void Dispatch(ApiContext& ctx, const Route& route, const Request& req, Response& res) {
+  t_trace.route = route.pattern;
+  try {
+    if (IsWrite(req.method) && !ctx.options.token.empty() && !TokenMatches(ctx.options.token, req)) {
+      throw ApiError(ErrorCode::kUnauthorized, "writes need the header 'Authorization: Bearer TOKEN'", "Authorization");
+    }
+    route.handler(ctx, req, res);
+  } catch (const ApiError& e) {
+    SendError(res, e.code(), e.what(), e.field());
+  } catch (const ConfigError& e) {
+    SendError(res, ErrorCode::kInvalidField, e.message(), e.field());
+  } catch (const JobError& e) {
+    SendError(res, JobErrorCode(e.kind()), e.what(), e.field());
+  } catch (const db::FieldError& e) {
+    SendError(res, ErrorCode::kBadRequest, e.message(), e.field());
+  } catch (const db::Error& e) {
+    std::cerr << "vesseltune serve: database error on " << req.method << " " << req.path << ": " << e.what() << "\n";
+    SendError(res, ErrorCode::kUnavailable, "the database is busy or failed; retry later");
+  } catch (const std::exception& e) {
+    std::cerr << "vesseltune serve: internal error on " << req.method << " " << req.path << ": " << e.what() << "\n";
+    SendError(res, ErrorCode::kInternal, "internal error (logged on the server)");
+  }
+}
+
+void MethodNotAllowed(const std::string& allow, const Request& req, Response& res) {
+  t_trace.route = "method_not_allowed";
+  res.set_header("Allow", allow);
+  SendError(res, ErrorCode::kMethodNotAllowed, req.method + " is not allowed here (allowed: " + allow + ")");
+}
+
+void ValidateOptions(const ServerOptions& o) {
+  if (o.port < 0 || o.port > 65535) throw ConfigError("--port", "must be in [0, 65535]");
+  if (o.threads < 2 || o.threads > 1024) throw ConfigError("--threads", "must be in [2, 1024]");
+  if (o.body_limit < 1024 || o.body_limit > (size_t{1} << 30)) throw ConfigError("--body-limit", "must be in [1 KiB, 1 GiB]");
+  if (o.max_steps < 1 || o.max_steps > kMaxSteps) {
+    throw ConfigError("--max-steps", "must be in [1, " + std::to_string(kMaxSteps) + "]");
+  }
+  if (o.max_streams < 0 || o.max_streams >= o.threads) {
+    throw ConfigError("--max-streams", "must be below --threads so that API calls keep threads");
+  }
+  if (o.job_workers < 1 || o.job_workers > 64) throw ConfigError("--job-workers", "must be in [1, 64]");
+}
+
+ServerOptions Validated(ServerOptions o) {
+  ValidateOptions(o);
+  return o;
+}
+
+}  // namespace
+
+ApiContext::ApiContext(ServerOptions o)
+    : options(Validated(std::move(o))),
+      db(options.db_path),
+      jobs(options.job_workers, options.max_queued_jobs),
+      streams(options.max_streams > 0 ? options.max_streams : std::max(1, options.threads / 4)),
+      access_log(options.access_log) {
+  if (!options.web_dir.empty()) web = std::make_unique<StaticFiles>(options.web_dir);
+  // Opens this thread's connection: the migration runs and a bad file fails here, before binding.
+  db::Database& database = db.Get();
+  database.RecoverInterruptedJobs();
+  // Jobs still queued were queued by a server that is gone (only the server
+  // queues): they become interrupted too, so they can be resumed or cancelled.
+  db::JobQuery queued;
+  queued.status = db::JobStatus::kQueued;
+  queued.limit = db::kMaxPageSize;
+  const db::JobStatus from[] = {db::JobStatus::kQueued};
+  for (const db::JobRow& job : database.ListJobs(queued).items) {
+    database.SetJobStatus(job.id, db::JobStatus::kInterrupted, from);
+  }
+  metrics.runs_stored = [this] { return static_cast<long>(db.Get().CountRuns()); };
+  metrics.jobs_by_state = [this] {
+    std::map<std::string, long> out;
+    for (const auto& [state, n] : db.Get().CountJobsByStatus()) out[state] = static_cast<long>(n);
+    return out;
+  };
+}
+
+ApiServer::ApiServer(ServerOptions options, RouteTable routes)
+    : options_(options), routes_(std::move(routes)), context_(std::make_unique<ApiContext>(std::move(options))),
+      http_(std::make_unique<httplib::Server>()) {
+  const int threads = options_.threads;
+  http_->new_task_queue = [threads] { return new httplib::ThreadPool(static_cast<size_t>(threads)); };
+  http_->set_payload_max_length(options_.body_limit);
+  // The library's defaults (5 requests per connection, 5 s) would reconnect a
+  // dashboard constantly; idle connections still close quickly because each
+  // holds a worker thread and a stop waits for them.
+  http_->set_keep_alive_max_count(100'000);
+  http_->set_keep_alive_timeout(options_.keep_alive_seconds);
+  http_->set_read_timeout(5);
+  http_->set_write_timeout(5);
+  http_->set_tcp_nodelay(true);
+  InstallHooks();
+  RegisterRoutes();
+}
+
+ApiServer::~ApiServer() {
+  Stop();
+  context_->jobs.Shutdown();
+}
+
+void ApiServer::RegisterRoutes() {
+  ApiContext* ctx = context_.get();
+  std::map<std::string, std::set<std::string>> methods_by_regex;
+  std::vector<std::string> regex_order;
+  for (const Route& r : routes_.routes) {
+    auto handler = [ctx, &r](const Request& req, Response& res) { Dispatch(*ctx, r, req, res); };
+    const std::string method = r.method;
+    if (method == "GET") http_->Get(r.regex, handler);
+    else if (method == "POST") http_->Post(r.regex, handler);
+    else if (method == "PATCH") http_->Patch(r.regex, handler);
+    else if (method == "DELETE") http_->Delete(r.regex, handler);
+    if (!methods_by_regex.count(r.regex)) regex_order.push_back(r.regex);
+    methods_by_regex[r.regex].insert(method);
+  }
+  // A known path with another method is 405 with Allow, not 404.
+  for (const std::string& regex : regex_order) {
+    const std::set<std::string>& have = methods_by_regex[regex];
+    std::string allow;
+    for (const std::string& m : have) allow += (allow.empty() ? "" : ", ") + m;
+    auto not_allowed = [allow](const Request& req, Response& res) { MethodNotAllowed(allow, req, res); };
+    if (!have.count("GET")) http_->Get(regex, not_allowed);
+    if (!have.count("POST")) http_->Post(regex, not_allowed);
+    if (!have.count("DELETE")) http_->Delete(regex, not_allowed);
+    if (!have.count("PATCH")) http_->Patch(regex, not_allowed);
+    http_->Put(regex, not_allowed);
+  }
+  const Route* fallback = &routes_.fallback;
+  http_->Get(fallback->regex, [ctx, fallback](const Request& req, Response& res) { Dispatch(*ctx, *fallback, req, res); });
+}
+
+namespace {
+
+/// Debian's libcpp-httplib 0.11.4 compresses with brotli at quality 11 whenever
+/// the client accepts it, as every browser does: 6.4 s for a 1.4 MB series
+/// where gzip takes 0.5 s (docs/dashboard.md). The library has no setting for
+/// it, so "br" is taken out of Accept-Encoding before the library reads it and
+/// responses fall back to gzip. The request is the library's own non-const
+/// object, only handed to the hook as const.
+void DropBrotli(Request& req) {
+  for (auto [it, end] = req.headers.equal_range("Accept-Encoding"); it != end; ++it) {
+    std::string kept;
+    std::stringstream tokens(it->second);
+    for (std::string token; std::getline(tokens, token, ',');) {
+      const size_t start = token.find_first_not_of(' ');
+      if (start == std::string::npos || token.compare(start, 2, "br") == 0) continue;
+      kept += (kept.empty() ? "" : ", ") + token.substr(start);
+    }
+    it->second = kept;
+  }
+}
+
+}  // namespace
+
+void ApiServer::InstallHooks() {
+  ApiContext* ctx = context_.get();
+  http_->set_pre_routing_handler([](const Request& req, Response&) {
+    t_trace = {std::chrono::steady_clock::now(), "unmatched", true};
+    DropBrotli(const_cast<Request&>(req));
+    return httplib::Server::HandlerResponse::Unhandled;
+  });
+  // Responses the library makes itself (404 without a route, 413, 400) get the
+  // same JSON error body as ours; bodies already set are left alone.
+  http_->set_error_handler(httplib::Server::HandlerWithResponse([ctx](const Request& req, Response& res) {
+    if (!res.body.empty()) return httplib::Server::HandlerResponse::Unhandled;
+    SendError(res, CodeForStatus(res.status), DefaultMessage(res.status, req, ctx->options.body_limit));
+    return httplib::Server::HandlerResponse::Handled;
+  }));
+  http_->set_exception_handler([](const Request& req, Response& res, std::exception_ptr) {
+    std::cerr << "vesseltune serve: uncaught exception on " << req.method << " " << req.path << "\n";
+    SendError(res, ErrorCode::kInternal, "internal error (logged on the server)");
+  });
+  http_->set_logger([ctx](const Request& req, const Response& res) {
+    using namespace std::chrono;
+    const double seconds =
+        t_trace.active ? duration<double>(steady_clock::now() - t_trace.start).count() : 0.0;
+    const char* route = t_trace.active ? t_trace.route : "unparsed";
+    t_trace.active = false;
+    ctx->metrics.CountRequest(req.method, route, res.status, seconds);
+    ctx->access_log.Write({req.method, req.path, route, res.status, seconds * 1e3, res.body.size()});
+  });
+}
+
+int ApiServer::Bind() {
+  const std::string where = options_.host + ":" + std::to_string(options_.port);
+  if (options_.port == 0) {
+    port_ = http_->bind_to_any_port(options_.host);
+  } else {
+    port_ = http_->bind_to_port(options_.host, options_.port) ? options_.port : -1;
+  }
+  if (port_ <= 0) throw ConfigError("--port", "cannot listen on " + where + " (in use, or not an address of this host)");
+  return port_;
+}
+
+void ApiServer::Listen() {
+  // listening_ before the check, stopping before Stop() reads listening_
+  // (both seq_cst): a Stop() racing with this either makes Listen() return
+  // here or waits in Stop() until httplib's loop runs, then stops it.
+  listening_ = true;
+  if (!context_->stopping) http_->listen_after_bind();
+  listening_ = false;
+  // No HTTP thread is left: let the running jobs record their interruption.
+  context_->jobs.Shutdown();
+}
+
+bool ApiServer::WaitUntilReady(int timeout_ms) const {
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::milliseconds(timeout_ms);
+  while (!http_->is_running()) {
+    if (std::chrono::steady_clock::now() > deadline) return false;
+    std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  }
+  return true;
+}
+
+void ApiServer::Stop() {
+  context_->stopping = true;
+  context_->jobs.InterruptAll();
+  // httplib's stop() is a no-op until its accept loop runs: wait for it while
+  // Listen() is starting, so a stop right after start is not lost.
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(2);
+  while (listening_ && !http_->is_running() && std::chrono::steady_clock::now() < deadline) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  }
+  http_->stop();
+}
+
+}  // namespace vt

@@ -1,0 +1,91 @@
+#include "server/store/run_storage.h"
+
+#include "server/codec/csv_export.h"
+#include "engine/controller_registry.h"
+
+namespace vt {
+namespace {
+
+json ParamsToJson(const ControllerConfig& config) {
+  const ControllerInfo& info = FindController(config.name);
+  json params = ParamValues::Resolve(info.schema, config.params).values();
+  if (!config.tau_table.empty()) {
+    json table = json::array();
+    for (const TauSample& s : config.tau_table) table.push_back({s.t, s.tau(0), s.tau(1), s.tau(2)});
+    params["tau_table"] = table;
+  }
+  return params;
+}
+
+// JSON text written by this program; a column that does not parse (a foreign
+// writer) is shown as its text rather than failing the whole listing.
+json ParseStored(const std::string& text) {
+  json j = json::parse(text, nullptr, false);
+  return j.is_discarded() ? json(text) : j;
+}
+
+}  // namespace
+
+const char* EngineVersion() { return VESSELTUNE_VERSION; }
+
+db::NewRun MakeNewRun(const Scenario& scenario, const ControllerConfig& config, const SimResult& result,
+                      const std::vector<std::string>& tags, const std::string& label) {
+  db::NewRun run;
+  run.label = label;
+  run.tags = tags;
+  run.scenario = scenario.name;
+  run.scenario_json = ScenarioToJson(scenario).dump();
+  run.controller = config.name;
+  run.params_json = ParamsToJson(config).dump();
+  run.engine_version = EngineVersion();
+  run.status = result.metrics.diverged ? "diverged" : "done";
+  run.metrics_json = MetricsToJson(result.metrics).dump();
+  run.itae = result.metrics.itae;
+  run.wall_ms = result.metrics.wall_ms;
+  const Record& record = result.record;
+  if (record.samples > 0) {
+    for (int c = 0; c < kChannelCount; ++c) {
+      run.series.names.emplace_back(ChannelNames()[c]);
+      run.series.channels.emplace_back(record.channels[c].data(), record.samples);
+    }
+  }
+  return run;
+}
+
+int64_t StoreSimulation(db::Database& database, const Scenario& scenario, const ControllerConfig& config,
+                        const SimResult& result, const std::vector<std::string>& tags, const std::string& label) {
+  return database.InsertRun(MakeNewRun(scenario, config, result, tags, label));
+}
+
+json RunToJson(const db::RunRow& run, bool include_scenario) {
+  json j = {
+      {"id", run.id},
+      {"created_at", db::FormatTimeMs(run.created_at_ms)},
+      {"label", run.label},
+      {"tags", run.tags},
+      {"scenario", run.scenario},
+      {"controller", run.controller},
+      {"params", ParseStored(run.params_json)},
+      {"metrics", ParseStored(run.metrics_json)},
+      {"itae", run.itae},
+      {"itae_sum", run.itae_sum},
+      {"engine_version", run.engine_version},
+      {"status", run.status},
+      {"wall_ms", run.wall_ms},
+      {"samples", run.samples},
+      {"channels", run.channels},
+  };
+  if (include_scenario) j["scenario_spec"] = ParseStored(run.scenario_json);
+  return j;
+}
+
+bool ExportRunCsv(db::Database& database, int64_t run_id, std::ostream& out) {
+  const std::optional<db::Series> series = database.GetSeries(run_id);
+  if (!series) return false;
+  std::vector<const std::vector<double>*> columns;
+  for (const auto& channel : series->channels) columns.push_back(&channel);
+  WriteColumnsCsv(out, series->names, columns);
+  return true;
+}
+
+}  // namespace vt

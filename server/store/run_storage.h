@@ -1,0 +1,38 @@
+#pragma once
+/// Engine results <-> database rows: how a simulation is stored (scenario,
+/// resolved parameters and metrics as JSON via json_io.h, the full vt::Record
+/// as the series, VESSELTUNE_VERSION as the engine version), used by the CLI,
+/// the HTTP API, compare/reproduce and the tuner's kept runs.
+#include <cstdint>
+#include <ostream>
+#include <string>
+#include <vector>
+
+#include "db/database.h"
+#include "server/codec/json_io.h"
+
+namespace vt {
+
+/// The engine version stamped on stored runs (git describe of this build).
+const char* EngineVersion();
+
+/// The row for a run (its series views into result.record, which must outlive
+/// the NewRun). Status "diverged" when the run diverged, else "done".
+db::NewRun MakeNewRun(const Scenario& scenario, const ControllerConfig& config, const SimResult& result,
+                      const std::vector<std::string>& tags = {}, const std::string& label = "");
+
+/// Stores the run with its whole record in one transaction; returns its id.
+int64_t StoreSimulation(db::Database& database, const Scenario& scenario, const ControllerConfig& config,
+                        const SimResult& result, const std::vector<std::string>& tags = {},
+                        const std::string& label = "");
+
+/// The run as the API and `runs show --json` present it: id, created_at (ISO),
+/// label, tags, scenario (name), controller, params, metrics, itae, itae_sum,
+/// engine_version, status, wall_ms, samples, channels; with include_scenario
+/// also "scenario_spec", the full scenario object as it ran.
+json RunToJson(const db::RunRow& run, bool include_scenario = false);
+
+/// Writes the stored series as CSV (csv_export.h); false when the run does not exist.
+bool ExportRunCsv(db::Database& database, int64_t run_id, std::ostream& out);
+
+}  // namespace vt

@@ -1,5 +1,0 @@
-find_package(Python3 REQUIRED COMPONENTS Interpreter)
-add_test(NAME cli.simulate_and_catalog
-         COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.py $<TARGET_FILE:vesseltune>)
-add_test(NAME cli.runs_storage
-         COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/runs_test.py $<TARGET_FILE:vesseltune>)

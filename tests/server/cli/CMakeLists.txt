@@ -1,0 +1,8 @@
+# The `vesseltune` binary as a user runs it.
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+add_test(NAME cli.simulate_and_catalog
+         COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.py $<TARGET_FILE:vesseltune>)
+add_test(NAME cli.runs_storage
+         COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/runs_test.py $<TARGET_FILE:vesseltune>)
+add_test(NAME study.compare_and_reproduce_cli
+         COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/study_cli_test.py $<TARGET_FILE:vesseltune>)

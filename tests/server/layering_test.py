@@ -1,0 +1,77 @@
+#!/usr/bin/env python3
+"""The layering check (scripts/check_layers.py): the real tree passes, and a
+copy of the table over a small planted tree fails on each kind of forbidden
+include (an upward edge, a relative include in server/, a server header from
+the engine) while the allowed edges pass."""
+import pathlib
+import shutil
+import subprocess
+import sys
+import tempfile
+
+root = pathlib.Path(sys.argv[1]).resolve()
+checker = root / "scripts" / "check_layers.py"
+
+
+def run(tree):
+    p = subprocess.run([sys.executable, str(checker), "--root", str(tree)], capture_output=True, text=True)
+    return p.returncode, p.stderr
+
+
+def expect(cond, what):
+    if not cond:
+        print("FAIL:", what)
+        sys.exit(1)
+
+
+code, err = run(root)
+expect(code == 0, f"the repository's own includes pass the check, got {code}: {err}")
+
+with tempfile.TemporaryDirectory() as tmp:
+    tree = pathlib.Path(tmp)
+    (tree / "docs").mkdir()
+    shutil.copy(root / "docs" / "architecture.md", tree / "docs" / "architecture.md")
+
+    def write(rel, text):
+        path = tree / rel
+        path.parent.mkdir(parents=True, exist_ok=True)
+        path.write_text(text)
+
+    write("engine/types.h", "#pragma once\n")
+    write("engine/sim.cpp", '#include "types.h"\n')
+    write("server/codec/json_io.h", '#pragma once\n#include "engine/types.h"\n')
+    write("server/http/errors.h", '#pragma once\n#include "server/codec/json_io.h"\n')
+    write("server/cli/main.cpp", '#include "server/http/errors.h"\n#include "server/codec/json_io.h"\n')
+    code, err = run(tree)
+    expect(code == 0, f"downward and same-layer includes pass, got {code}: {err}")
+
+    write("server/codec/csv_export.cpp", '#include "server/codec/json_io.h"\n#include "server/http/errors.h"\n')
+    code, err = run(tree)
+    expect(code == 1, "codec including http fails the check")
+    expect("server/codec/csv_export.cpp:2: server/codec may not include server/http/errors.h (server/http)" in err,
+           f"the error names the file, the line and the layers: {err}")
+    (tree / "server/codec/csv_export.cpp").unlink()
+
+    write("server/store/rows.cpp", '#include "server/http/routes/routes.h"\n')
+    write("server/http/routes/routes.h", '#pragma once\n#include "server/http/errors.h"\n')
+    code, err = run(tree)
+    expect(code == 1 and "server/store may not include server/http/routes/routes.h" in err,
+           f"store including a route fails: {err}")
+    (tree / "server/store/rows.cpp").unlink()
+
+    write("server/codec/run_request.cpp", '#include "json_io.h"\n')
+    code, err = run(tree)
+    expect(code == 1 and 'write the include from the repository root: "server/codec/json_io.h"' in err,
+           f"a relative include in server/ fails: {err}")
+    (tree / "server/codec/run_request.cpp").unlink()
+
+    write("engine/leak.cpp", '#include "../server/codec/json_io.h"\n')
+    code, err = run(tree)
+    expect(code == 1 and "engine may not include ../server/codec/json_io.h (server/codec)" in err,
+           f"the engine including server/ fails: {err}")
+    (tree / "engine/leak.cpp").unlink()
+
+    code, err = run(tree)
+    expect(code == 0, f"the tree passes again once the planted includes are gone: {err}")
+
+print("layering: the real tree passes; each planted forbidden include fails")

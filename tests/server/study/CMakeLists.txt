@@ -1,0 +1,8 @@
+# The comparison study: baselines, the bandwidth rule, compare and reproduce.
+add_executable(study_tests
+  bandwidth_rule_test.cpp
+  baselines_test.cpp
+  comparison_test.cpp
+  reproduction_test.cpp)
+target_link_libraries(study_tests PRIVATE vesseltune::study GTest::gtest_main)
+gtest_discover_tests(study_tests DISCOVERY_TIMEOUT 60)
