@@ -14,7 +14,7 @@
 #include "server/cli/commands.h"
 #include "server/cli/common.h"
 #include "db/database.h"
-#include "server/store/tuning_store.h"
+#include "server/jobs/tuning_job.h"
 #include "engine/config_error.h"
 #include "server/cli/remote_tuning.h"
 #include "server/codec/tuning_json.h"
@@ -81,33 +81,33 @@ TuningSpec SpecFromArgs(const Args& args) {
   }
 }
 
-/// Progress lines on stderr and, with a database, every evaluation stored as
-/// it completes (one transaction each, best-so-far updated with it).
-class CliSink final : public TuningSink {
+/// Progress lines on stderr (the job itself stores what there is to store).
+class ProgressLines final : public TuningJobObserver {
  public:
-  CliSink(db::Database* database, int64_t job_id, long budget)
-      : db_(database), job_(job_id), step_(std::max<long>(1, budget / 20)) {}
+  ProgressLines(int64_t job_id, long budget) : job_id_(job_id), step_(std::max<long>(1, budget / 20)) {}
 
   void OnBaseline(const EvaluationRecord& b) override {
     std::fprintf(stderr, "tune: baseline (defaults) objective %.6g\n", b.objective);
-    if (db_) db_->SetJobResult(job_, json{{"baseline", EvaluationToJson(b)}}.dump());
   }
 
   void OnStage(const std::string& stage, const std::string& algorithm, long end) override {
     std::fprintf(stderr, "tune: %s stage, %s, up to evaluation %ld\n", stage.c_str(), algorithm.c_str(), end);
   }
 
-  void OnEvaluation(const EvaluationRecord& e, const TuningProgress& p) override {
-    if (db_) db_->AppendEvaluation(job_, EvaluationRow(e));
+  void OnEvaluation(const EvaluationRecord&, const TuningProgress& p) override {
     if (p.done % step_ == 0 || p.done == p.budget) {
       std::fprintf(stderr, "tune: %ld/%ld evaluations, best %.6g (evaluation %ld), %.1f s, eta %.0f s\n", p.done,
                    p.budget, p.best_objective, p.best_index, p.elapsed_seconds, p.eta_seconds);
     }
   }
 
+  void OnReplay(size_t stored) override {
+    std::fprintf(stderr, "tune: resuming job %lld with %zu stored evaluations\n", static_cast<long long>(job_id_),
+                 stored);
+  }
+
  private:
-  db::Database* db_;
-  int64_t job_;
+  int64_t job_id_;
   long step_;
 };
 
@@ -140,68 +140,49 @@ int RunTune(int argc, char** argv) {
 
   std::unique_ptr<db::Database> database;
   if (args.Has("db")) database = std::make_unique<db::Database>(db::ResolveDatabasePath(args.Get("db")));
-  TuningSpec spec;
-  TuneControl control;
-  int64_t job_id = 0;
+  TuningJobRun run;
   if (args.Has("resume")) {
     if (!database) throw ConfigError("--resume", "needs --db PATH (the database holding the job)");
     for (const char* flag : {"spec", "controller", "scenario", "max-evals", "max-seconds", "algorithm", "seed"}) {
       if (args.Has(flag)) throw ConfigError(std::string("--") + flag, "a resumed job keeps its stored spec");
     }
-    job_id = args.GetInteger("resume", 0);
+    run.id = args.GetInteger("resume", 0);
+    run.resume = true;
     database->RecoverInterruptedJobs();  // a killed job still says running; its dead owner makes it interrupted
-    const auto job = database->GetJob(job_id);
-    if (!job) throw ConfigError("--resume", "no tuning job " + std::to_string(job_id));
-    if (job->status != db::JobStatus::kInterrupted) {
-      throw ConfigError("--resume", "job " + std::to_string(job_id) + " is " + std::string(db::ToString(job->status)) +
-                                        " (only an interrupted job resumes)");
+    db::JobRow job;
+    try {
+      job = ClaimTuningJobForResume(*database, run.id);
+    } catch (const JobError& e) {
+      throw ConfigError("--resume", e.what());
     }
-    json stored = json::parse(job->spec_json);
+    json stored = json::parse(job.spec_json);
     if (args.Has("threads")) stored["threads"] = args.GetNumber("threads", 1.0);  // results do not depend on it
-    spec = TuningSpecFromJson(stored);
-    LoadPriorEvaluations(*database, *job, control);
-    const db::JobStatus from[] = {db::JobStatus::kInterrupted};
-    if (!database->SetJobStatus(job_id, db::JobStatus::kRunning, from)) {
-      throw std::runtime_error("job " + std::to_string(job_id) + " was resumed by another process meanwhile");
+    try {
+      run.spec = TuningSpecFromJson(stored);
+    } catch (...) {
+      database->SetJobStatus(run.id, db::JobStatus::kInterrupted);
+      throw;
     }
-    std::fprintf(stderr, "tune: resuming job %lld with %zu stored evaluations\n", static_cast<long long>(job_id),
-                 control.prior.size());
   } else {
-    spec = SpecFromArgs(args);
+    run.spec = SpecFromArgs(args);
     if (database) {
-      db::NewJob job;
-      job.label = args.Get("label", "cli");
-      job.spec_json = TuningSpecToJson(spec).dump();
-      job.status = db::JobStatus::kQueued;
-      job_id = database->CreateJob(job);
-      database->SetJobStatus(job_id, db::JobStatus::kRunning);  // records this process as the owner
-      std::fprintf(stderr, "tune: job %lld\n", static_cast<long long>(job_id));
+      run.id = CreateTuningJob(*database, run.spec, args.Get("label", "cli"));
+      std::fprintf(stderr, "tune: job %lld\n", static_cast<long long>(run.id));
     }
   }
 
-  CliSink sink(database.get(), job_id, spec.max_evals);
-  control.sink = &sink;
-  control.cancel = &g_interrupted;
+  ProgressLines progress(run.id, run.spec.max_evals);
+  run.observer = &progress;
+  run.stop = &g_interrupted;  // Ctrl-C / SIGTERM: interrupted, resumable
   signal(SIGINT, OnSignal);
   signal(SIGTERM, OnSignal);
 
-  TuningResult result;
-  try {
-    result = RunTuning(spec, control);
-  } catch (const std::exception& e) {
-    if (database) database->SetJobStatus(job_id, db::JobStatus::kFailed, {}, e.what());
-    throw;
-  }
-  const json id = database ? json(job_id) : json(nullptr);
-  const json out = TuningResultToJson(result, id);
-  if (database) {
-    json stored = out;
-    stored["baseline"] = EvaluationToJson(result.baseline);
-    stored["stop_reason"] = result.stop_reason;
-    database->SetJobResult(job_id, stored.dump());
-    database->SetJobStatus(
-        job_id, result.status == TuningStatus::kCancelled ? db::JobStatus::kInterrupted : db::JobStatus::kDone);
-  }
+  const TuningJobOutcome outcome = RunTuningJob(database.get(), run);
+  if (outcome.status == db::JobStatus::kFailed) throw std::runtime_error(outcome.error);
+  const TuningResult& result = outcome.result;
+  const TuningSpec& spec = run.spec;
+  const int64_t job_id = run.id;
+  const json out = TuningResultToJson(result, database ? json(job_id) : json());
   if (result.status == TuningStatus::kCancelled) {
     std::fprintf(stderr, "tune: interrupted after %ld evaluations%s\n", result.evaluations,
                  database ? " (resume with --resume and the same --db)" : "");

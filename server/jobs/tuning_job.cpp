@@ -1,102 +1,92 @@
 #include "server/jobs/tuning_job.h"
 
 #include "engine/controller_registry.h"
-#include "server/store/run_storage.h"
 #include "server/codec/tuning_json.h"
+#include "server/store/run_storage.h"
 #include "server/store/tuning_store.h"
 
 namespace vt {
 namespace {
 
-/// Stores and streams what the tuner reports, on the job's thread.
-class ServerSink final : public TuningSink {
+/// Stores what the tuner reports (when there is a database), on the job's
+/// thread, and passes it on to the observer.
+class StoringSink final : public TuningSink {
  public:
-  ServerSink(db::Database& database, Job& job, const TuningSpec& spec) : db_(database), job_(job), spec_(spec) {}
+  StoringSink(db::Database* database, const TuningJobRun& run) : db_(database), run_(run) {}
 
   void OnBaseline(const EvaluationRecord& b) override {
-    db_.SetJobResult(job_.id(), json{{"baseline", EvaluationToJson(b)}}.dump());
-    job_.events().Append("baseline", json{{"objective", b.objective}, {"params", b.params}}.dump());
+    if (db_) db_->SetJobResult(run_.id, json{{"baseline", EvaluationToJson(b)}}.dump());
+    if (run_.observer) run_.observer->OnBaseline(b);
   }
 
   void OnStage(const std::string& stage, const std::string& algorithm, long end) override {
-    job_.events().Append("stage", json{{"stage", stage}, {"algorithm", algorithm}, {"budget_end", end}}.dump());
+    if (run_.observer) run_.observer->OnStage(stage, algorithm, end);
   }
 
   void OnEvaluation(const EvaluationRecord& e, const TuningProgress& p) override {
-    const db::NewEvaluation row = EvaluationRow(e);
-    db_.AppendEvaluation(job_.id(), row);
-    json event = json::parse(row.metrics_json);
-    event["progress"] = ProgressToJson(p);
-    job_.events().Append("evaluation", event.dump());
+    if (db_) db_->AppendEvaluation(run_.id, EvaluationRow(e));
+    if (run_.observer) run_.observer->OnEvaluation(e, p);
   }
 
   /// keep_runs "best": the best point's runs, one per scenario, stored and
   /// tagged with the job so the dashboard can open them.
   void OnBestRuns(const EvaluationRecord& best) override {
+    if (!db_) return;
     ControllerConfig config;
-    config.name = spec_.controller;
+    config.name = run_.spec.controller;
     config.params = best.params;
-    for (const auto& [name, value] : spec_.fixed) config.params[name] = value;
-    for (size_t i = 0; i < best.scenarios.size() && i < spec_.scenarios.size(); ++i) {
+    for (const auto& [name, value] : run_.spec.fixed) config.params[name] = value;
+    for (size_t i = 0; i < best.scenarios.size() && i < run_.spec.scenarios.size(); ++i) {
       SimResult result;
       result.record = best.scenarios[i].record;
       result.metrics = best.scenarios[i].metrics;
-      best_runs_.push_back(StoreSimulation(db_, spec_.scenarios[i], config, result,
-                                           {"tuning", "tuning-job-" + std::to_string(job_.id())}, "tuning best"));
+      best_runs_.push_back(StoreSimulation(*db_, run_.spec.scenarios[i], config, result,
+                                           {"tuning", "tuning-job-" + std::to_string(run_.id)}, "tuning best"));
     }
   }
 
   const std::vector<int64_t>& best_runs() const { return best_runs_; }
 
  private:
-  db::Database& db_;
-  Job& job_;
-  const TuningSpec& spec_;
+  db::Database* db_;
+  const TuningJobRun& run_;
   std::vector<int64_t> best_runs_;
 };
 
-void RunJob(TuningJobs jobs, Job& job, const TuningSpec& spec, bool resume) {
-  db::Database& database = jobs.db.Get();  // this worker thread's connection
-  const int64_t id = job.id();
-  if (job.ShouldStop()) {  // the server stopped before the job's turn came
-    database.SetJobStatus(id, db::JobStatus::kInterrupted);
-    job.SetState("interrupted");
-    return;
-  }
-  TuneControl control;
-  if (resume) LoadPriorEvaluations(database, *database.GetJob(id), control);
-  ServerSink sink(database, job, spec);
-  control.sink = &sink;
-  control.cancel = &job.stop_flag();
-  database.SetJobStatus(id, db::JobStatus::kRunning);
+bool IsSet(const std::atomic<bool>* flag) { return flag != nullptr && flag->load(); }
+bool IsSet(const std::function<bool()>& f) { return f && f(); }
 
-  TuningResult result;
-  try {
-    result = RunTuning(spec, control);
-  } catch (const std::exception& e) {
-    database.SetJobStatus(id, db::JobStatus::kFailed, {}, e.what());
-    job.SetState("failed", e.what());
-    return;
+/// The server's observer: every report becomes an event of the job's log
+/// (what GET /api/tunings/{id}/events streams) and the final status its state.
+class EventObserver final : public TuningJobObserver {
+ public:
+  explicit EventObserver(Job& job) : job_(job) {}
+
+  void OnBaseline(const EvaluationRecord& b) override {
+    job_.events().Append("baseline", json{{"objective", b.objective}, {"params", b.params}}.dump());
   }
-  json stored = TuningResultToJson(result, id);
-  stored["baseline"] = EvaluationToJson(result.baseline);
-  stored["stop_reason"] = result.stop_reason;
-  stored["best_runs"] = sink.best_runs();
-  database.SetJobResult(id, stored.dump());
-  if (result.status == TuningStatus::kDone) {
-    database.SetJobStatus(id, db::JobStatus::kDone);
-    job.SetState("done");
-  } else if (job.cancel_requested()) {
-    database.SetJobStatus(id, db::JobStatus::kCancelled);
-    job.SetState("cancelled");
-  } else {
-    database.SetJobStatus(id, db::JobStatus::kInterrupted);
-    job.SetState("interrupted");
+  void OnStage(const std::string& stage, const std::string& algorithm, long end) override {
+    job_.events().Append("stage", json{{"stage", stage}, {"algorithm", algorithm}, {"budget_end", end}}.dump());
   }
-}
+  void OnEvaluation(const EvaluationRecord& e, const TuningProgress& p) override {
+    json event = EvaluationToJson(e);
+    event["progress"] = ProgressToJson(p);
+    job_.events().Append("evaluation", event.dump());
+  }
+  void OnStatus(db::JobStatus status, const std::string& error) override {
+    job_.SetState(std::string(db::ToString(status)), error);
+  }
+
+ private:
+  Job& job_;
+};
 
 void Submit(TuningJobs jobs, int64_t id, TuningSpec spec, bool resume) {
-  auto job = jobs.pool.Submit(id, "tuning", [jobs, spec = std::move(spec), resume](Job& j) { RunJob(jobs, j, spec, resume); });
+  auto job = jobs.pool.Submit(id, "tuning", [jobs, id, spec = std::move(spec), resume](Job& j) {
+    EventObserver observer(j);
+    TuningJobRun run{id, spec, resume, &j.stop_flag(), [&j] { return j.cancel_requested(); }, &observer};
+    RunTuningJob(&jobs.db.Get(), run);  // this worker thread's connection
+  });
   if (!job) {
     throw JobError(JobError::Kind::kUnavailable, "the tuning queue is full or the server is stopping; retry later");
   }
@@ -104,12 +94,67 @@ void Submit(TuningJobs jobs, int64_t id, TuningSpec spec, bool resume) {
 
 }  // namespace
 
-int64_t SubmitTuningJob(TuningJobs jobs, const TuningSpec& spec, const std::string& label) {
-  db::Database& database = jobs.db.Get();
+int64_t CreateTuningJob(db::Database& database, const TuningSpec& spec, const std::string& label) {
   db::NewJob row;
   row.label = label;
   row.spec_json = TuningSpecToJson(spec).dump();
-  const int64_t id = database.CreateJob(row);
+  row.status = db::JobStatus::kQueued;
+  return database.CreateJob(row);
+}
+
+db::JobRow ClaimTuningJobForResume(db::Database& database, int64_t job_id) {
+  auto job = database.GetJob(job_id);
+  if (!job) throw JobError(JobError::Kind::kNotFound, "no tuning job " + std::to_string(job_id));
+  const db::JobStatus from[] = {db::JobStatus::kInterrupted};
+  if (!database.SetJobStatus(job_id, db::JobStatus::kQueued, from)) {
+    throw JobError(JobError::Kind::kConflict,
+                   "only an interrupted job can be resumed; job " + std::to_string(job_id) + " is " +
+                       std::string(db::ToString(database.GetJob(job_id).value_or(*job).status)),
+                   "status");
+  }
+  job->status = db::JobStatus::kQueued;
+  return *job;
+}
+
+TuningJobOutcome RunTuningJob(db::Database* database, const TuningJobRun& run) {
+  TuningJobOutcome out;
+  const auto finish = [&](db::JobStatus status, const std::string& error = "") {
+    out.status = status;
+    out.error = error;
+    if (database) database->SetJobStatus(run.id, status, {}, error);
+    if (run.observer) run.observer->OnStatus(status, error);
+    return out;
+  };
+  const auto stopped = [&] { return IsSet(run.cancelled) ? db::JobStatus::kCancelled : db::JobStatus::kInterrupted; };
+  if (IsSet(run.stop)) return finish(stopped());  // stopped before its turn came
+
+  TuneControl control;
+  if (run.resume && database) {
+    LoadPriorEvaluations(*database, *database->GetJob(run.id), control);
+    if (run.observer) run.observer->OnReplay(control.prior.size());
+  }
+  StoringSink sink(database, run);
+  control.sink = &sink;
+  control.cancel = run.stop;
+  if (database) database->SetJobStatus(run.id, db::JobStatus::kRunning);  // records this process as the owner
+
+  try {
+    out.result = RunTuning(run.spec, control);
+  } catch (const std::exception& e) {
+    return finish(db::JobStatus::kFailed, e.what());
+  }
+  out.result_json = TuningResultToJson(out.result, database ? json(run.id) : json());
+  out.result_json["baseline"] = EvaluationToJson(out.result.baseline);
+  out.result_json["stop_reason"] = out.result.stop_reason;
+  out.result_json["best_runs"] = sink.best_runs();
+  if (database) database->SetJobResult(run.id, out.result_json.dump());
+  if (out.result.status == TuningStatus::kDone) return finish(db::JobStatus::kDone);
+  return finish(stopped());
+}
+
+int64_t SubmitTuningJob(TuningJobs jobs, const TuningSpec& spec, const std::string& label) {
+  db::Database& database = jobs.db.Get();
+  const int64_t id = CreateTuningJob(database, spec, label);
   try {
     Submit(jobs, id, spec, false);
   } catch (const JobError&) {
@@ -121,16 +166,9 @@ int64_t SubmitTuningJob(TuningJobs jobs, const TuningSpec& spec, const std::stri
 
 void ResumeTuningJob(TuningJobs jobs, int64_t job_id) {
   db::Database& database = jobs.db.Get();
-  const auto job = database.GetJob(job_id);
-  if (!job) throw JobError(JobError::Kind::kNotFound, "no tuning job " + std::to_string(job_id));
-  const db::JobStatus from[] = {db::JobStatus::kInterrupted};
-  if (!database.SetJobStatus(job_id, db::JobStatus::kQueued, from)) {
-    throw JobError(JobError::Kind::kConflict,
-                   "only an interrupted job can be resumed; this one is " + std::string(db::ToString(job->status)),
-                   "status");
-  }
+  const db::JobRow job = ClaimTuningJobForResume(database, job_id);
   try {
-    Submit(jobs, job_id, TuningSpecFromJson(json::parse(job->spec_json)), true);
+    Submit(jobs, job_id, TuningSpecFromJson(json::parse(job.spec_json)), true);
   } catch (...) {
     database.SetJobStatus(job_id, db::JobStatus::kInterrupted);
     throw;

@@ -1,14 +1,20 @@
 #pragma once
-/// A tuning job as the server runs it on its worker pool (POST /api/tunings,
-/// /resume): the tuner (tuning/tuner.h) with every evaluation stored as it
-/// completes (with the best so far, one transaction each), pushed to the job's
-/// events (one "evaluation" per evaluation, "stage" per stage, "state" per
-/// state change), and the database status kept in step:
-///   queued -> running -> done | failed | cancelled (POST .../cancel)
-///                     -> interrupted (server stop: evaluations kept, resumable).
-/// A resumed job replays its stored evaluations (the tuner's replay), so none
-/// is lost or counted twice.
+/// The lifecycle of a tuning job, the one that both the server's job pool
+/// (POST /api/tunings, /resume) and `vesseltune tune --db` run: the job row,
+/// its status kept in step
+///   queued -> running -> done | failed | cancelled
+///                     -> interrupted (stopped without a cancel: resumable),
+/// every evaluation stored as it completes (with the best so far, one
+/// transaction each), the best point's runs stored when the spec keeps them
+/// (keep_runs "best"), and the result JSON. A resumed job replays its stored
+/// evaluations (the tuner's replay), so none is lost or counted twice.
+/// Refusals are JobError; HTTP routes map them to statuses.
+#include <atomic>
 #include <cstdint>
+#include <functional>
+#include <string>
+
+#include <nlohmann/json.hpp>
 
 #include "db/database.h"
 #include "server/jobs/job_error.h"
@@ -17,17 +23,59 @@
 
 namespace vt {
 
-/// Where tuning jobs run and are stored (a connection per thread).
+/// What a running job reports besides the database: the server's event log,
+/// the CLI's progress output.
+class TuningJobObserver {
+ public:
+  virtual ~TuningJobObserver() = default;
+  virtual void OnBaseline(const EvaluationRecord&) {}
+  virtual void OnStage(const std::string& /*stage*/, const std::string& /*algorithm*/, long /*budget_end*/) {}
+  virtual void OnEvaluation(const EvaluationRecord&, const TuningProgress&) {}
+  /// A resumed job: how many stored evaluations the tuner replays.
+  virtual void OnReplay(size_t /*stored*/) {}
+  /// The status the job ends in (`error` for failed).
+  virtual void OnStatus(db::JobStatus /*status*/, const std::string& /*error*/) {}
+};
+
+struct TuningJobRun {
+  int64_t id{0};
+  TuningSpec spec;
+  bool resume{false};                            ///< replay the stored evaluations first
+  const std::atomic<bool>* stop{nullptr};        ///< polled between evaluations
+  std::function<bool()> cancelled;               ///< true once stopped: the job ends cancelled, else interrupted
+  TuningJobObserver* observer{nullptr};
+};
+
+struct TuningJobOutcome {
+  db::JobStatus status{db::JobStatus::kFailed};
+  TuningResult result;
+  nlohmann::json result_json;  ///< as stored in the job row (and returned by GET /api/tunings/{id})
+  std::string error;           ///< why it failed
+};
+
+/// The job row for `spec` (queued); its id.
+int64_t CreateTuningJob(db::Database& database, const TuningSpec& spec, const std::string& label);
+
+/// An interrupted job made queued again; its row (with the stored spec).
+/// JobError kNotFound, or kConflict (field "status") unless it is interrupted.
+db::JobRow ClaimTuningJobForResume(db::Database& database, int64_t job_id);
+
+/// Runs the job on this thread to its end: done, cancelled, interrupted or
+/// failed (the tuner's error in `error`), each recorded. Without a database
+/// (`vesseltune tune` without --db) it runs and reports the same, storing nothing.
+TuningJobOutcome RunTuningJob(db::Database* database, const TuningJobRun& run);
+
+/// Where the server's tuning jobs run and are stored (a connection per thread).
 struct TuningJobs {
   db::DatabasePool& db;
   JobPool& pool;
 };
 
-/// Creates the job row (queued) and submits it; the job id. JobError
+/// Creates the job row and submits it to the pool; the job id. JobError
 /// kUnavailable when the pool's queue is full (nothing stays stored then).
 int64_t SubmitTuningJob(TuningJobs jobs, const TuningSpec& spec, const std::string& label);
 /// Queues an interrupted job again (JobError kNotFound, kConflict unless
-/// interrupted, kUnavailable when full).
+/// interrupted, kUnavailable when the queue is full).
 void ResumeTuningJob(TuningJobs jobs, int64_t job_id);
 
 }  // namespace vt

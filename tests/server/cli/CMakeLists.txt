@@ -6,3 +6,5 @@ add_test(NAME cli.runs_storage
          COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/runs_test.py $<TARGET_FILE:vesseltune>)
 add_test(NAME study.compare_and_reproduce_cli
          COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/study_cli_test.py $<TARGET_FILE:vesseltune>)
+add_test(NAME cli.tune_db_stores_best_runs
+         COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/tune_db_test.py $<TARGET_FILE:vesseltune>)
