@@ -1,5 +1,5 @@
 #pragma once
-/// The tuning spec, evaluations and results as JSON (issue 7), for the CLI
+/// The tuning spec, evaluations and results as JSON, for the CLI
 /// (`vesseltune tune --spec`), the HTTP API (/api/tunings) and storage.
 ///   {"controller":"tlc", "scenarios":["paper-case1", {...}],
 ///    "parameters":[{"name":"omega_11","min":..,"max":..,"scale":"log"|"linear"}],
