@@ -16,21 +16,42 @@ void Ntd::Reset(const Vec3& eta0, const Vec3& deta0, double h) {
   tel_ = {};
   tel_.substeps = std::max(1, static_cast<int>(std::ceil(h / p_.h1 - 1e-9)));
   hs_ = h / tel_.substeps;
+  linear_map_.Configure(tel_.substeps, hs_, p_.h1, p_.r1 * p_.h1 * p_.h1);
+}
+
+void Ntd::SubstepAxis(int i, const Vec3& eta_d) {
+  const int n = tel_.substeps;
+  for (int s = 1; s <= n; ++s) {
+    const double input = s == n ? eta_d(i) : last_input_(i) + (eta_d(i) - last_input_(i)) * (static_cast<double>(s) / n);
+    const double fh = Fhan(x1_(i) - input, x2_(i), p_.r1, p_.h1);
+    x1_(i) += hs_ * x2_(i);
+    x2_(i) += hs_ * fh;
+  }
+}
+
+void Ntd::Finish(const Vec3& eta_d, const Vec3& x2_start) {
+  last_input_ = eta_d;
+  tel_.acceleration = (x2_ - x2_start) / h_;
 }
 
 void Ntd::Step(const Vec3& eta_d) {
   const Vec3 x2_start = x2_;
-  const int n = tel_.substeps;
-  for (int s = 1; s <= n; ++s) {
-    const Vec3 input = s == n ? eta_d : Vec3(last_input_ + (eta_d - last_input_) * (static_cast<double>(s) / n));
-    for (int i = 0; i < 3; ++i) {
-      const double fh = Fhan(x1_(i) - input(i), x2_(i), p_.r1, p_.h1);
-      x1_(i) += hs_ * x2_(i);
-      x2_(i) += hs_ * fh;
+  tel_.closed_form_axes = 0;
+  for (int i = 0; i < 3; ++i) {
+    if (linear_map_.valid() && linear_map_.Advance(x1_(i), x2_(i), last_input_(i), eta_d(i))) {
+      ++tel_.closed_form_axes;
+    } else {
+      SubstepAxis(i, eta_d);
     }
   }
-  last_input_ = eta_d;
-  tel_.acceleration = (x2_ - x2_start) / h_;
+  Finish(eta_d, x2_start);
+}
+
+void Ntd::StepBySubsteps(const Vec3& eta_d) {
+  const Vec3 x2_start = x2_;
+  tel_.closed_form_axes = 0;
+  for (int i = 0; i < 3; ++i) SubstepAxis(i, eta_d);
+  Finish(eta_d, x2_start);
 }
 
 }  // namespace vt::tlc

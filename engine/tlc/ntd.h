@@ -15,7 +15,12 @@
 /// stair within the sample and its derivative would drop to 0). The ramp delay
 /// is then h + h1 (measured, tests/tlc/reference_filter_test.cpp) instead of 2 h. With h1 = h (the default) this is exactly
 /// eq. (18), one step per sample on eta_d(k).
+///
+/// With n >= 2 an axis whose sub-steps all stay in fhan's linear zone is
+/// advanced by the closed form of NtdLinearMap (equal to sub-stepping up to
+/// rounding); the others are sub-stepped.
 #include "../types.h"
+#include "ntd_linear_map.h"
 
 namespace vt::tlc {
 
@@ -28,6 +33,7 @@ class Ntd {
   struct Telemetry {
     Vec3 acceleration{Vec3::Zero()};  ///< mean d/dt deta_d* over the last sample
     int substeps{1};
+    int closed_form_axes{0};  ///< axes the last sample advanced by the linear map
   };
 
   Ntd() = default;
@@ -36,12 +42,17 @@ class Ntd {
   void Reset(const Vec3& eta0, const Vec3& deta0, double h);
   /// One controller sample: the states to k+1 with the reference eta_d(k).
   void Step(const Vec3& eta_d);
+  /// Step by sub-stepping every axis (the reference the closed form is checked against).
+  void StepBySubsteps(const Vec3& eta_d);
   const Vec3& position() const { return x1_; }    ///< eta_d*(k)
   const Vec3& derivative() const { return x2_; }  ///< deta_d*(k)
   const Telemetry& telemetry() const { return tel_; }
   const Params& params() const { return p_; }
 
  private:
+  void SubstepAxis(int i, const Vec3& eta_d);
+  void Finish(const Vec3& eta_d, const Vec3& x2_start);
+
   Params p_;
   Vec3 x1_{Vec3::Zero()};
   Vec3 x2_{Vec3::Zero()};
@@ -49,6 +60,7 @@ class Ntd {
   double hs_{0.01};  ///< sub-step length h / n
   double h_{0.01};
   Telemetry tel_;
+  NtdLinearMap linear_map_;
 };
 
 }  // namespace vt::tlc

@@ -1,0 +1,64 @@
+#include "ntd_linear_map.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace vt::tlc {
+
+void NtdLinearMap::Configure(int n, double hs, double h1, double d) {
+  n_ = n;
+  hs_ = hs;
+  h1_ = h1;
+  d_ = d;
+  lambda_ = 1.0 - hs / h1;
+  // hs = h / ceil(h / h1) <= h1 up to the rounding Ntd::Reset allows; a negative
+  // lambda (hs a hair above h1) would oscillate, so it sub-steps instead.
+  valid_ = n >= 2 && lambda_ >= 0.0 && d > 0.0;
+  if (!valid_) return;
+  lambda_n_ = std::pow(lambda_, n);
+  n_lambda_n1_ = n * std::pow(lambda_, n - 1);
+  lambda_last_ = std::pow(lambda_, n - 1);
+  stationary_shift_ = lambda_ > 0.0 ? -1.0 / std::log(lambda_) : 0.0;
+}
+
+double NtdLinearMap::LargestA(double a0, double y0) const {
+  // a(s) = lambda^s a0 + s lambda^(s-1) q over s = 0..n-1 (0^0 = 1).
+  const double q = -(hs_ / h1_) * y0;
+  const auto at = [&](int s) {
+    if (s == 0) return a0;
+    return std::pow(lambda_, s - 1) * (lambda_ * a0 + s * q);
+  };
+  double largest = std::max(std::abs(a0), std::abs(at(n_ - 1)));
+  if (lambda_ == 0.0) return std::max(largest, std::abs(q));  // a(1) = q, a(s >= 2) = 0
+  if (q != 0.0) {
+    // d/ds [lambda^(s-1) (lambda a0 + s q)] = 0 at s* = -1 / ln(lambda) - lambda a0 / q.
+    const double s_star = stationary_shift_ - lambda_ * a0 / q;
+    if (s_star > 0.0 && s_star < n_ - 1) {
+      const int below = static_cast<int>(s_star);
+      largest = std::max({largest, std::abs(at(below)), std::abs(at(std::min(below + 1, n_ - 1)))});
+    }
+  }
+  return largest;
+}
+
+bool NtdLinearMap::Advance(double& x1, double& x2, double from, double to) const {
+  const double delta = (to - from) / n_;
+  const double ramp_speed = delta / hs_;
+  // Deviations from the ramp's steady state at the first sub-step.
+  const double e = x1 - (from + delta) + 2.0 * h1_ * ramp_speed;
+  const double v = x2 - ramp_speed;
+  const double y0 = e + h1_ * v, a0 = e + 2.0 * h1_ * v;
+  const double y_offset = -h1_ * ramp_speed;
+  const double largest_y = std::max(std::abs(y0 + y_offset), std::abs(lambda_last_ * y0 + y_offset));
+  if (!(largest_y < d_) || !(LargestA(a0, y0) < d_)) return false;
+  // [e~; v](n) = lambda^n [e~; v] + n lambda^(n-1) N [e~; v], N [e~; v] = (hs/h1) y0 [1; -1/h1].
+  const double jordan = n_lambda_n1_ * (hs_ / h1_) * y0;
+  const double e_n = lambda_n_ * e + jordan;
+  const double v_n = lambda_n_ * v - jordan / h1_;
+  // e~(n) refers to the input of a sub-step n+1, to + delta.
+  x1 = e_n - 2.0 * h1_ * ramp_speed + to + delta;
+  x2 = v_n + ramp_speed;
+  return true;
+}
+
+}  // namespace vt::tlc

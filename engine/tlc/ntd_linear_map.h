@@ -1,0 +1,44 @@
+#pragma once
+/// The NTD's n sub-steps of one sample as one linear map, valid while every
+/// sub-step stays inside fhan's linear zone (|y| < d and |a| < d, d = r1 h1^2),
+/// where fhan = -(e + 2 h1 x2) / h1^2 with e = x1 - input. One sub-step of
+/// length hs = h / n is then, per axis,
+///   [x1; x2](s+1) = A [x1; x2](s) + [0; c] u(s+1),
+///   A = [1, hs; -c, 1 - 2 hs/h1],   c = hs / h1^2,
+/// with the input u interpolated linearly over the sample (step delta per
+/// sub-step). A has the double eigenvalue lambda = 1 - hs/h1, so with
+/// N = A - lambda I (N^2 = 0): A^s = lambda^s I + s lambda^(s-1) N.
+/// In the coordinates of the ramp's steady state, e~ = x1 - u(s+1) + 2 h1 delta/hs
+/// and v = x2 - delta/hs, the sub-steps are the free response of A, so
+///   y(s) = lambda^s y0 - h1 delta/hs                (c_y = [1, h1] is a left null vector of N)
+///   a(s) = lambda^s a0 - s lambda^(s-1) (hs/h1) y0  (y0 = e~ + h1 v, a0 = e~ + 2 h1 v)
+/// Both are unimodal in s, so their largest magnitude over s = 0..n-1 is at an
+/// end or next to the one stationary point: the zone is checked exactly in O(1).
+/// The result equals sub-stepping up to rounding (not bit for bit: the
+/// operations differ); tests/tlc/ntd_linear_map_test.cpp states the tolerance.
+namespace vt::tlc {
+
+class NtdLinearMap {
+ public:
+  /// n >= 2 sub-steps of hs each, fhan filter factor h1, zone half-width d.
+  /// valid() is false where the closed form does not hold (lambda < 0).
+  void Configure(int n, double hs, double h1, double d);
+  bool valid() const { return valid_; }
+  /// Advances (x1, x2) over one sample with the input ramping from `from` to
+  /// `to`, if every sub-step stays in the linear zone; otherwise returns false
+  /// and leaves (x1, x2) unchanged.
+  bool Advance(double& x1, double& x2, double from, double to) const;
+
+ private:
+  double LargestA(double a0, double y0) const;
+
+  bool valid_{false};
+  int n_{0};
+  double hs_{0.0}, h1_{0.0}, d_{0.0};
+  double lambda_{0.0};
+  double lambda_n_{0.0}, n_lambda_n1_{0.0};  ///< lambda^n and n lambda^(n-1)
+  double lambda_last_{0.0};                  ///< lambda^(n-1)
+  double stationary_shift_{0.0};             ///< -1 / ln(lambda)
+};
+
+}  // namespace vt::tlc
