@@ -23,13 +23,18 @@ KinematicLoop::Gains KinematicLoop::PiGains(const Mat3& a1, const Mat3& b1, cons
 }
 
 const Vec3& KinematicLoop::Command(const Vec3& eta, const Vec3& eta_f, const Vec3& eta_f_dot) {
-  const double psi_f = eta_f(2);
-  const Mat3 b1 = B1(psi_f);
-  tel_.nu_bar = b1.transpose() * eta_f_dot;
+  // One sincos of psi_d* serves J(psi_d*)^-1 of (16) and A1 of (19).
+  const double c = std::cos(eta_f(2)), s = std::sin(eta_f(2));
+  tel_.nu_bar << c * eta_f_dot(0) + s * eta_f_dot(1), -s * eta_f_dot(0) + c * eta_f_dot(1), eta_f_dot(2);
   tel_.error = eta - eta_f;
   tel_.error(2) = WrapToPi(tel_.error(2));
-  const Gains g = PiGains(A1(psi_f, tel_.nu_bar), b1, spectrum_);
-  tel_.nu_tilde = -g.kp * tel_.error - g.ki * tel_.integral;
+  // -K_P1 E1 - K_I1 int E1 of (25) for their structure: B1^-1 = J^T, A1 has
+  // only its third column, H11 and H12 are diagonal, so
+  //   nu_tilde = -J^T (A1 E1 + a2 .* E1 + a1 .* int E1).
+  const double a1_02 = -s * tel_.nu_bar(0) - c * tel_.nu_bar(1), a1_12 = c * tel_.nu_bar(0) - s * tel_.nu_bar(1);
+  const Vec3 w = spectrum_.a2.cwiseProduct(tel_.error) + spectrum_.a1.cwiseProduct(tel_.integral) +
+                 Vec3(a1_02 * tel_.error(2), a1_12 * tel_.error(2), 0.0);
+  tel_.nu_tilde << -(c * w(0) + s * w(1)), -(-s * w(0) + c * w(1)), -w(2);
   tel_.command = tel_.nu_bar + tel_.nu_tilde;
   return tel_.command;
 }

@@ -18,8 +18,12 @@ const Vec3& KineticLoop::Law(const Vec3& nu, const Vec3& nu_c, const Vec3& nu_c_
   const Vec3 m(model_.m11, model_.m22, model_.m33);
   tel_.tau_bar = m.cwiseProduct(nu_c_dot - NominalDrift(model_, nu_c));
   tel_.error = nu - nu_c;
-  const Gains g = PiGains(A2(nu_c));
-  tel_.tau_k = tel_.tau_bar - g.kp * tel_.error - g.ki * tel_.integral;
+  // -K_P2 E2 - K_I2 int E2 of (34) for their structure: B2^-1 = M is diagonal
+  // and H21, H22 are diagonal, so
+  //   K_P2 E2 + K_I2 int E2 = m .* (A2 E2 + a2 .* E2 + a1 .* int E2).
+  const Vec3& e = tel_.error;
+  tel_.tau_k = tel_.tau_bar - m.cwiseProduct(A2(nu_c) * e + spectrum_.a2.cwiseProduct(e) +
+                                             spectrum_.a1.cwiseProduct(tel_.integral));
   return tel_.tau_k;
 }
 

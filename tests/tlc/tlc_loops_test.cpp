@@ -32,6 +32,29 @@ TEST(KinematicLoop, ClosedLoopMatrixEqualsTheDesiredSpectrumForRandomNominalStat
   }
 }
 
+TEST(KinematicLoop, CommandEqualsTheMatrixGainsOfEquation25) {
+  // Command() applies K_P1 and K_I1 for their structure; the matrices of
+  // PiGains give the same nu_tilde up to rounding, with a non-zero integral.
+  std::mt19937 rng(19);
+  std::uniform_real_distribution<double> u(-2.0, 2.0);
+  KinematicLoop::Params p;
+  p.omega = Vec3(0.7, 1.1, 0.4);
+  p.xi = Vec3(0.9, 1.4, 2.0);
+  KinematicLoop loop(p);
+  loop.Reset();
+  for (int i = 0; i < 200; ++i) {
+    const Vec3 eta(u(rng), u(rng), u(rng)), eta_f(u(rng), u(rng), u(rng)), eta_f_dot(u(rng), u(rng), u(rng));
+    const Vec3 integral = loop.telemetry().integral;
+    loop.Command(eta, eta_f, eta_f_dot);
+    const KinematicLoop::Telemetry& t = loop.telemetry();
+    const Mat3 b1 = KinematicLoop::B1(eta_f(2));
+    const KinematicLoop::Gains g = KinematicLoop::PiGains(KinematicLoop::A1(eta_f(2), t.nu_bar), b1, loop.spectrum());
+    EXPECT_LT((t.nu_bar - b1.transpose() * eta_f_dot).norm(), 1e-14);
+    EXPECT_LT((t.nu_tilde - (-g.kp * t.error - g.ki * integral)).norm(), 1e-13 * (1.0 + t.nu_tilde.norm()));
+    loop.Advance(kH * 10, false);
+  }
+}
+
 TEST(KinematicLoop, A1IsTheJacobianOfTheKinematicsAlongTheNominal) {
   // d/dpsi of J(psi) nu_bar at psi_d*, the only non-zero column of (19)'s A1.
   const double psi = 0.7, eps = 1e-6;
@@ -63,6 +86,27 @@ TEST(KineticLoop, ClosedLoopMatrixEqualsTheDesiredSpectrumForRandomNominalStates
     const KineticLoop::Gains g = loop.PiGains(a2);
     EXPECT_LT((AugmentedClosedLoop(a2, loop.B2(), g.kp, g.ki) - loop.spectrum().Desired()).cwiseAbs().maxCoeff(),
               1e-10);
+  }
+}
+
+TEST(KineticLoop, LawEqualsTheMatrixGainsOfEquation34) {
+  std::mt19937 rng(23);
+  std::uniform_real_distribution<double> u(-1.5, 1.5);
+  KineticLoop::Params p;
+  p.omega = Vec3(4.0, 3.0, 5.0);
+  p.xi = Vec3(1.0, 0.7, 1.3);
+  KineticLoop loop(p, VesselParams{});
+  loop.Reset();
+  const Mat3 m = MassMatrix(VesselParams{});
+  for (int i = 0; i < 200; ++i) {
+    const Vec3 nu(u(rng), u(rng), u(rng)), nu_c(u(rng), u(rng), u(rng)), nu_c_dot(u(rng), u(rng), u(rng));
+    const Vec3 integral = loop.telemetry().integral;
+    const Vec3 tau_k = loop.Law(nu, nu_c, nu_c_dot);
+    const KineticLoop::Gains g = loop.PiGains(loop.A2(nu_c));
+    const Vec3 tau_bar = m * (nu_c_dot - NominalDrift(VesselParams{}, nu_c));
+    const Vec3 expected = tau_bar - g.kp * (nu - nu_c) - g.ki * integral;
+    EXPECT_LT((tau_k - expected).norm(), 1e-12 * (1.0 + expected.norm()));
+    loop.Advance(kH * 10, Vec3::Zero());
   }
 }
 
