@@ -17,11 +17,17 @@ endif()
 
 add_compile_options(-Wall -Wextra -Wpedantic)
 
-# The engine version stamped on every stored run (git describe when available).
-execute_process(COMMAND git describe --always --dirty --tags
-                WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
-                OUTPUT_VARIABLE VESSELTUNE_GIT_DESCRIBE
-                OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
+# The engine version stamped on every stored run: -DVESSELTUNE_VERSION=... when
+# given (the image build, which has no .git), else git describe when available.
+set(VESSELTUNE_VERSION "" CACHE STRING "version stamped on stored runs (default: git describe)")
+if(VESSELTUNE_VERSION)
+  set(VESSELTUNE_GIT_DESCRIBE "${VESSELTUNE_VERSION}")
+else()
+  execute_process(COMMAND git describe --always --dirty --tags
+                  WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
+                  OUTPUT_VARIABLE VESSELTUNE_GIT_DESCRIBE
+                  OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
+endif()
 if(NOT VESSELTUNE_GIT_DESCRIBE)
   set(VESSELTUNE_GIT_DESCRIBE "${PROJECT_VERSION}")
 endif()

@@ -1,16 +1,48 @@
-# vesseltune: multi-stage image on Debian bookworm.
-# The build stage runs the same scripts/setup and build as the README's quick
-# start (one source of truth: CI runs those scripts, so these steps cannot drift).
+# vesseltune: multi-stage image on Debian bookworm. Targets: `runtime` (the
+# server, the default) and `proxy` (nginx in front of it, with the dashboard).
+# The build stage runs the same scripts/setup and scripts/build as the README's
+# quick start (one source of truth: CI runs those scripts, so these steps cannot drift).
 
 FROM debian:bookworm AS build
 WORKDIR /src
+# No browser and no container tools in the image; npm trusts the system's CA
+# bundle, which holds a corporate proxy's CA when the base image does
+# (docs/deploy.md, "Behind a TLS-intercepting proxy").
+ENV DEBIAN_FRONTEND=noninteractive VESSELTUNE_NO_BROWSER=1 VESSELTUNE_NO_CONTAINERS=1 \
+    VESSELTUNE_BUILD_DIR=build-docker CCACHE_DIR=/root/.ccache \
+    npm_config_cafile=/etc/ssl/certs/ca-certificates.crt NODE_EXTRA_CA_CERTS=/etc/ssl/certs/ca-certificates.crt
+# The Debian packages in a layer of their own: it stays cached while the sources change.
+COPY scripts/setup scripts/setup
+RUN ./scripts/setup --packages-only
 COPY . /src
-# No browser in the image: the browser test runs in CI, not here.
-ENV VESSELTUNE_NO_BROWSER=1 VESSELTUNE_BUILD_DIR=build-docker
-RUN ./scripts/setup \
- && ./scripts/build \
- && cd build-docker && ctest --output-on-failure -LE browser -j"$(nproc)" \
- && cmake --install . --prefix /opt/vesseltune
+# The version stamped on every stored run (.git is not in the build context):
+# docker build --build-arg VESSELTUNE_VERSION="$(git describe --always --dirty --tags)".
+ARG VESSELTUNE_VERSION=
+# Only the binary: the test suite ran in CI (scripts/test) before the image is
+# built, so the stage checks that the installed binary serves and answers its
+# own health probe. ccache's cache is a cache mount: it outlives the build, so
+# a rebuild after a change compiles only what changed.
+RUN --mount=type=cache,target=/root/.ccache \
+    VESSELTUNE_CMAKE_ARGS="-DBUILD_TESTING=OFF -DVESSELTUNE_BUILD_BENCH=OFF -DVESSELTUNE_VERSION=${VESSELTUNE_VERSION}" \
+    VESSELTUNE_BUILD_TARGET=vesseltune ./scripts/build \
+ && cmake --install build-docker --prefix /opt/vesseltune \
+ && ./scripts/smoke-check /opt/vesseltune
+
+FROM debian:bookworm-slim AS proxy
+RUN apt-get update \
+ && apt-get install -y --no-install-recommends nginx \
+ && rm -rf /var/lib/apt/lists/* /etc/nginx/sites-enabled /etc/nginx/conf.d
+COPY docker/proxy/nginx.conf /etc/nginx/nginx.conf
+COPY --from=build /opt/vesseltune/share/vesseltune/web /srv/vesseltune/web
+# www-data (uid 33) owns nothing but reads the config and the dashboard; the
+# listening port is above 1024, so the proxy needs no capability either.
+USER www-data
+EXPOSE 8080
+# Healthy when the server's health answers ok through the proxy (bash's
+# /dev/tcp: no curl in the image).
+HEALTHCHECK --interval=30s --timeout=5s --start-period=5s --retries=3 \
+  CMD ["bash", "-c", "exec 3<>/dev/tcp/127.0.0.1/8080 && printf 'GET /api/health HTTP/1.0\\r\\n\\r\\n' >&3 && grep -q '\"status\":\"ok\"' <&3"]
+ENTRYPOINT ["nginx", "-e", "stderr", "-g", "daemon off;"]
 
 FROM debian:bookworm-slim AS runtime
 RUN apt-get update \

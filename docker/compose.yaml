@@ -1,5 +1,8 @@
-# docker compose up -d   (from docker/): dashboard and API on http://localhost:8080,
-# data on the named volume vesseltune-data, a tuning job every night.
+# docker compose up -d   (from docker/; or podman-compose up -d): the dashboard
+# and the API on http://localhost:8080 through the proxy, data on the named
+# volume vesseltune-data, a tuning job every night (docs/deploy.md).
+# The token for writes: VESSELTUNE_TOKEN in docker/.env (cp vesseltune.env.example .env),
+# which every compose implementation reads for ${...} interpolation.
 name: vesseltune
 
 services:
@@ -7,14 +10,24 @@ services:
     build:
       context: ..
       dockerfile: docker/Dockerfile
+      target: runtime
+      args:
+        VESSELTUNE_VERSION: "${VESSELTUNE_VERSION:-}"
     image: vesseltune:latest
-    ports:
-      - "${VESSELTUNE_PORT:-8080}:8080"
+    # No published port: only the proxy reaches it, on the compose network.
+    expose:
+      - "8080"
     volumes:
       - vesseltune-data:/data
-    env_file:
-      - path: vesseltune.env   # VESSELTUNE_TOKEN=...: the token for writes
-        required: false
+      - vesseltune-backup:/backup
+    environment:
+      VESSELTUNE_TOKEN: "${VESSELTUNE_TOKEN:-}"
+    read_only: true
+    tmpfs:
+      - /tmp
+    cap_drop: [ALL]
+    security_opt:
+      - no-new-privileges
     restart: unless-stopped
     healthcheck:
       test: ["CMD", "/opt/vesseltune/bin/vesseltune", "health", "--url", "http://127.0.0.1:8080/api/health"]
@@ -22,6 +35,27 @@ services:
       timeout: 5s
       retries: 3
       start_period: 10s
+
+  # nginx in front of the server (docker/proxy/nginx.conf): owns the published
+  # port, buffers slow clients, serves the dashboard, streams SSE unbuffered.
+  proxy:
+    build:
+      context: ..
+      dockerfile: docker/Dockerfile
+      target: proxy
+    image: vesseltune-proxy:latest
+    ports:
+      - "${VESSELTUNE_PORT:-8080}:8080"
+    depends_on:
+      server:
+        condition: service_healthy
+    read_only: true
+    tmpfs:
+      - /tmp
+    cap_drop: [ALL]
+    security_opt:
+      - no-new-privileges
+    restart: unless-stopped
 
   # Submits the nightly tuning job to the server over the API (only the server
   # writes the database) and follows it to the end. `docker compose run --rm
@@ -31,10 +65,8 @@ services:
     depends_on:
       server:
         condition: service_healthy
-    env_file:
-      - path: vesseltune.env
-        required: false
     environment:
+      VESSELTUNE_TOKEN: "${VESSELTUNE_TOKEN:-}"
       NIGHTLY_AT: "${NIGHTLY_AT:-02:00}"
       TZ: "${TZ:-UTC}"
     volumes:
@@ -42,7 +74,16 @@ services:
     entrypoint: ["/opt/vesseltune/bin/vesseltune", "nightly", "--server", "http://server:8080",
                  "--spec", "/nightly/tlc-paper.json", "--label", "nightly"]
     command: []
+    read_only: true
+    cap_drop: [ALL]
+    security_opt:
+      - no-new-privileges
+    # The image's HEALTHCHECK probes a server on 127.0.0.1:8080; this container
+    # runs none.
+    healthcheck:
+      test: ["NONE"]
     restart: unless-stopped
 
 volumes:
   vesseltune-data:
+  vesseltune-backup:

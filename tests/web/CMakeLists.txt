@@ -9,4 +9,5 @@ endif()
 add_test(NAME web.dashboard
          COMMAND ${NODE_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/dashboard.test.mjs
                  $<TARGET_FILE:vesseltune> ${CMAKE_SOURCE_DIR}/web ${CMAKE_CURRENT_BINARY_DIR})
-set_tests_properties(web.dashboard PROPERTIES TIMEOUT 900)
+# Label browser: `ctest -LE browser` leaves it out where no browser is installed.
+set_tests_properties(web.dashboard PROPERTIES TIMEOUT 900 LABELS browser)
