@@ -9,3 +9,16 @@ add_test(NAME deploy.compose_and_dockerfile
 add_test(NAME deploy.remote_tune_and_nightly
          COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/remote_tune_test.py $<TARGET_FILE:vesseltune>)
 set_tests_properties(deploy.remote_tune_and_nightly PROPERTIES TIMEOUT 600)
+
+# The dashboard test carries the label the image build and browser-less machines leave out.
+add_test(NAME deploy.browser_label COMMAND ${CMAKE_CTEST_COMMAND} -N -L browser)
+set_tests_properties(deploy.browser_label PROPERTIES PASS_REGULAR_EXPRESSION "web\\.dashboard")
+
+add_test(NAME deploy.nginx_config COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/nginx_config_test.sh ${CMAKE_SOURCE_DIR})
+
+# The image and the compose stack for real (scripts/container-test), where podman is installed.
+find_program(PODMAN_EXECUTABLE podman)
+if(PODMAN_EXECUTABLE)
+  add_test(NAME deploy.container COMMAND ${CMAKE_SOURCE_DIR}/scripts/container-test)
+  set_tests_properties(deploy.container PROPERTIES LABELS container TIMEOUT 2700 RUN_SERIAL TRUE)
+endif()

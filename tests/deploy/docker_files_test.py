@@ -28,30 +28,50 @@ class Compose(unittest.TestCase):
     def setUp(self):
         self.c = yaml.safe_load(read("docker", "compose.yaml"))
 
-    def test_services_and_volume(self):
-        self.assertEqual(set(self.c["services"]), {"server", "nightly"})
-        self.assertIn("vesseltune-data", self.c["volumes"])
+    def test_services_and_volumes(self):
+        self.assertEqual(set(self.c["services"]), {"server", "proxy", "nightly"})
+        self.assertEqual(set(self.c["volumes"]), {"vesseltune-data", "vesseltune-backup"})
 
-    def test_server_port_volume_restart_healthcheck(self):
+    def test_only_the_proxy_publishes_a_port(self):
+        s, p = self.c["services"]["server"], self.c["services"]["proxy"]
+        self.assertNotIn("ports", s)
+        self.assertTrue(any(str(port).endswith(":8080") for port in p["ports"]), p["ports"])
+        self.assertEqual(p["depends_on"]["server"]["condition"], "service_healthy")
+        self.assertEqual(p["build"]["target"], "proxy")
+
+    def test_server_volume_restart_healthcheck(self):
         s = self.c["services"]["server"]
-        self.assertTrue(any(str(p).endswith(":8080") for p in s["ports"]), s["ports"])
         self.assertIn("vesseltune-data:/data", s["volumes"])
+        self.assertIn("vesseltune-backup:/backup", s["volumes"])
         self.assertEqual(s["restart"], "unless-stopped")
         test = s["healthcheck"]["test"]
         self.assertEqual(test[0], "CMD")
         self.assertIn("health", test)
-        self.assertTrue(any("/api/health" in t for t in test))
+        self.assertTrue(any(t.endswith("/api/health") for t in test))
         self.assertEqual(s["build"]["dockerfile"], "docker/Dockerfile")
+        self.assertEqual(s["build"]["target"], "runtime")
+        self.assertEqual(s["build"]["args"]["VESSELTUNE_VERSION"], "${VESSELTUNE_VERSION:-}")
 
-    def test_token_comes_from_an_env_file(self):
+    def test_every_container_is_read_only_without_capabilities(self):
+        for name, service in self.c["services"].items():
+            self.assertIs(service.get("read_only"), True, name)
+            self.assertEqual(service.get("cap_drop"), ["ALL"], name)
+
+    def test_token_is_interpolated_so_every_compose_reads_it(self):
+        # env_file with path/required needs Compose 2.24+; podman-compose 1.0.3 fails on it.
         for name in ("server", "nightly"):
-            files = self.c["services"][name]["env_file"]
-            self.assertEqual(files[0]["path"], "vesseltune.env")
+            service = self.c["services"][name]
+            self.assertNotIn("env_file", service)
+            self.assertEqual(service["environment"]["VESSELTUNE_TOKEN"], "${VESSELTUNE_TOKEN:-}")
         self.assertIn("VESSELTUNE_TOKEN=", read("docker", "vesseltune.env.example"))
+        for token_file in ("docker/.env", "docker/vesseltune.env"):
+            ignored = subprocess.run(["git", "-C", ROOT, "check-ignore", "-q", token_file])
+            self.assertEqual(ignored.returncode, 0, token_file + " must be git-ignored")
 
     def test_nightly_submits_over_the_api_and_waits_for_a_healthy_server(self):
         n = self.c["services"]["nightly"]
         self.assertEqual(n["depends_on"]["server"]["condition"], "service_healthy")
+        self.assertEqual(n["healthcheck"]["test"], ["NONE"])  # not the server's probe
         ep = n["entrypoint"]
         self.assertIn("nightly", ep)
         self.assertEqual(ep[ep.index("--server") + 1], "http://server:8080")
@@ -68,19 +88,25 @@ class Compose(unittest.TestCase):
 class Dockerfile(unittest.TestCase):
     def setUp(self):
         self.text = read("docker", "Dockerfile")
-        self.stages = re.split(r"(?m)^FROM ", self.text)[1:]
+        self.stages = dict((m.group(1), m.group(0)) for m in
+                           re.finditer(r"(?ms)^FROM \S+ AS (\w+)\n.*?(?=^FROM |\Z)", self.text))
 
-    def test_two_stages_on_bookworm(self):
-        self.assertEqual(len(self.stages), 2)
-        self.assertTrue(self.stages[0].startswith("debian:bookworm AS build"))
-        self.assertTrue(self.stages[1].startswith("debian:bookworm"))
+    def test_stages_on_bookworm_runtime_last(self):
+        self.assertEqual(list(self.stages), ["build", "proxy", "runtime"])  # the last is the default target
+        self.assertTrue(self.stages["build"].startswith("FROM debian:bookworm AS build"))
+        for name in ("proxy", "runtime"):
+            self.assertTrue(self.stages[name].startswith("FROM debian:bookworm-slim AS " + name))
 
-    def test_build_stage_runs_the_readme_scripts_and_the_unit_tests(self):
-        build = self.stages[0]
+    def test_build_stage_runs_the_readme_scripts_and_a_smoke_check(self):
+        build = self.stages["build"]
         self.assertIn("./scripts/setup", build)
         self.assertIn("./scripts/build", build)
-        self.assertIn("ctest", build)
+        self.assertIn("./scripts/smoke-check", build)
         self.assertIn("cmake --install", build)
+        self.assertIn("--mount=type=cache,target=/root/.ccache", build)
+        self.assertIn("-DVESSELTUNE_VERSION=${VESSELTUNE_VERSION}", build)
+        # The suite runs in CI, not in the image: a build without a browser cannot run it.
+        self.assertNotIn("ctest", build)
         # The README's quick start and CI run the same scripts.
         readme = read("README.md")
         self.assertIn("./scripts/run", readme)
@@ -90,21 +116,27 @@ class Dockerfile(unittest.TestCase):
         self.assertIn("./scripts/test", read(".ci", "run"))
 
     def test_runtime_stage_is_small_non_root_and_healthchecked(self):
-        rt = self.stages[1]
+        rt = self.stages["runtime"]
         self.assertIn("COPY --from=build /opt/vesseltune /opt/vesseltune", rt)
         self.assertNotIn("build-essential", rt)
         user = re.search(r"(?m)^USER (\S+)", rt)
         self.assertIsNotNone(user)
         self.assertNotIn(user.group(1), ("root", "0"))
         self.assertRegex(rt, r"(?m)^EXPOSE 8080$")
-        self.assertRegex(rt, r"HEALTHCHECK .*\n?.*vesseltune\", \"health\"")
+        self.assertRegex(rt, r"HEALTHCHECK .*\n?.*vesseltune\", \"health\", \"--url\", \"http://127.0.0.1:8080/api/health\"")
         self.assertIn('"--host", "0.0.0.0"', rt)
         self.assertIn("/data/vesseltune.db", rt)
 
+    def test_proxy_stage_is_debians_nginx_with_the_projects_config(self):
+        px = self.stages["proxy"]
+        self.assertRegex(px, r"apt-get install -y --no-install-recommends nginx\b")
+        self.assertIn("COPY docker/proxy/nginx.conf /etc/nginx/nginx.conf", px)
+        self.assertIn("COPY --from=build /opt/vesseltune/share/vesseltune/web", px)
+        self.assertRegex(px, r"(?m)^USER www-data$")
 
     @unittest.skipUnless(BINARY, "needs the built binary's path")
     def test_runtime_stage_installs_every_library_the_binary_links(self):
-        rt = self.stages[1]
+        rt = self.stages["runtime"]
         installed = set(re.findall(r"\b(lib[\w.+-]+|zlib1g|tzdata)\b", rt.split("apt-get install", 1)[1].split("&&", 1)[0]))
         ldd = subprocess.run(["ldd", BINARY], capture_output=True, text=True, check=True).stdout
         libs = [line.split()[0] for line in ldd.splitlines() if "=>" in line]
