@@ -31,7 +31,7 @@ RUN --mount=type=cache,target=/root/.ccache \
 FROM debian:bookworm-slim AS proxy
 RUN apt-get update \
  && apt-get install -y --no-install-recommends nginx \
- && rm -rf /var/lib/apt/lists/* /etc/nginx/sites-enabled /etc/nginx/conf.d
+ && apt-get clean && rm -rf /var/lib/apt/lists/* /etc/nginx/sites-enabled /etc/nginx/conf.d
 COPY docker/proxy/nginx.conf /etc/nginx/nginx.conf
 COPY --from=build /opt/vesseltune/share/vesseltune/web /srv/vesseltune/web
 # www-data (uid 33) owns nothing but reads the config and the dashboard; the
@@ -50,7 +50,7 @@ RUN apt-get update \
 # this list against `ldd vesseltune`), and the time zones for the nightly job.
  && apt-get install -y --no-install-recommends \
       libsqlite3-0 libnlopt0 libcpp-httplib0.11 libssl3 libbrotli1 zlib1g libstdc++6 tzdata \
- && rm -rf /var/lib/apt/lists/* \
+ && apt-get clean && rm -rf /var/lib/apt/lists/* \
  && useradd --system --uid 10001 --home-dir /data --shell /usr/sbin/nologin vesseltune \
  && mkdir -p /data && chown vesseltune:vesseltune /data
 COPY --from=build /opt/vesseltune /opt/vesseltune
