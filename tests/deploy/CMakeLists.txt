@@ -22,3 +22,6 @@ if(PODMAN_EXECUTABLE)
   add_test(NAME deploy.container COMMAND ${CMAKE_SOURCE_DIR}/scripts/container-test)
   set_tests_properties(deploy.container PROPERTIES LABELS container TIMEOUT 2700 RUN_SERIAL TRUE)
 endif()
+
+add_test(NAME deploy.health_url
+         COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/health_url_test.py $<TARGET_FILE:vesseltune>)
