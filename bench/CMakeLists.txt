@@ -3,5 +3,9 @@ file(GLOB BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_bench.cp
 foreach(src ${BENCH_SOURCES})
   get_filename_component(name ${src} NAME_WE)
   add_executable(${name} ${src})
-  target_link_libraries(${name} PRIVATE vesseltune::server benchmark::benchmark)
+  if(name STREQUAL "backup_bench")
+    target_link_libraries(${name} PRIVATE vesseltune::db)  # a one-shot figure of db/ alone, its own main
+  else()
+    target_link_libraries(${name} PRIVATE vesseltune::server benchmark::benchmark)
+  endif()
 endforeach()
