@@ -10,6 +10,7 @@
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
+#include <memory>
 #include <mutex>
 #include <string>
 #include <thread>
@@ -44,6 +45,7 @@ struct BenchRun {
 }  // namespace
 
 int main(int argc, char** argv) {
+  std::setvbuf(stdout, nullptr, _IOLBF, 0);
   long size_mb = 1024;
   std::string dir = "/tmp";
   for (int i = 1; i + 1 < argc; i += 2) {
@@ -69,15 +71,24 @@ int main(int argc, char** argv) {
   std::mutex mu;
   std::vector<int64_t> acknowledged;
   std::atomic<bool> stop{false};
+  std::atomic<int> refused{0};  // writes that gave up after the busy timeout (not acknowledged)
+  // Opened here, one after another: eight opens at once would race for the
+  // schema check's write lock; each is then used by one writer thread only.
+  std::vector<std::unique_ptr<db::Database>> connections;
+  for (int w = 0; w < 8; ++w) connections.push_back(std::make_unique<db::Database>(live));
   std::vector<std::thread> writers;
   for (int w = 0; w < 8; ++w) {
     writers.emplace_back([&, w] {
-      db::Database database(live);
+      db::Database& database = *connections[w];
       for (uint64_t seed = 1 + static_cast<uint64_t>(w) * 1'000'000; !stop; ++seed) {
         const BenchRun r(seed, 4, 3000);
-        const int64_t id = database.InsertRun(r.run);
-        std::lock_guard<std::mutex> lock(mu);
-        acknowledged.push_back(id);
+        try {
+          const int64_t id = database.InsertRun(r.run);
+          std::lock_guard<std::mutex> lock(mu);
+          acknowledged.push_back(id);
+        } catch (const db::Error&) {
+          ++refused;
+        }
       }
     });
   }
@@ -97,9 +108,10 @@ int main(int argc, char** argv) {
   }
   stop = true;
   for (auto& w : writers) w.join();
-  std::printf("backup: %.0f MB (%lld pages of %lld B) in %.1f s while 8 writers stored %zu runs (%.0f runs/s)\n",
+  std::printf("backup: %.0f MB (%lld pages of %lld B) in %.1f s while 8 writers stored %zu runs (%.0f runs/s); "
+              "%d writes gave up on the busy timeout\n",
               std::filesystem::file_size(out) / 1048576.0, static_cast<long long>(b.pages),
-              static_cast<long long>(b.page_size), backup_s, during, during / backup_s);
+              static_cast<long long>(b.page_size), backup_s, during, during / backup_s, refused.load());
 
   t = std::chrono::steady_clock::now();
   db::Restore(out, restored);

@@ -9,6 +9,7 @@
 #include <atomic>
 #include <filesystem>
 #include <fstream>
+#include <memory>
 #include <mutex>
 #include <thread>
 #include <vector>
@@ -30,10 +31,14 @@ TEST(Backup, DuringEightWritersRestoresEveryRunAcknowledgedBeforeIt) {
   std::vector<int64_t> acknowledged;
   std::atomic<bool> stop{false};
   std::atomic<int> failures{0};
+  // Opened here, one after another: eight opens at once would race for the
+  // schema check's write lock; each is then used by one writer thread only.
+  std::vector<std::unique_ptr<db::Database>> connections;
+  for (int w = 0; w < 8; ++w) connections.push_back(std::make_unique<db::Database>(live));
   std::vector<std::thread> writers;
   for (int w = 0; w < 8; ++w) {
     writers.emplace_back([&, w] {
-      db::Database database(live);
+      db::Database& database = *connections[w];
       for (uint64_t seed = static_cast<uint64_t>(w) * 1'000'000; !stop; ++seed) {
         try {
           const auto run = MakeSyntheticRun(seed, 4, 200);
