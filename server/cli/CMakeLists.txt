@@ -10,8 +10,10 @@ add_library(vesseltune_cli STATIC
   nightly_schedule.cpp nightly_schedule.h
   remote_tuning.cpp remote_tuning.h
   reproduce.cpp
+  db.cpp
   runs.cpp
   serve.cpp
+  server_url.cpp server_url.h
   simulate.cpp
   tune.cpp)
 add_library(vesseltune::cli ALIAS vesseltune_cli)

@@ -24,5 +24,6 @@ int RunTune(int argc, char** argv);
 int RunServe(int argc, char** argv);
 int RunHealth(int argc, char** argv);
 int RunNightly(int argc, char** argv);
+int RunDb(int argc, char** argv);
 
 }  // namespace vt

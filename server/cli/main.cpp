@@ -21,6 +21,7 @@ const std::vector<vt::Command>& CommandTable() {
       {"serve", "serve the HTTP/JSON API and the dashboard", vt::RunServe},
       {"health", "probe a server's /api/health (exit 0 when ok)", vt::RunHealth},
       {"nightly", "submit a tuning job to a server every day at a time of day", vt::RunNightly},
+      {"db", "online backup and restore of the database file", vt::RunDb},
   };
   return table;
 }

@@ -69,11 +69,12 @@ int RunNightly(int argc, char** argv) {
 
   std::fprintf(stderr, "nightly: %s every day at %s (%s), label %s\n", args.Get("spec").c_str(), at_text.c_str(),
                std::getenv("TZ") ? std::getenv("TZ") : "local time", label.c_str());
+  const std::time_t started = std::time(nullptr);
   for (;;) {
     std::time_t wake;
     try {
       const std::time_t now = std::time(nullptr);
-      const ScheduleDecision d = DecideNightly(now, at, LatestJobTime(server, label));
+      const ScheduleDecision d = DecideNightly(now, at, LatestJobTime(server, label), started);
       if (d.run_now) {
         const int status = run_once();
         std::fprintf(stderr, "nightly: job finished with status %d\n", status);

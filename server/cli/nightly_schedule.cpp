@@ -41,11 +41,10 @@ std::time_t NextSlot(std::time_t now, TimeOfDay at) {
   return today > now ? today : SlotOnDay(now, at, 1);
 }
 
-ScheduleDecision DecideNightly(std::time_t now, TimeOfDay at, std::optional<std::time_t> last_run) {
+ScheduleDecision DecideNightly(std::time_t now, TimeOfDay at, std::optional<std::time_t> last_run, std::time_t since) {
   const std::time_t slot = MostRecentSlot(now, at);
   ScheduleDecision d;
-  // Never run before: wait for the first slot rather than starting at install time.
-  d.run_now = last_run.has_value() && *last_run < slot;
+  d.run_now = last_run.value_or(since) < slot;
   d.wake_at = NextSlot(now, at);
   return d;
 }

@@ -29,7 +29,10 @@ struct ScheduleDecision {
   std::time_t wake_at{0};   ///< when to look again if not running now
 };
 
-/// `last_run`: when the latest job with the nightly label was submitted (none: never).
-ScheduleDecision DecideNightly(std::time_t now, TimeOfDay at, std::optional<std::time_t> last_run);
+/// A run is due when a slot has passed since `last_run`, when the latest job with
+/// the nightly label was submitted, or, while there is none, since `since`, when
+/// the scheduler started: a fresh install runs at its first slot (not at install
+/// time), and slots missed while down run once.
+ScheduleDecision DecideNightly(std::time_t now, TimeOfDay at, std::optional<std::time_t> last_run, std::time_t since);
 
 }  // namespace vt

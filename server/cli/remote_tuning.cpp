@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "engine/config_error.h"
+#include "server/cli/server_url.h"
 #include "server/http/http_lib.h"
 
 namespace vt {
@@ -13,8 +14,13 @@ namespace {
 
 using nlohmann::json;
 
+/// `path` under the server's URL (a proxy may publish it under a path prefix).
+std::string ApiPath(const RemoteServer& server, const std::string& path) {
+  return ParseServerUrl(server.url, "--server").Path(path);
+}
+
 httplib::Client MakeClient(const RemoteServer& server) {
-  httplib::Client client(server.url);
+  httplib::Client client(ParseServerUrl(server.url, "--server").origin);
   if (!client.is_valid()) throw ConfigError("--server", "not an http://host:port URL: '" + server.url + "'");
   client.set_connection_timeout(5, 0);
   client.set_read_timeout(60, 0);  // the event stream sends a heartbeat every 10 s
@@ -46,7 +52,7 @@ std::string Unreachable(const RemoteServer& server, httplib::Error e) {
 
 json GetJson(httplib::Client& client, const RemoteServer& server, const std::string& path,
              const httplib::Params& params = {}) {
-  auto res = client.Get(path, params, AuthHeaders(server));
+  auto res = client.Get(ApiPath(server, path), params, AuthHeaders(server));
   if (!res) throw std::runtime_error(Unreachable(server, res.error()));
   if (res->status != 200) ThrowServerError(res->status, res->body, "GET " + path);
   return json::parse(res->body);
@@ -105,7 +111,7 @@ std::optional<std::time_t> ParseUtcTimestamp(const std::string& text) {
 RemoteTuningOutcome RunRemoteTuning(const RemoteServer& server, json spec, const std::string& label) {
   httplib::Client client = MakeClient(server);
   if (!label.empty()) spec["label"] = label;
-  auto res = client.Post("/api/tunings", AuthHeaders(server), spec.dump(), "application/json");
+  auto res = client.Post(ApiPath(server, "/api/tunings"), AuthHeaders(server), spec.dump(), "application/json");
   if (!res) throw std::runtime_error(Unreachable(server, res.error()));
   if (res->status != 202) ThrowServerError(res->status, res->body, "submitting the tuning job");
   const int64_t id = json::parse(res->body).at("id").get<int64_t>();
@@ -118,7 +124,7 @@ RemoteTuningOutcome RunRemoteTuning(const RemoteServer& server, json spec, const
   // out): reconnect from the last event seen while the server is there.
   for (int attempt = 0; attempt < 3 && final_state.empty(); ++attempt) {
     httplib::Headers headers = AuthHeaders(server);
-    const std::string path = "/api/tunings/" + std::to_string(id) + "/events?after=" + std::to_string(last_event_id);
+    const std::string path = ApiPath(server, "/api/tunings/") + std::to_string(id) + "/events?after=" + std::to_string(last_event_id);
     auto stream = client.Get(path.c_str(), headers, [&](const char* data, size_t n) {
       parser.Feed(data, n, [&](const std::string& type, const std::string& payload) {
         ++last_event_id;

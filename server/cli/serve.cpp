@@ -12,6 +12,7 @@
 #include "server/cli/commands.h"
 #include "server/cli/args.h"
 #include "server/cli/common.h"
+#include "server/cli/server_url.h"
 #include "db/database.h"
 #include "engine/config_error.h"
 #include "server/http/routes/routes.h"
@@ -129,11 +130,12 @@ int RunHealth(int argc, char** argv) {
   const std::string url = args.Get("url", "http://127.0.0.1:8080");
   const long timeout = args.GetInteger("timeout", 5);
   if (timeout < 1 || timeout > 300) throw ConfigError("--timeout", "must be in [1, 300] seconds");
-  httplib::Client client(url);
+  const ServerUrl parsed = ParseServerUrl(url, "--url");
+  httplib::Client client(parsed.origin);
   if (!client.is_valid()) throw ConfigError("--url", "not a server address: '" + url + "'");
   client.set_connection_timeout(static_cast<time_t>(timeout));
   client.set_read_timeout(static_cast<time_t>(timeout));
-  const auto res = client.Get("/api/health");
+  const auto res = client.Get(HealthPath(parsed));
   if (!res) {
     std::cerr << "vesseltune health: " << url << " did not answer (" << httplib::to_string(res.error()) << ")\n";
     return 1;

@@ -1,4 +1,4 @@
-add_executable(deploy_tests nightly_schedule_test.cpp)
+add_executable(deploy_tests nightly_schedule_test.cpp server_url_test.cpp)
 target_link_libraries(deploy_tests PRIVATE vesseltune::server GTest::gtest_main)
 gtest_discover_tests(deploy_tests DISCOVERY_TIMEOUT 60)
 

@@ -80,20 +80,28 @@ TEST(NightlySchedule, KeepsLocalTimeAcrossDaylightSavingChanges) {
 
 TEST(NightlySchedule, DoesNotRunBeforeTheFirstSlot) {
   InZone zone("UTC");
-  const ScheduleDecision d = DecideNightly(Local(2026, 3, 10, 12, 0), k0200, std::nullopt);
+  const std::time_t started = Local(2026, 3, 10, 12, 0);
+  const ScheduleDecision d = DecideNightly(started, k0200, std::nullopt, started);
   EXPECT_FALSE(d.run_now);
   EXPECT_EQ(d.wake_at, Local(2026, 3, 11, 2, 0));
 }
 
+TEST(NightlySchedule, AFreshInstallRunsAtItsFirstSlot) {
+  InZone zone("UTC");
+  const std::time_t started = Local(2026, 3, 10, 12, 0);  // no job with the label yet
+  EXPECT_FALSE(DecideNightly(Local(2026, 3, 11, 1, 59), k0200, std::nullopt, started).run_now);
+  EXPECT_TRUE(DecideNightly(Local(2026, 3, 11, 2, 0), k0200, std::nullopt, started).run_now);
+}
+
 TEST(NightlySchedule, RunsWhenTheSlotHasPassedSinceTheLastRun) {
   InZone zone("UTC");
-  const ScheduleDecision d = DecideNightly(Local(2026, 3, 11, 2, 0), k0200, Local(2026, 3, 10, 2, 0));
+  const ScheduleDecision d = DecideNightly(Local(2026, 3, 11, 2, 0), k0200, Local(2026, 3, 10, 2, 0), Local(2026, 3, 1, 0, 0));
   EXPECT_TRUE(d.run_now);
 }
 
 TEST(NightlySchedule, DoesNotRunTwiceForTheSameSlot) {
   InZone zone("UTC");
-  const ScheduleDecision d = DecideNightly(Local(2026, 3, 11, 2, 5), k0200, Local(2026, 3, 11, 2, 0));
+  const ScheduleDecision d = DecideNightly(Local(2026, 3, 11, 2, 5), k0200, Local(2026, 3, 11, 2, 0), Local(2026, 3, 1, 0, 0));
   EXPECT_FALSE(d.run_now);
   EXPECT_EQ(d.wake_at, Local(2026, 3, 12, 2, 0));
 }
@@ -105,7 +113,7 @@ TEST(NightlySchedule, SlotsMissedWhileDownRunOnceNotOncePerDay) {
   std::optional<std::time_t> last = Local(2026, 3, 10, 2, 0);
   int runs = 0;
   for (int poll = 0; poll < 5; ++poll) {
-    const ScheduleDecision d = DecideNightly(now, k0200, last);
+    const ScheduleDecision d = DecideNightly(now, k0200, last, Local(2026, 3, 1, 0, 0));
     if (d.run_now) {
       ++runs;
       last = now;  // the job is submitted now
@@ -114,7 +122,7 @@ TEST(NightlySchedule, SlotsMissedWhileDownRunOnceNotOncePerDay) {
   }
   EXPECT_EQ(runs, 1);
   // ...and the next one at the next slot.
-  EXPECT_EQ(DecideNightly(now, k0200, last).wake_at, Local(2026, 3, 15, 2, 0));
+  EXPECT_EQ(DecideNightly(now, k0200, last, Local(2026, 3, 1, 0, 0)).wake_at, Local(2026, 3, 15, 2, 0));
 }
 
 }  // namespace
