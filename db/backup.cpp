@@ -64,9 +64,15 @@ BackupResult Backup(const std::string& source, const std::string& out) {
 
 BackupResult Restore(const std::string& backup, const std::string& target) {
   Connection from = OpenExisting(backup, "backup");
-  const std::string check = from.QueryText("PRAGMA quick_check");
+  std::string check;
+  int64_t version = 0;
+  try {
+    check = from.QueryText("PRAGMA quick_check");
+    version = from.QueryInt("PRAGMA user_version");
+  } catch (const Error& e) {
+    throw Error(e.code(), "backup '" + backup + "' is not a readable database: " + e.what());
+  }
   if (check != "ok") throw Error(SQLITE_CORRUPT, "backup '" + backup + "' is damaged: " + check);
-  const int64_t version = from.QueryInt("PRAGMA user_version");
   if (version > kSchemaVersion) throw SchemaTooNewError(static_cast<int>(version), kSchemaVersion);
   Connection to(target, 5000);
   return CopyAll(from, to, "restore into '" + target + "'");

@@ -25,3 +25,5 @@ endif()
 
 add_test(NAME deploy.health_url
          COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/health_url_test.py $<TARGET_FILE:vesseltune>)
+add_test(NAME deploy.db_backup_cli
+         COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/db_cli_test.py $<TARGET_FILE:vesseltune>)
