@@ -11,7 +11,7 @@ add_test(NAME deploy.remote_tune_and_nightly
 set_tests_properties(deploy.remote_tune_and_nightly PROPERTIES TIMEOUT 600)
 
 # The dashboard test carries the label the image build and browser-less machines leave out.
-add_test(NAME deploy.browser_label COMMAND ${CMAKE_CTEST_COMMAND} -N -L browser)
+add_test(NAME deploy.browser_label COMMAND ${CMAKE_CTEST_COMMAND} --test-dir ${CMAKE_BINARY_DIR} -N -L browser)
 set_tests_properties(deploy.browser_label PROPERTIES PASS_REGULAR_EXPRESSION "web\\.dashboard")
 
 add_test(NAME deploy.nginx_config COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/nginx_config_test.sh ${CMAKE_SOURCE_DIR})
