@@ -1,6 +1,7 @@
 #include "cursor.h"
 
 #include <charconv>
+#include <cmath>
 
 #include "errors.h"
 
@@ -23,7 +24,15 @@ Cursor DecodeCursor(const std::string& text, const std::string& expected_sort) {
   const char* first = text.data() + a + 1;
   const char* last = text.data() + b;
   auto r1 = std::from_chars(first, last, c.key);
-  if (r1.ec != std::errc() || r1.ptr != last) throw bad("has a malformed key");
+  if (r1.ec != std::errc() || r1.ptr != last || std::isnan(c.key)) throw bad("has a malformed key");
+  // Times, ids and indexes are whole numbers a double holds exactly; only an
+  // ITAE key may be +inf (the diverged runs' place at the end).
+  const std::string column = c.sort.empty() || c.sort[0] != '-' ? c.sort : c.sort.substr(1);
+  const bool whole = column == "created" || column == "id" || column == "index";
+  constexpr double kExact = 9007199254740992.0;  // 2^53
+  if (whole ? (std::trunc(c.key) != c.key || std::fabs(c.key) > kExact) : c.key == -HUGE_VAL) {
+    throw bad("has a key out of range");
+  }
   auto r2 = std::from_chars(text.data() + b + 1, text.data() + text.size(), c.id);
   if (r2.ec != std::errc() || r2.ptr != text.data() + text.size() || c.id < 0) throw bad("has a malformed id");
   return c;

@@ -232,7 +232,11 @@ int64_t Database::InsertRun(const NewRun& run) {
 int64_t Database::InsertRunLocked(const NewRun& run) {
   ValidateSeries(run.series);
   const int64_t samples = run.series.channels.empty() ? 0 : static_cast<int64_t>(run.series.channels[0].size());
-  const std::array<double, 3> itae = {SortableItae(run.itae[0]), SortableItae(run.itae[1]), SortableItae(run.itae[2])};
+  // A diverged run's ITAE covers only the time before it diverged (0 when that
+  // was the first step): it sorts last whatever its value.
+  const bool diverged = run.status == "diverged";
+  const auto key = [diverged](double v) { return diverged ? HUGE_VAL : SortableItae(v); };
+  const std::array<double, 3> itae = {key(run.itae[0]), key(run.itae[1]), key(run.itae[2])};
   int64_t id;
   {
     auto q = conn_.Prepare(

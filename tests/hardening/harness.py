@@ -1,0 +1,204 @@
+"""What the hardening tests share: a `vesseltune serve` child process on a free
+loopback port, raw-socket requests (so that the bytes sent are exactly the
+hostile ones), the documented error body check, and the server's memory
+(VmRSS and its peak VmHWM from /proc)."""
+import json
+import os
+import re
+import socket
+import subprocess
+import tempfile
+import threading
+import time
+import unittest
+
+EXE = os.environ.get("VESSELTUNE_EXE", "build/server/vesseltune")
+ERROR_CODES = {
+    400: {"malformed_json", "bad_request"}, 401: {"unauthorized"}, 403: {"forbidden"}, 404: {"not_found"},
+    405: {"method_not_allowed"}, 408: {"request_timeout"}, 409: {"conflict"}, 411: {"length_required"},
+    413: {"payload_too_large"}, 414: {"uri_too_long"}, 415: {"unsupported_media_type"},
+    416: {"range_not_satisfiable"}, 422: {"invalid_field"}, 431: {"header_too_large"}, 503: {"unavailable"},
+}
+
+
+class Server:
+    """`vesseltune serve --port 0` on a fresh database; stops on close()."""
+
+    def __init__(self, *extra, db=None):
+        self.dir = tempfile.TemporaryDirectory()
+        self.db = db or os.path.join(self.dir.name, "api.db")
+        self.log_path = os.path.join(self.dir.name, "serve.log")
+        self.log = open(self.log_path, "wb")
+        self.proc = subprocess.Popen([EXE, "serve", "--port", "0", "--db", self.db, *extra],
+                                     stdout=subprocess.PIPE, stderr=self.log)
+        line = self.proc.stdout.readline().decode()
+        m = re.search(r"listening on http://[^:]+:(\d+)", line)
+        if not m:
+            self.close()
+            raise RuntimeError("server did not start: " + line + self.stderr())
+        self.port = int(m.group(1))
+        self.host = f"127.0.0.1:{self.port}"
+
+    def pid(self):
+        return self.proc.pid
+
+    def memory_kb(self, key):
+        with open(f"/proc/{self.proc.pid}/status") as f:
+            for line in f:
+                if line.startswith(key + ":"):
+                    return int(line.split()[1])
+        raise RuntimeError(key + " not in /proc status")
+
+    def alive(self):
+        return self.proc.poll() is None
+
+    def stderr(self):
+        self.log.flush()
+        with open(self.log_path, "rb") as f:
+            return f.read().decode("utf-8", "replace")
+
+    def close(self, sig=None):
+        if self.proc.poll() is None:
+            if sig is None:
+                self.proc.terminate()
+            else:
+                self.proc.send_signal(sig)
+            try:
+                self.proc.wait(10)
+            except subprocess.TimeoutExpired:
+                self.proc.kill()
+                self.proc.wait()
+        self.proc.stdout.close()
+        self.log.close()
+        self.dir.cleanup()
+
+
+class Response:
+    def __init__(self, status, headers, body):
+        self.status, self.headers, self.body = status, headers, body
+
+    def json(self):
+        return json.loads(self.body)
+
+
+def read_response(sock, timeout=10.0, head=False):
+    """One HTTP/1.1 response from `sock` (Content-Length, chunked or until close)."""
+    sock.settimeout(timeout)
+    data = b""
+    while b"\r\n\r\n" not in data:
+        chunk = sock.recv(65536)
+        if not chunk:
+            raise ConnectionError("closed before a response: %r" % data[:200])
+        data += chunk
+    head_bytes, rest = data.split(b"\r\n\r\n", 1)
+    lines = head_bytes.decode("latin-1").split("\r\n")
+    status = int(lines[0].split()[1])
+    headers = {}
+    for line in lines[1:]:
+        k, _, v = line.partition(":")
+        headers[k.strip().lower()] = v.strip()
+    if head:
+        return Response(status, headers, b"")
+    if "content-length" in headers:
+        n = int(headers["content-length"])
+        while len(rest) < n:
+            chunk = sock.recv(65536)
+            if not chunk:
+                break
+            rest += chunk
+        return Response(status, headers, rest[:n])
+    if headers.get("transfer-encoding") == "chunked":
+        body = b""
+        while True:
+            while b"\r\n" not in rest:
+                rest += sock.recv(65536)
+            size_line, rest = rest.split(b"\r\n", 1)
+            size = int(size_line.split(b";")[0], 16)
+            while len(rest) < size + 2:
+                rest += sock.recv(65536)
+            body += rest[:size]
+            rest = rest[size + 2:]
+            if size == 0:
+                return Response(status, headers, body)
+    while True:
+        chunk = sock.recv(65536)
+        if not chunk:
+            return Response(status, headers, rest)
+        rest += chunk
+
+
+def raw(port, request, timeout=10.0):
+    """Sends `request` (bytes, sent as they are) on a new connection; returns the response."""
+    with socket.create_connection(("127.0.0.1", port), timeout=timeout) as s:
+        s.sendall(request)
+        return read_response(s, timeout)
+
+
+def request(port, method, path, body=None, headers=None, timeout=30.0):
+    """A well-formed request; `path` may hold any bytes."""
+    if isinstance(path, str):
+        path = path.encode()
+    h = {"Host": f"127.0.0.1:{port}", "Connection": "close"}
+    if body is not None:
+        if not isinstance(body, (bytes, bytearray)):
+            body = json.dumps(body).encode()
+        h["Content-Type"] = "application/json"
+        h["Content-Length"] = str(len(body))
+    h.update(headers or {})
+    head = method.encode() + b" " + path + b" HTTP/1.1\r\n"
+    for k, v in h.items():
+        if v is not None:
+            head += k.encode() + b": " + (v if isinstance(v, bytes) else v.encode()) + b"\r\n"
+    return raw(port, head + b"\r\n" + (body or b""), timeout)
+
+
+class HardeningCase(unittest.TestCase):
+    def assertErrorBody(self, r, status=None):
+        """The documented error body: {"error":{"code","message","field"}} with
+        the code of its status, valid UTF-8."""
+        if status is not None:
+            self.assertEqual(r.status, status, r.body[:300])
+        self.assertGreaterEqual(r.status, 400)
+        self.assertLess(r.status, 500, r.body[:300])
+        self.assertTrue(r.headers.get("content-type", "").startswith("application/json"), r.headers)
+        body = json.loads(r.body.decode("utf-8"))  # strict: invalid UTF-8 raises
+        err = body["error"]
+        self.assertEqual(set(err), {"code", "message", "field"})
+        self.assertIn(err["code"], ERROR_CODES[r.status], body)
+        self.assertIsInstance(err["message"], str)
+        return err
+
+
+def parallel(n, fn):
+    """Runs fn(i) on n threads; returns their results (exceptions re-raised)."""
+    out = [None] * n
+    errors = []
+
+    def body(i):
+        try:
+            out[i] = fn(i)
+        except Exception as e:  # noqa: BLE001 - collected and re-raised
+            errors.append(e)
+
+    threads = [threading.Thread(target=body, args=(i,)) for i in range(n)]
+    for t in threads:
+        t.start()
+    for t in threads:
+        t.join()
+    if errors:
+        raise errors[0]
+    return out
+
+
+def percentile(values, p):
+    v = sorted(values)
+    return v[min(len(v) - 1, int(round(p / 100.0 * (len(v) - 1))))]
+
+
+def wait_until(pred, timeout):
+    deadline = time.monotonic() + timeout
+    while time.monotonic() < deadline:
+        if pred():
+            return True
+        time.sleep(0.02)
+    return pred()
