@@ -87,9 +87,10 @@ class HostileRequests(harness.HardeningCase):
         r = harness.raw(self.server.port, b"POST /api/tunings/999/cancel HTTP/1.1\r\nHost: 127.0.0.1\r\n\r\n", 3)
         self.assertLess(time.monotonic() - t0, 1.0)
         self.assertErrorBody(r, 404)
+        # No Content-Length and no chunking: no body (RFC 9112), said at once.
         r = harness.raw(self.server.port, b"POST /api/runs HTTP/1.1\r\nHost: 127.0.0.1\r\n"
                         b"Content-Type: application/json\r\n\r\n", 3)
-        self.assertErrorBody(r, 411)
+        self.assertEqual(self.assertErrorBody(r, 400)["code"], "malformed_json")
 
     def test_half_closed_post_gets_its_answer(self):
         with socket.create_connection(("127.0.0.1", self.server.port)) as s:
@@ -97,7 +98,7 @@ class HostileRequests(harness.HardeningCase):
                       b'{"scenario":"calm","controller":"pid","overrides":{"T":2}}')
             s.shutdown(socket.SHUT_WR)
             r = harness.read_response(s, 5)
-        self.assertErrorBody(r, 411)
+        self.assertErrorBody(r, 400)
         before = harness.request(self.server.port, "GET", "/api/runs").json()["items"]
         self.assertEqual(before, [])  # refused writes store nothing
 

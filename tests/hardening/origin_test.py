@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """Cross-site writes and DNS rebinding: writes need application/json (when they
-have a body), a foreign Origin is refused, only the Host values the server
-answers to are served (--allowed-hosts adds names), and with a token the CORS
+have a body), a foreign Origin is refused, only IP literals, localhost and the
+names of --allowed-hosts are served as Host, and with a token the CORS
 preflight is refused explicitly. Usage: origin_test.py PATH/TO/vesseltune"""
 import os
 import sys
@@ -54,7 +54,7 @@ class NoToken(harness.HardeningCase):
 
     def test_only_known_hosts_are_served(self):
         port = self.server.port
-        for host in ["evil.example", f"evil.example:{port}", "127.0.0.2", f"vessel.test.evil:{port}", ""]:
+        for host in ["evil.example", f"evil.example:{port}", "rebind.example", f"vessel.test.evil:{port}", ""]:
             with self.subTest(host=host):
                 self.assertErrorBody(harness.request(port, "GET", "/api/runs", headers={"Host": host}), 403)
         for host in [f"127.0.0.1:{port}", f"localhost:{port}", "localhost", f"vessel.test:{port}", "vessel2.test:9"]:
