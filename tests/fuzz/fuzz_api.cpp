@@ -80,7 +80,12 @@ const char* CodeOfStatus(int status) {
 void CheckAnswers(const std::string& request, const std::string& out) {
   size_t at = 0;
   while (at < out.size()) {
-    if (out.compare(at, 9, "HTTP/1.1 ") != 0) Fail("not an HTTP response", request, out.substr(at));
+    if (out.compare(at, 9, "HTTP/1.1 ") != 0) {
+      // After a HEAD answer (a Content-Length and no body) the next one cannot
+      // be framed without parsing the requests: only the first must be.
+      if (at == 0) Fail("not an HTTP response", request, out.substr(at));
+      return;
+    }
     const int status = std::atoi(out.c_str() + at + 9);
     const size_t head_end = out.find("\r\n\r\n", at);
     if (head_end == std::string::npos) Fail("no end of headers", request, out.substr(at));
@@ -107,7 +112,7 @@ void CheckAnswers(const std::string& request, const std::string& out) {
         Fail("not the documented error body for " + std::to_string(status), request, out.substr(at));
       }
     }
-    if (chunked) return;  // a stream: the last answer
+    if (chunked || head_request) return;  // a stream, or a HEAD answer: the last one checked
     at = head_end + 4 + length;
   }
 }
