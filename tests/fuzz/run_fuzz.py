@@ -40,8 +40,8 @@ def main():
                 for name in os.listdir(artifacts):
                     with open(os.path.join(artifacts, name), "rb") as f:
                         print(f"  {name}: {f.read()[:400]!r}")
-    print(f"{len(ENTRIES) - len(failed)} passed, {len(failed)} failed")
     print(f"fuzz: {total} executions in all")
+    print(f"fuzz: {len(ENTRIES) - len(failed)} passed, {len(failed)} failed")
     sys.exit(1 if failed else 0)
 
 
