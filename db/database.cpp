@@ -1,5 +1,7 @@
 #include "database.h"
 
+#include "disk_reserve.h"
+
 #include <chrono>
 #include <cstdlib>
 #include <filesystem>
@@ -52,6 +54,7 @@ Database::Database(const std::string& path, const OpenOptions& options)
   if (mode != "wal") throw Error(SQLITE_ERROR, "cannot enable WAL on '" + path + "' (journal_mode is " + mode + ")");
   conn_.Exec("PRAGMA synchronous = NORMAL; PRAGMA foreign_keys = ON");
   Migrate(conn_);
+  EnsureDiskReserve(path);
 }
 
 int Database::schema_version() { return static_cast<int>(conn_.QueryInt("PRAGMA user_version")); }

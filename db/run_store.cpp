@@ -6,6 +6,7 @@
 #include <set>
 
 #include "cursor.h"
+#include "disk_reserve.h"
 #include "database.h"
 #include "decimate.h"
 
@@ -427,9 +428,20 @@ bool Database::SetRunTags(int64_t id, const std::vector<std::string>& tags) {
 }
 
 bool Database::DeleteRun(int64_t id) {
-  Transaction tx(conn_);
-  const bool deleted = conn_.RunForId("DELETE FROM runs WHERE id = ?", id) > 0;
-  tx.Commit();
+  const auto once = [&] {
+    Transaction tx(conn_);
+    const bool deleted = conn_.RunForId("DELETE FROM runs WHERE id = ?", id) > 0;
+    tx.Commit();
+    return deleted;
+  };
+  try {
+    return once();
+  } catch (const Error& e) {
+    // A full disk: deleting is how space comes back, so it must work then.
+    if ((e.code() & 0xff) != SQLITE_FULL || !ReleaseDiskReserve(path_)) throw;
+  }
+  const bool deleted = once();
+  EnsureDiskReserve(path_);
   return deleted;
 }
 
