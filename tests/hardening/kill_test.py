@@ -62,11 +62,9 @@ class KillNine(harness.HardeningCase):
                 threads.append(threading.Thread(target=comparer))
                 for t in threads:
                     t.start()
-                try:
-                    harness.request(server.port, "POST", "/api/tunings", timeout=5, body={
-                        "controller": "pid", "scenarios": ["calm"], "max_evals": 50, "seed": k, "overrides": {"T": 5}})
-                except OSError:
-                    pass
+                r = harness.request(server.port, "POST", "/api/tunings", timeout=5, body={
+                    "controller": "pid", "scenarios": [{"base": "calm", "T": 5}], "max_evals": 50, "seed": k})
+                self.assertEqual(r.status, 202, r.body)
                 time.sleep(rng.uniform(0.4, 1.5))
                 os.kill(server.pid(), signal.SIGKILL)
                 server.proc.wait()
