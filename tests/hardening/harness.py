@@ -159,7 +159,8 @@ class HardeningCase(unittest.TestCase):
         if status is not None:
             self.assertEqual(r.status, status, r.body[:300])
         self.assertGreaterEqual(r.status, 400)
-        self.assertLess(r.status, 500, r.body[:300])
+        if status != 503:  # a limit reached is the one 5xx a test may expect
+            self.assertLess(r.status, 500, r.body[:300])
         self.assertTrue(r.headers.get("content-type", "").startswith("application/json"), r.headers)
         body = json.loads(r.body.decode("utf-8"))  # strict: invalid UTF-8 raises
         err = body["error"]

@@ -30,11 +30,12 @@ class NoToken(harness.HardeningCase):
 
     def test_writes_need_json(self):
         port = self.server.port
+        n = len(self.runs())
         for ctype in ["text/plain", "application/x-www-form-urlencoded", "multipart/form-data; boundary=x", None]:
             with self.subTest(ctype=ctype):
                 r = harness.request(port, "POST", "/api/runs", body=RUN, headers={"Content-Type": ctype})
                 self.assertErrorBody(r, 415)
-        self.assertEqual(self.runs(), [])
+        self.assertEqual(len(self.runs()), n)
         r = harness.request(port, "POST", "/api/runs", body=RUN,
                             headers={"Content-Type": "application/json; charset=utf-8"})
         self.assertEqual(r.status, 201, r.body)
