@@ -4,6 +4,7 @@
 #include <cstdlib>
 #include <iostream>
 #include <pthread.h>
+#include <sys/resource.h>
 #include <thread>
 #include <unistd.h>
 
@@ -14,6 +15,7 @@
 #include "server/cli/common.h"
 #include "db/database.h"
 #include "engine/config_error.h"
+#include "server/http/admission.h"
 #include "server/http/routes/routes.h"
 #include "server/http/server.h"
 #include "server/codec/json_io.h"
@@ -31,13 +33,17 @@ std::vector<OptionSpec> ServeOptions() {
       {"port", true, false, "TCP port (default 8080; 0 = any free port, printed on stdout)"},
       {"db", true, false, "SQLite database file (default $VESSELTUNE_DB or ./data/vesseltune.db)"},
       {"web", true, false, "folder of the dashboard's static files (default: none)"},
-      {"threads", true, false, "HTTP worker threads (default 32; each open event stream holds one)"},
+      {"threads", true, false, "threads answering requests (default twice the cores, at least 4)"},
       {"token", true, false, "bearer token required for writes (default $VESSELTUNE_TOKEN; none: open)"},
       {"body-limit", true, false, "largest request body in bytes (default 1048576)"},
       {"max-steps", true, false, "step budget T/h of one POST /api/runs simulation (default 1000000)"},
-      {"max-streams", true, false, "concurrent event streams, 503 beyond (default threads/4)"},
+      {"max-streams", true, false, "concurrent event streams, each on a thread of its own, 503 beyond (default 8)"},
       {"job-workers", true, false, "tuning jobs run at once (default 1)"},
       {"keep-alive", true, false, "seconds an idle keep-alive connection stays open (default 3)"},
+      {"request-timeout", true, false, "seconds for a request's headers and body to arrive, else 408 (default 10)"},
+      {"max-connections", true, false, "open connections in all, 503 beyond (default 2048)"},
+      {"max-connections-per-address", true, false, "open connections from one client address (default 512)"},
+      {"allowed-hosts", true, false, "Host names served besides IP literals and localhost, comma-separated; * for any"},
       {"access-log", true, false, "access log: - for stderr (default), a file, or 'off'"},
   };
 }
@@ -60,6 +66,11 @@ ServerOptions ServerOptionsFromArgs(const Args& args) {
   o.job_workers = static_cast<int>(args.GetInteger("job-workers", o.job_workers));
   o.keep_alive_seconds = static_cast<int>(args.GetInteger("keep-alive", o.keep_alive_seconds));
   if (o.keep_alive_seconds < 1 || o.keep_alive_seconds > 60) throw ConfigError("--keep-alive", "must be in [1, 60]");
+  o.request_timeout_seconds = static_cast<int>(args.GetInteger("request-timeout", o.request_timeout_seconds));
+  o.max_connections = static_cast<int>(args.GetInteger("max-connections", o.max_connections));
+  o.max_connections_per_address =
+      static_cast<int>(args.GetInteger("max-connections-per-address", o.max_connections_per_address));
+  o.allowed_hosts = ParseAllowedHosts(args.Get("allowed-hosts"));
   const std::string log = args.Get("access-log", "-");
   o.access_log = log == "off" ? "" : log;
   return o;
@@ -76,6 +87,13 @@ int RunServe(int argc, char** argv) {
     return 0;
   }
   const ServerOptions options = ServerOptionsFromArgs(args);
+  // Every connection is a descriptor: the soft limit (often 1024) goes up to
+  // the hard one so that --max-connections can be reached.
+  rlimit files{};
+  if (getrlimit(RLIMIT_NOFILE, &files) == 0 && files.rlim_cur < files.rlim_max) {
+    files.rlim_cur = files.rlim_max;
+    setrlimit(RLIMIT_NOFILE, &files);
+  }
 
   // SIGTERM/SIGINT are taken by one thread with sigwait: blocked here before
   // any other thread exists, so every thread inherits the mask.

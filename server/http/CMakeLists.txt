@@ -2,6 +2,8 @@
 # helpers, server-sent events, static files, metrics, the access log.
 add_library(vesseltune_http STATIC
   access_log.cpp access_log.h
+  admission.cpp admission.h
+  connections.cpp connections.h
   context.h
   errors.cpp errors.h
   http_lib.h

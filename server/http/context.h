@@ -6,6 +6,9 @@
 #include <cstddef>
 #include <memory>
 #include <string>
+#include <thread>
+#include <vector>
+#include <algorithm>
 
 #include "server/http/http_lib.h"
 
@@ -18,19 +21,26 @@
 
 namespace vt {
 
+/// Four per core, at least 8: requests also wait on SQLite and the disk.
+inline int DefaultThreads() { return std::max(8, 4 * static_cast<int>(std::thread::hardware_concurrency())); }
+
 struct ServerOptions {
   std::string host{"127.0.0.1"};
   int port{8080};                     ///< 0: any free port
   std::string db_path{db::kDefaultPath};
   std::string web_dir;                ///< empty: no dashboard
-  int threads{32};                    ///< HTTP worker threads (each open SSE stream holds one)
+  int threads{DefaultThreads()};      ///< threads answering requests (event streams have their own)
   std::string token;                  ///< non-empty: writes need "Authorization: Bearer TOKEN"
   size_t body_limit{1 << 20};         ///< bytes; larger bodies are 413
   long max_steps{1'000'000};          ///< step budget (T / h) of one POST /api/runs simulation
-  int max_streams{0};                 ///< concurrent SSE streams (503 beyond); 0: threads / 4
+  int max_streams{8};                 ///< concurrent SSE streams (503 beyond), each on a thread of its own
   int job_workers{1};                 ///< tuning jobs run at once
   int max_queued_jobs{16};            ///< jobs waiting beyond that are 503
   int keep_alive_seconds{3};          ///< idle keep-alive connections close after this
+  int request_timeout_seconds{10};    ///< a request's headers and body must arrive within this (else 408)
+  int max_connections{2048};          ///< open connections in all (503 beyond)
+  int max_connections_per_address{512};
+  std::vector<std::string> allowed_hosts;  ///< Host names served besides IP literals and localhost
   int heartbeat_ms{10'000};           ///< SSE comment line when no event came for this long
   std::string access_log{"-"};        ///< "-": stderr; "": none; else a file appended to
 };

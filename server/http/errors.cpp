@@ -7,11 +7,18 @@ int HttpStatus(ErrorCode code) {
     case ErrorCode::kMalformedJson: return 400;
     case ErrorCode::kBadRequest: return 400;
     case ErrorCode::kUnauthorized: return 401;
+    case ErrorCode::kForbidden: return 403;
     case ErrorCode::kNotFound: return 404;
     case ErrorCode::kMethodNotAllowed: return 405;
+    case ErrorCode::kRequestTimeout: return 408;
     case ErrorCode::kConflict: return 409;
+    case ErrorCode::kLengthRequired: return 411;
     case ErrorCode::kPayloadTooLarge: return 413;
+    case ErrorCode::kUriTooLong: return 414;
+    case ErrorCode::kUnsupportedMediaType: return 415;
+    case ErrorCode::kRangeNotSatisfiable: return 416;
     case ErrorCode::kInvalidField: return 422;
+    case ErrorCode::kHeaderTooLarge: return 431;
     case ErrorCode::kInternal: return 500;
     case ErrorCode::kNotImplemented: return 501;
     case ErrorCode::kUnavailable: return 503;
@@ -24,11 +31,18 @@ const char* ErrorCodeName(ErrorCode code) {
     case ErrorCode::kMalformedJson: return "malformed_json";
     case ErrorCode::kBadRequest: return "bad_request";
     case ErrorCode::kUnauthorized: return "unauthorized";
+    case ErrorCode::kForbidden: return "forbidden";
     case ErrorCode::kNotFound: return "not_found";
     case ErrorCode::kMethodNotAllowed: return "method_not_allowed";
+    case ErrorCode::kRequestTimeout: return "request_timeout";
     case ErrorCode::kConflict: return "conflict";
+    case ErrorCode::kLengthRequired: return "length_required";
     case ErrorCode::kPayloadTooLarge: return "payload_too_large";
+    case ErrorCode::kUriTooLong: return "uri_too_long";
+    case ErrorCode::kUnsupportedMediaType: return "unsupported_media_type";
+    case ErrorCode::kRangeNotSatisfiable: return "range_not_satisfiable";
     case ErrorCode::kInvalidField: return "invalid_field";
+    case ErrorCode::kHeaderTooLarge: return "header_too_large";
     case ErrorCode::kInternal: return "internal";
     case ErrorCode::kNotImplemented: return "not_implemented";
     case ErrorCode::kUnavailable: return "unavailable";
@@ -44,9 +58,65 @@ nlohmann::json ErrorBody(ErrorCode code, const std::string& message, const std::
   return {{"error", error}};
 }
 
+std::string Printable(const std::string& text, size_t max_bytes) {
+  static const char* hex = "0123456789ABCDEF";
+  std::string out;
+  const auto* s = reinterpret_cast<const unsigned char*>(text.data());
+  const size_t n = text.size();
+  for (size_t i = 0; i < n && out.size() < max_bytes;) {
+    // Length of the UTF-8 sequence starting at s[i], 0 when it is not one
+    // (overlong forms, surrogates and code points past U+10FFFF included).
+    size_t len = 0;
+    const unsigned char c = s[i];
+    if (c >= 0x20 && c < 0x7F) len = 1;
+    else if (c >= 0xC2 && c <= 0xDF) len = 2;
+    else if (c >= 0xE0 && c <= 0xEF) len = 3;
+    else if (c >= 0xF0 && c <= 0xF4) len = 4;
+    bool ok = len > 0 && i + len <= n;
+    for (size_t k = 1; ok && k < len; ++k) ok = (s[i + k] & 0xC0) == 0x80;
+    if (ok && len == 3) {
+      ok = !(c == 0xE0 && s[i + 1] < 0xA0) && !(c == 0xED && s[i + 1] >= 0xA0);
+    }
+    if (ok && len == 4) ok = !(c == 0xF0 && s[i + 1] < 0x90) && !(c == 0xF4 && s[i + 1] >= 0x90);
+    if (ok) {
+      out.append(text, i, len);
+      i += len;
+    } else {
+      out += "\\x";
+      out += hex[c >> 4];
+      out += hex[c & 15];
+      i += 1;
+    }
+  }
+  if (out.size() >= max_bytes && text.size() > max_bytes) out += "...";
+  return out;
+}
+
+ErrorCode CodeForStatus(int status) {
+  switch (status) {
+    case 400: return ErrorCode::kBadRequest;
+    case 401: return ErrorCode::kUnauthorized;
+    case 403: return ErrorCode::kForbidden;
+    case 404: return ErrorCode::kNotFound;
+    case 405: return ErrorCode::kMethodNotAllowed;
+    case 408: return ErrorCode::kRequestTimeout;
+    case 409: return ErrorCode::kConflict;
+    case 411: return ErrorCode::kLengthRequired;
+    case 413: return ErrorCode::kPayloadTooLarge;
+    case 414: return ErrorCode::kUriTooLong;
+    case 415: return ErrorCode::kUnsupportedMediaType;
+    case 416: return ErrorCode::kRangeNotSatisfiable;
+    case 422: return ErrorCode::kInvalidField;
+    case 431: return ErrorCode::kHeaderTooLarge;
+    case 501: return ErrorCode::kNotImplemented;
+    case 503: return ErrorCode::kUnavailable;
+    default: return status < 500 ? ErrorCode::kBadRequest : ErrorCode::kInternal;
+  }
+}
+
 void SendError(httplib::Response& res, ErrorCode code, const std::string& message, const std::string& field) {
   res.status = HttpStatus(code);
-  res.set_content(ErrorBody(code, message, field).dump(), "application/json");
+  res.set_content(ErrorBody(code, Printable(message), Printable(field)).dump(), "application/json");
 }
 
 }  // namespace vt

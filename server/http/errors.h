@@ -16,11 +16,18 @@ enum class ErrorCode {
   kMalformedJson,     ///< 400: the body is not JSON (NaN/Infinity literals included)
   kBadRequest,        ///< 400: a query string or path value that cannot be parsed
   kUnauthorized,      ///< 401: a write without the configured bearer token
+  kForbidden,         ///< 403: a Host the server does not answer to, a foreign Origin, a CORS preflight
   kNotFound,          ///< 404
   kMethodNotAllowed,  ///< 405
+  kRequestTimeout,    ///< 408: the request did not arrive within the request timeout
   kConflict,          ///< 409: the resource is not in a state that allows this
+  kLengthRequired,    ///< 411: a chunked request body (Content-Length is required)
   kPayloadTooLarge,   ///< 413: the body is over the limit
+  kUriTooLong,        ///< 414: the request line is over 8 KiB
+  kUnsupportedMediaType,  ///< 415: a body that is not application/json, or compressed
+  kRangeNotSatisfiable,   ///< 416: a Range header that cannot be parsed
   kInvalidField,      ///< 422: valid JSON, invalid value (names the field)
+  kHeaderTooLarge,    ///< 431: too many or too long header lines
   kInternal,          ///< 500: a bug, logged
   kNotImplemented,    ///< 501: the feature is not built in
   kUnavailable,       ///< 503: a limit (streams, queued jobs) is reached or the server is stopping
@@ -43,7 +50,15 @@ class ApiError : public std::runtime_error {
 };
 
 nlohmann::json ErrorBody(ErrorCode code, const std::string& message, const std::string& field = "");
-/// Sets the status and the JSON error body on `res`.
+/// `text` fit for an error message or a log line: valid UTF-8 kept, any other
+/// byte and every control character written as \xNN, at most `max_bytes`.
+std::string Printable(const std::string& text, size_t max_bytes = 1024);
+
+/// The error code the library's own status `status` is answered with.
+ErrorCode CodeForStatus(int status);
+
+/// Sets the status and the JSON error body on `res`. Never throws on any
+/// message bytes: message and field go through Printable().
 void SendError(httplib::Response& res, ErrorCode code, const std::string& message, const std::string& field = "");
 
 }  // namespace vt

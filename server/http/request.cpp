@@ -28,7 +28,10 @@ json ParseJsonObjectBody(const httplib::Request& req) {
       if (depth > kMaxJsonDepth) throw TooDeep{};
       return true;
     });
-  } catch (const json::parse_error& e) {
+  } catch (const json::out_of_range&) {
+    // 1e400 and the like: JSON allows the text, no double holds the value.
+    throw ApiError(ErrorCode::kMalformedJson, "the body holds a number out of the range of a double");
+  } catch (const json::exception& e) {
     throw ApiError(ErrorCode::kMalformedJson, std::string("the body is not valid JSON: ") + e.what());
   } catch (const TooDeep&) {
     throw ApiError(ErrorCode::kMalformedJson,

@@ -9,8 +9,12 @@
 
 #include "server/http/http_lib.h"
 
+#include <nlohmann/json.hpp>
+
 #include "db/errors.h"
 #include "engine/config_error.h"
+#include "server/http/admission.h"
+#include "server/http/connections.h"
 #include "server/http/errors.h"
 #include "server/http/request.h"
 #include "server/jobs/job_error.h"
@@ -27,36 +31,11 @@ struct RequestTrace {
 };
 thread_local RequestTrace t_trace;
 
-bool IsWrite(const std::string& method) {
-  return method == "POST" || method == "PUT" || method == "PATCH" || method == "DELETE";
-}
-
-/// Compares in time independent of where the strings differ.
-bool TokenMatches(const std::string& expected, const Request& req) {
-  const std::string header = req.get_header_value("Authorization");
-  const std::string prefix = "Bearer ";
-  if (header.compare(0, prefix.size(), prefix) != 0) return false;
-  const std::string given = header.substr(prefix.size());
-  unsigned diff = given.size() == expected.size() ? 0u : 1u;
-  for (size_t i = 0; i < expected.size(); ++i) {
-    diff |= static_cast<unsigned char>(expected[i]) ^ static_cast<unsigned char>(i < given.size() ? given[i] : 0);
-  }
-  return diff == 0;
-}
-
-ErrorCode CodeForStatus(int status) {
-  switch (status) {
-    case 400: return ErrorCode::kBadRequest;
-    case 401: return ErrorCode::kUnauthorized;
-    case 404: return ErrorCode::kNotFound;
-    case 405: return ErrorCode::kMethodNotAllowed;
-    case 409: return ErrorCode::kConflict;
-    case 413: return ErrorCode::kPayloadTooLarge;
-    case 422: return ErrorCode::kInvalidField;
-    case 501: return ErrorCode::kNotImplemented;
-    case 503: return ErrorCode::kUnavailable;
-    default: return ErrorCode::kInternal;
-  }
+/// One JSON object per line on stderr, like the access log: a request's path
+/// can hold any byte, and a newline in it must not start a line of its own.
+void LogServerError(const Request& req, const std::string& what) {
+  const nlohmann::ordered_json line = {{"level", "error"}, {"method", req.method}, {"path", req.path}, {"error", what}};
+  std::cerr << line.dump(-1, ' ', false, nlohmann::ordered_json::error_handler_t::replace) + "\n" << std::flush;
 }
 
 std::string DefaultMessage(int status, const Request& req, size_t body_limit) {
@@ -64,6 +43,8 @@ std::string DefaultMessage(int status, const Request& req, size_t body_limit) {
     case 404: return "no route for " + req.method + " " + req.path;
     case 413: return "the body is over the limit of " + std::to_string(body_limit) + " bytes";
     case 400: return "the request could not be parsed";
+    case 414: return "the request line is over 8 KiB";
+    case 416: return "the Range header cannot be parsed";
     default: return "HTTP error " + std::to_string(status);
   }
 }
@@ -82,9 +63,6 @@ ErrorCode JobErrorCode(JobError::Kind kind) {
 void Dispatch(ApiContext& ctx, const Route& route, const Request& req, Response& res) {
   t_trace.route = route.pattern;
   try {
-    if (IsWrite(req.method) && !ctx.options.token.empty() && !TokenMatches(ctx.options.token, req)) {
-      throw ApiError(ErrorCode::kUnauthorized, "writes need the header 'Authorization: Bearer TOKEN'", "Authorization");
-    }
     route.handler(ctx, req, res);
   } catch (const ApiError& e) {
     SendError(res, e.code(), e.what(), e.field());
@@ -95,10 +73,17 @@ void Dispatch(ApiContext& ctx, const Route& route, const Request& req, Response&
   } catch (const db::FieldError& e) {
     SendError(res, ErrorCode::kBadRequest, e.message(), e.field());
   } catch (const db::Error& e) {
-    std::cerr << "vesseltune serve: database error on " << req.method << " " << req.path << ": " << e.what() << "\n";
+    LogServerError(req, std::string("database: ") + e.what());
     SendError(res, ErrorCode::kUnavailable, "the database is busy or failed; retry later");
+  } catch (const nlohmann::json::exception& e) {
+    // A JSON value of the wrong type or out of range where a handler reads one.
+    SendError(res, ErrorCode::kInvalidField, std::string("a value of the body is invalid: ") + e.what());
+  } catch (const std::out_of_range& e) {
+    SendError(res, ErrorCode::kBadRequest, "a number is out of range");
+  } catch (const std::invalid_argument& e) {
+    SendError(res, ErrorCode::kBadRequest, "a value cannot be parsed");
   } catch (const std::exception& e) {
-    std::cerr << "vesseltune serve: internal error on " << req.method << " " << req.path << ": " << e.what() << "\n";
+    LogServerError(req, e.what());
     SendError(res, ErrorCode::kInternal, "internal error (logged on the server)");
   }
 }
@@ -116,8 +101,15 @@ void ValidateOptions(const ServerOptions& o) {
   if (o.max_steps < 1 || o.max_steps > kMaxSteps) {
     throw ConfigError("--max-steps", "must be in [1, " + std::to_string(kMaxSteps) + "]");
   }
-  if (o.max_streams < 0 || o.max_streams >= o.threads) {
-    throw ConfigError("--max-streams", "must be below --threads so that API calls keep threads");
+  if (o.max_streams < 1 || o.max_streams > 256) throw ConfigError("--max-streams", "must be in [1, 256]");
+  if (o.request_timeout_seconds < 1 || o.request_timeout_seconds > 300) {
+    throw ConfigError("--request-timeout", "must be in [1, 300] seconds");
+  }
+  if (o.max_connections < 16 || o.max_connections > 100'000) {
+    throw ConfigError("--max-connections", "must be in [16, 100000]");
+  }
+  if (o.max_connections_per_address < 1 || o.max_connections_per_address > o.max_connections) {
+    throw ConfigError("--max-connections-per-address", "must be in [1, --max-connections]");
   }
   if (o.job_workers < 1 || o.job_workers > 64) throw ConfigError("--job-workers", "must be in [1, 64]");
 }
@@ -127,13 +119,27 @@ ServerOptions Validated(ServerOptions o) {
   return o;
 }
 
+ConnectionLimits LimitsOf(const ServerOptions& o) {
+  ConnectionLimits l;
+  l.workers = o.threads;
+  // Event streams hold a thread each for their whole life: they get threads
+  // of their own (the stream slots cap them), so requests keep o.threads.
+  l.stream_workers = o.max_streams;
+  l.max_connections = o.max_connections;
+  l.max_per_address = o.max_connections_per_address;
+  l.max_idle = o.max_connections / 2;
+  l.request_timeout_ms = o.request_timeout_seconds * 1000;
+  l.keep_alive_ms = o.keep_alive_seconds * 1000;
+  return l;
+}
+
 }  // namespace
 
 ApiContext::ApiContext(ServerOptions o)
     : options(Validated(std::move(o))),
       db(options.db_path),
       jobs(options.job_workers, options.max_queued_jobs),
-      streams(options.max_streams > 0 ? options.max_streams : std::max(1, options.threads / 4)),
+      streams(options.max_streams),
       access_log(options.access_log) {
   if (!options.web_dir.empty()) web = std::make_unique<StaticFiles>(options.web_dir);
   // Opens this thread's connection: the migration runs and a bad file fails here, before binding.
@@ -158,17 +164,8 @@ ApiContext::ApiContext(ServerOptions o)
 
 ApiServer::ApiServer(ServerOptions options, RouteTable routes)
     : options_(options), routes_(std::move(routes)), context_(std::make_unique<ApiContext>(std::move(options))),
-      http_(std::make_unique<httplib::Server>()) {
-  const int threads = options_.threads;
-  http_->new_task_queue = [threads] { return new httplib::ThreadPool(static_cast<size_t>(threads)); };
+      http_(std::make_unique<ConnectionServer>(LimitsOf(options_))) {
   http_->set_payload_max_length(options_.body_limit);
-  // The library's defaults (5 requests per connection, 5 s) would reconnect a
-  // dashboard constantly; idle connections still close quickly because each
-  // holds a worker thread and a stop waits for them.
-  http_->set_keep_alive_max_count(100'000);
-  http_->set_keep_alive_timeout(options_.keep_alive_seconds);
-  http_->set_read_timeout(5);
-  http_->set_write_timeout(5);
   http_->set_tcp_nodelay(true);
   InstallHooks();
   RegisterRoutes();
@@ -230,34 +227,67 @@ void DropBrotli(Request& req) {
   }
 }
 
+/// The request's metrics and access-log line (the logger hook runs on the
+/// request's thread, after the answer).
+void LogRequest(ApiContext& ctx, const Request& req, const Response& res) {
+  using namespace std::chrono;
+  const double seconds = t_trace.active ? duration<double>(steady_clock::now() - t_trace.start).count() : 0.0;
+  const char* route = t_trace.active ? t_trace.route : "unparsed";
+  t_trace.active = false;
+  ctx.metrics.CountRequest(req.method, route, res.status, seconds);
+  ctx.access_log.Write({req.method, req.path, route, res.status, seconds * 1e3, res.body.size()});
+}
+
 }  // namespace
 
 void ApiServer::InstallHooks() {
   ApiContext* ctx = context_.get();
-  http_->set_pre_routing_handler([](const Request& req, Response&) {
+  // The library runs the hooks below outside its own try block (and the
+  // pre-routing hook before the body is read): each is its own barrier, so
+  // nothing a request holds can end the process.
+  const AdmissionRules rules{ctx->options.token, ctx->options.body_limit, ctx->options.allowed_hosts};
+  http_->set_pre_routing_handler([rules](const Request& req, Response& res) {
     t_trace = {std::chrono::steady_clock::now(), "unmatched", true};
-    DropBrotli(const_cast<Request&>(req));
-    return httplib::Server::HandlerResponse::Unhandled;
+    try {
+      // The request is the library's own non-const object, only handed to the hook as const.
+      Request& mutable_req = const_cast<Request&>(req);
+      DropBrotli(mutable_req);
+      if (AdmitRequest(rules, mutable_req, res)) return httplib::Server::HandlerResponse::Unhandled;
+      t_trace.route = "refused";
+    } catch (const std::exception& e) {
+      LogServerError(req, e.what());
+      SendError(res, ErrorCode::kInternal, "internal error (logged on the server)");
+    }
+    return httplib::Server::HandlerResponse::Handled;
   });
   // Responses the library makes itself (404 without a route, 413, 400) get the
   // same JSON error body as ours; bodies already set are left alone.
+  // The library's own statuses (414, 416, 400, 404 without a route) keep
+  // their code; SendError would set the status of the error code, which for a
+  // status without its own code is not the same.
   http_->set_error_handler(httplib::Server::HandlerWithResponse([ctx](const Request& req, Response& res) {
+    // An error answer is never cut into the ranges a client asked for.
+    const_cast<Request&>(req).ranges.clear();
     if (!res.body.empty()) return httplib::Server::HandlerResponse::Unhandled;
-    SendError(res, CodeForStatus(res.status), DefaultMessage(res.status, req, ctx->options.body_limit));
+    const int status = res.status;
+    try {
+      SendError(res, CodeForStatus(status), DefaultMessage(status, req, ctx->options.body_limit));
+    } catch (const std::exception&) {
+      res.set_content(R"({"error":{"code":"internal","message":"internal error","field":null}})", "application/json");
+    }
+    res.status = status;
     return httplib::Server::HandlerResponse::Handled;
   }));
   http_->set_exception_handler([](const Request& req, Response& res, std::exception_ptr) {
-    std::cerr << "vesseltune serve: uncaught exception on " << req.method << " " << req.path << "\n";
+    LogServerError(req, "uncaught exception");
     SendError(res, ErrorCode::kInternal, "internal error (logged on the server)");
   });
   http_->set_logger([ctx](const Request& req, const Response& res) {
-    using namespace std::chrono;
-    const double seconds =
-        t_trace.active ? duration<double>(steady_clock::now() - t_trace.start).count() : 0.0;
-    const char* route = t_trace.active ? t_trace.route : "unparsed";
-    t_trace.active = false;
-    ctx->metrics.CountRequest(req.method, route, res.status, seconds);
-    ctx->access_log.Write({req.method, req.path, route, res.status, seconds * 1e3, res.body.size()});
+    try {
+      LogRequest(*ctx, req, res);
+    } catch (const std::exception&) {
+      // The answer is already sent; a log line that cannot be made is dropped.
+    }
   });
 }
 
@@ -269,6 +299,7 @@ int ApiServer::Bind() {
     port_ = http_->bind_to_port(options_.host, options_.port) ? options_.port : -1;
   }
   if (port_ <= 0) throw ConfigError("--port", "cannot listen on " + where + " (in use, or not an address of this host)");
+  http_->RaiseListenBacklog(1024);
   return port_;
 }
 

@@ -19,11 +19,9 @@
 #include "server/http/context.h"
 #include "server/http/route.h"
 
-namespace httplib {
-class Server;
-}
-
 namespace vt {
+
+class ConnectionServer;
 
 class ApiServer {
  public:
@@ -44,6 +42,8 @@ class ApiServer {
 
   int port() const { return port_; }
   ApiContext& context() { return *context_; }
+  /// The transport: requests can be answered from any stream (the fuzz harness).
+  ConnectionServer& transport() { return *http_; }
 
  private:
   void RegisterRoutes();
@@ -52,7 +52,7 @@ class ApiServer {
   ServerOptions options_;
   RouteTable routes_;
   std::unique_ptr<ApiContext> context_;
-  std::unique_ptr<httplib::Server> http_;
+  std::unique_ptr<ConnectionServer> http_;
   std::atomic<bool> listening_{false};
   int port_{-1};
 };

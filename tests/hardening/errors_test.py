@@ -81,6 +81,15 @@ class HostileRequests(harness.HardeningCase):
         self.assertErrorBody(harness.request(port, "GET", "/api/openapi.yaml", headers={"Range": "bytes=x-y"}), 416)
         self.assertErrorBody(harness.raw(port, b"GARBAGE\r\n\r\n"), 400)
 
+    def test_error_answers_are_never_cut_into_ranges(self):
+        # Found by fuzz_http: a refused request still had its ranges applied.
+        for headers in [{"Host": "rebind.example", "Range": "bytes=0-1,2-3"}, {"Range": "bytes=0-5"}]:
+            r = harness.request(self.server.port, "GET", "/api/runs/999/series", headers=headers)
+            self.assertNotIn("multipart", r.headers.get("content-type", ""))
+            self.assertErrorBody(r)
+        r = harness.request(self.server.port, "GET", "/nothing-here.js", headers={"Range": "bytes=0-3"})
+        self.assertErrorBody(r, 404)
+
     def test_post_without_content_length_is_answered_at_once(self):
         # As docs/api.md shows cancel: curl -X POST sends no Content-Length.
         t0 = time.monotonic()

@@ -1,5 +1,8 @@
 // The service itself: health, metrics, the API description and the
 // dashboard's static files.
+#include <sys/statvfs.h>
+#include <unistd.h>
+
 #include <chrono>
 
 #include "server/http/errors.h"
@@ -10,16 +13,35 @@
 
 namespace vt {
 
+namespace {
+
+std::string DatabaseDiskState(const std::string& path) {
+  const size_t slash = path.find_last_of('/');
+  const std::string dir = slash == std::string::npos ? "." : slash == 0 ? "/" : path.substr(0, slash);
+  struct statvfs fs {};
+  if (statvfs(dir.c_str(), &fs) != 0) return "unavailable";
+  // SQLite writes its journal beside the file: the folder must be writable too.
+  if ((fs.f_flag & ST_RDONLY) != 0 || access(path.c_str(), W_OK) != 0 || access(dir.c_str(), W_OK) != 0) {
+    return "read-only";
+  }
+  if (static_cast<unsigned long long>(fs.f_bavail) * fs.f_frsize < (1ull << 20)) return "full";
+  return "ok";
+}
+
+}  // namespace
+
 void HandleHealth(ApiContext& ctx, const Request&, Response& res) {
   // PRAGMA user_version proves the connection and the file answer; a full
   // quick_check would read the whole file on every container health probe.
-  json body = {{"status", "ok"}, {"version", EngineVersion()}, {"db", "ok"}};
+  // "db" says what a client can act on, never the file's path: ok, read-only,
+  // full (under 1 MiB left beside it) or unavailable (the details are logged).
+  json body = {{"status", "ok"}, {"version", EngineVersion()}, {"db", DatabaseDiskState(ctx.options.db_path)}};
   try {
     body["schema_version"] = ctx.db.Get().schema_version();
   } catch (const std::exception& e) {
-    body["status"] = "degraded";
-    body["db"] = e.what();
+    body["db"] = "unavailable";
   }
+  if (body["db"] != "ok") body["status"] = "degraded";
   body["uptime_s"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - ctx.started).count();
   body["stopping"] = ctx.stopping.load();
   SendJson(res, body, body["status"] == "ok" ? 200 : 503);

@@ -3,6 +3,8 @@
 #include <chrono>
 
 #include "db/errors.h"
+#include "engine/config_error.h"
+#include "engine/scenario.h"
 #include "server/http/errors.h"
 #include "server/http/routes/routes.h"
 #include "server/http/request.h"
@@ -68,6 +70,15 @@ void HandleCreateTuning(ApiContext& ctx, const Request& req, Response& res) {
   const std::string label = LabelFromJson(body.value("label", json()), "label");
   body.erase("label");
   const TuningSpec spec = TuningSpecFromJson(body);
+  // Every evaluation simulates each scenario: each obeys the runs' step budget.
+  for (size_t i = 0; i < spec.scenarios.size(); ++i) {
+    const long steps = StepCount(spec.scenarios[i]);
+    if (steps > ctx.options.max_steps) {
+      throw ConfigError("scenarios[" + std::to_string(i) + "].T",
+                        "T / h = " + std::to_string(steps) + " steps is over this server's budget of " +
+                            std::to_string(ctx.options.max_steps) + " steps per run");
+    }
+  }
   const int64_t id = SubmitTuningJob({ctx.db, ctx.jobs}, spec, label);
   res.set_header("Location", "/api/tunings/" + std::to_string(id));
   SendJson(res, JobJson(RequireJob(ctx, id)), 202);

@@ -107,17 +107,15 @@ std::vector<std::string> ParseAllowedHosts(const std::string& list) {
 }
 
 bool AdmitRequest(const AdmissionRules& rules, httplib::Request& req, httplib::Response& res) {
+  // First, so that a refusal below is not cut into ranges either. Static
+  // files: the whole file instead of a multipart answer.
+  if (IsApiPath(req.path) || req.ranges.size() > 1) req.ranges.clear();
   if (!HostAllowed(rules.allowed_hosts, req.get_header_value("Host"))) {
     return Refuse(res, ErrorCode::kForbidden,
                   "this server does not answer to that Host (add the name to --allowed-hosts)", "Host");
   }
   if (req.method == "OPTIONS") {
     return Refuse(res, ErrorCode::kForbidden, "cross-origin requests are not served: the API sends no CORS headers");
-  }
-  if (IsApiPath(req.path)) {
-    req.ranges.clear();
-  } else if (req.ranges.size() > 1) {
-    req.ranges.clear();  // the whole file instead of a multipart answer
   }
   if (!IsWrite(req.method)) return true;
 
