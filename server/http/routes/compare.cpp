@@ -1,10 +1,11 @@
 // Comparisons: several controllers on one scenario. Every controller's
 // configuration is validated before the first simulation, so a bad request
-// stores nothing; the runs and then the comparison are stored.
+// stores nothing; the runs and the comparison are stored in one transaction.
 #include <algorithm>
 #include <limits>
 #include <set>
 
+#include "db/sqlite.h"
 #include "engine/config_error.h"
 #include "engine/controller_registry.h"
 #include "server/http/errors.h"
@@ -101,16 +102,23 @@ void HandleCompare(ApiContext& ctx, const Request& req, Response& res) {
   const std::vector<std::string> tags = TagsFromJson(body.value("tags", json()), "tags");
   const std::string label = LabelFromJson(body.value("label", json()), "label");
 
-  db::Database& database = ctx.db.Get();
-  std::vector<int64_t> run_ids;
+  std::vector<SimResult> results;
   for (const ControllerConfig& c : configs) {
     auto controller = MakeController(c);
-    const SimResult result = Simulate(scenario, *controller, sim);
-    ctx.metrics.CountSimulation(result.metrics.steps, result.metrics.wall_ms / 1e3);
-    run_ids.push_back(StoreSimulation(database, scenario, c, result, tags, label));
+    results.push_back(Simulate(scenario, *controller, sim));
+    ctx.metrics.CountSimulation(results.back().metrics.steps, results.back().metrics.wall_ms / 1e3);
+  }
+  // The runs and their comparison are stored together or not at all (the
+  // simulations ran before, so the write lock is held only for the writes).
+  db::Database& database = ctx.db.Get();
+  db::Transaction tx(database.connection());
+  std::vector<int64_t> run_ids;
+  for (size_t i = 0; i < configs.size(); ++i) {
+    run_ids.push_back(StoreSimulation(database, scenario, configs[i], results[i], tags, label));
   }
   json spec = {{"scenario", scenario.name}, {"controllers", names}, {"params", params}};
   const int64_t id = database.InsertComparison(label, spec.dump(), run_ids);
+  tx.Commit();
   res.set_header("Location", "/api/comparisons/" + std::to_string(id));
   SendJson(res, ComparisonJson(database, *database.GetComparison(id)), 201);
 }
