@@ -1,8 +1,12 @@
 #pragma once
 /// The simulated ("true") plant: the vessel of eqs. (1)-(2) with unmodeled
-/// dynamics and disturbance applied at acceleration level (SPEC section 3):
+/// dynamics and disturbance applied at acceleration level:
 ///   eta_dot = J(psi) nu
-///   nu_dot  = F1(nu) + M^-1 tau + theta F1(nu) + M^-1 b(t)
+///   nu_dot  = F1(nu_r) + M^-1 tau + theta F1(nu_r) + M^-1 b(t) + [r v_c, -r u_c, 0]
+/// nu is the velocity over ground; nu_r = nu - nu_c the velocity through the
+/// water, nu_c = J(psi)^T [V_c cos beta_c, V_c sin beta_c, 0] the irrotational
+/// constant current in the body frame, whose body-frame derivative is the last
+/// term (Fossen 2021, eqs. 10.138-10.140). Without current nu_r = nu.
 /// The paper's eq. (3) writes Xi = theta M^-1 F1; its eq. (45) uses theta F1,
 /// which is what this does (docs/model.md).
 #include "disturbance.h"
@@ -24,6 +28,9 @@ struct Plant {
 Vec3 UnmodeledDynamics(const Plant& plant, const Vec3& nu);
 /// The true disturbance d = M^-1 b (acceleration level), given b.
 Vec3 DisturbanceAcceleration(const Plant& plant, const Vec3& b);
+/// The current's part of the true lumped disturbance at (psi, nu): everything
+/// nu_dot has beyond F1(nu) + theta F1(nu) + M^-1 (tau + b); zero without current.
+Vec3 CurrentAcceleration(const Plant& plant, double psi, const Vec3& nu);
 
 /// xdot = f(x, tau, b): b is passed in so that callers can evaluate b(t) once per stage time.
 PlantState CalcDerivatives(const Plant& plant, const PlantState& x, const Vec3& tau, const Vec3& b);

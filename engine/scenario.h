@@ -2,7 +2,10 @@
 /// A scenario bundles everything but the controller: vessel, reference,
 /// disturbance, theta, initial state, actuator limits, horizon T and step h.
 /// `paper-case1` and `paper-case2` are the paper's study with the stand-ins
-/// of shared/paper/STUDY.md; `calm` is the same without any uncertainty.
+/// of shared/paper/STUDY.md; `calm` is the same without any uncertainty; the
+/// others put the other vessels on the other references (docs/scenarios.md).
+/// Every field is plain data, so that ensembles can perturb copies.
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -19,7 +22,9 @@ inline constexpr long kMaxSteps = 10'000'000;
 struct Scenario {
   std::string name;
   std::string description;
-  VesselParams vessel;
+  VesselParams vessel;  ///< the plant
+  /// The model the controller is given; empty = the plant's own (no model error).
+  std::optional<VesselParams> controller_vessel;
   ReferenceSpec reference;
   DisturbanceSpec disturbance;
   Vec3 theta{Vec3::Zero()};
@@ -38,6 +43,8 @@ std::vector<std::string> ScenarioNames();
 Scenario FindScenario(const std::string& name);
 /// Throws ConfigError naming the field for anything the simulator cannot run.
 void ValidateScenario(const Scenario& s);
+/// The controller's model: controller_vessel, or the plant's vessel.
+const VesselParams& ControllerModel(const Scenario& s);
 /// Number of plant steps round(T / h).
 long StepCount(const Scenario& s);
 

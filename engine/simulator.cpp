@@ -41,6 +41,7 @@ SimResult Simulate(const Scenario& scenario, Controller& controller, const SimOp
   const double h = scenario.h;
   const Plant plant{scenario.vessel, scenario.theta, scenario.disturbance};
   const Mat3 m_inv = MassMatrix(scenario.vessel).inverse();
+  const bool has_current = scenario.disturbance.current.speed != 0.0;
 
   SimResult result;
   const size_t every = static_cast<size_t>(options.record_every);
@@ -49,7 +50,7 @@ SimResult Simulate(const Scenario& scenario, Controller& controller, const SimOp
   PlantState x;
   x << scenario.eta0, scenario.nu0;
   ControllerContext ctx;
-  ctx.model = scenario.vessel;
+  ctx.model = ControllerModel(scenario);
   ctx.tau_max = scenario.tau_max;
   ctx.tau_min = scenario.tau_min;
   ctx.h = h;
@@ -60,7 +61,7 @@ SimResult Simulate(const Scenario& scenario, Controller& controller, const SimOp
   controller.Reset(ctx);
 
   const ReferenceGenerator reference(scenario.reference);
-  const DisturbanceGenerator disturbance(scenario.disturbance, h);
+  const DisturbanceGenerator disturbance(scenario.disturbance, h, scenario.T);
   MetricsAccumulator acc(scenario.settle_time);
   size_t recorded = 0;
 
@@ -91,7 +92,12 @@ SimResult Simulate(const Scenario& scenario, Controller& controller, const SimOp
       Store(rec, i, kUc, tel.nu_command);
       Store(rec, i, kTauO1, tau_o);
       Store(rec, i, kTau1, tau);
-      Store(rec, i, kD1, m_inv * b.start);
+      // The true lumped disturbance the controller faces: M^-1 b, plus the current's effect when there is one.
+      if (has_current) {
+        Store(rec, i, kD1, m_inv * b.start + CurrentAcceleration(plant, in.eta(2), in.nu));
+      } else {
+        Store(rec, i, kD1, m_inv * b.start);
+      }
       Store(rec, i, kDhat1, tel.disturbance_estimate);
       Store(rec, i, kXi1, UnmodeledDynamics(plant, in.nu));
       Store(rec, i, kXihat1, tel.unmodeled_estimate);

@@ -8,19 +8,21 @@
 
 namespace vt {
 
-ParamSchema AdsmcController::Schema() {
-  const StudyBandwidths& b = TlcDefaultBandwidths();
+ParamSchema AdsmcController::Schema() { return Schema(StudyGainContext()); }
+
+ParamSchema AdsmcController::Schema(const GainContext& ctx) {
+  const StudyBandwidths b = ScaledBandwidths(ctx);
   const char* axis[3] = {"x / surge", "y / sway", "psi / yaw"};
   const char* unit_s[3] = {"m/s", "m/s", "rad/s"};
   const char* unit_k[3] = {"N", "N", "N m"};
   const char* unit_g[3] = {"N/m", "N/m", "N m/rad"};
   // Boundary layers at the edge of what the sampled loop supports: inside the
   // layer the switching term is the linear gain k_max / phi, and its bandwidth
-  // k_max / (phi m) is held at 1 / h (h = 0.01 s, CyberShip II). Twice that
-  // chatters (docs/controllers.md); wider layers leave a larger residual.
-  const VesselParams model;
+  // k_max / (phi m) is held at 1 / h. Twice that chatters
+  // (docs/controllers.md); wider layers leave a larger residual. The switching
+  // gain's bound is the actuator limit (10 N in the study).
+  const VesselParams& model = ctx.model;
   const double m[3] = {model.m11, model.m22, model.m33};
-  constexpr double kStudyStep = 0.01, kMaxGain = 10.0;
   ParamSchema s;
   for (int j = 0; j < 3; ++j) {
     const std::string n = std::to_string(j + 1);
@@ -30,11 +32,12 @@ ParamSchema AdsmcController::Schema() {
                  true});
     s.push_back({"k2_" + n, b.w2[j], 1e-3, 100.0, "1/s", "sliding-surface gain K2 (kinetic loop), " + a, true,
                  true});
-    s.push_back({"gamma_" + n, 100.0, 0.0, 1e4, std::string(unit_g[j]),
+    const double f = ctx.force_scale(j), k_max = Scaled(10.0, f);
+    s.push_back({"gamma_" + n, Scaled(100.0, f), 0.0, Scaled(1e4, f), std::string(unit_g[j]),
                  "adaptation rate of the switching gain, k_hat_dot = gamma |s|, " + a, true, false});
-    s.push_back({"k0_" + n, 0.0, 0.0, 100.0, unit_k[j], "initial switching gain k_hat(0), " + a, false, false});
-    s.push_back({"kmax_" + n, kMaxGain, 0.0, 1e3, unit_k[j], "upper bound of the switching gain, " + a, true, false});
-    s.push_back({"phi_" + n, kMaxGain * kStudyStep / m[j], 1e-4, 10.0, unit_s[j], "boundary-layer width of sat(s / phi), " + a, true,
+    s.push_back({"k0_" + n, 0.0, 0.0, Scaled(100.0, f), unit_k[j], "initial switching gain k_hat(0), " + a, false, false});
+    s.push_back({"kmax_" + n, k_max, 0.0, Scaled(1e3, f), unit_k[j], "upper bound of the switching gain, " + a, true, false});
+    s.push_back({"phi_" + n, k_max * ctx.h / m[j], 1e-4, 10.0, unit_s[j], "boundary-layer width of sat(s / phi), " + a, true,
                  true});
   }
   s.push_back({"t_f", 1.0 / b.k_pd, 1e-3, 10.0, "s",
@@ -65,7 +68,6 @@ void AdsmcController::Reset(const ControllerContext& ctx) {
   telemetry_ = {};
   telemetry_.eta_d_filtered = ctx.ref0.eta;
   model_ = ctx.model;
-  m_diag_ = Vec3(model_.m11, model_.m22, model_.m33);
   h_ = ctx.h;
   ControllerInput first;
   first.t = ctx.t0;
@@ -88,7 +90,7 @@ Vec3 AdsmcController::Output(const ControllerInput& in) {
   telemetry_.eta_d_filtered = in.ref.eta;
   telemetry_.nu_command = alpha_f_;
   telemetry_.omega_hat = k_hat_;
-  return m_diag_.cwiseProduct(accel - NominalDrift(model_, in.nu)) - switching;
+  return MassTimes(model_, accel - NominalDrift(model_, in.nu)) - switching;
 }
 
 void AdsmcController::Advance(const ControllerInput&, const Vec3&) {

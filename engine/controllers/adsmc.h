@@ -15,12 +15,16 @@
 /// limit helps). Defaults of K1, K2 and T_f from the bandwidth rule
 /// (bandwidth_rule.h); the switching gain is the method's own.
 #include "../controller.h"
+#include "bandwidth_rule.h"
 
 namespace vt {
 
 class AdsmcController final : public Controller {
  public:
+  /// Parameters with the study's defaults (CyberShip II, the paper's circle).
   static ParamSchema Schema();
+  /// Parameters with defaults (and gain bounds) derived for a scenario by the rule of bandwidth_rule.h.
+  static ParamSchema Schema(const GainContext& ctx);
   explicit AdsmcController(const ParamValues& params);
   void Reset(const ControllerContext& ctx) override;
   Vec3 Output(const ControllerInput& in) override;
@@ -34,7 +38,6 @@ class AdsmcController final : public Controller {
   double t_f_{0.25};
   // Model
   VesselParams model_;
-  Vec3 m_diag_{Vec3::Ones()};
   double h_{0.01};
   // States
   Vec3 alpha_f_{Vec3::Zero()};  ///< filtered virtual control

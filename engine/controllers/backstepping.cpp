@@ -15,8 +15,10 @@ Mat3 Skew(double r) {
 
 }  // namespace
 
-ParamSchema BacksteppingController::Schema() {
-  const StudyBandwidths& b = TlcDefaultBandwidths();
+ParamSchema BacksteppingController::Schema() { return Schema(StudyGainContext()); }
+
+ParamSchema BacksteppingController::Schema(const GainContext& ctx) {
+  const StudyBandwidths b = ScaledBandwidths(ctx);
   const char* axis[3] = {"x / surge", "y / sway", "psi / yaw"};
   ParamSchema s;
   for (int j = 0; j < 3; ++j) {
@@ -50,7 +52,6 @@ void BacksteppingController::Reset(const ControllerContext& ctx) {
   telemetry_ = {};
   telemetry_.eta_d_filtered = ctx.ref0.eta;
   model_ = ctx.model;
-  m_diag_ = Vec3(model_.m11, model_.m22, model_.m33);
   h_ = ctx.h;
   z0_.setZero();
   z1_.setZero();
@@ -70,7 +71,7 @@ Vec3 BacksteppingController::Output(const ControllerInput& in) {
   const Vec3 alpha_dot =
       -s * ref_body_rate + jt * in.ref.eta_ddot - k1_.cwiseProduct(z1_dot) - ki_.cwiseProduct(z1_);
   const Vec3 accel = alpha_dot - z1_ - k2_.cwiseProduct(z2);
-  tau_o_ = m_diag_.cwiseProduct(accel - NominalDrift(model_, in.nu));
+  tau_o_ = MassTimes(model_, accel - NominalDrift(model_, in.nu));
 
   telemetry_.eta_d_filtered = in.ref.eta;
   telemetry_.nu_command = alpha;

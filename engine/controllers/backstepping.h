@@ -16,12 +16,16 @@
 /// (bandwidth_rule.h). Anti-windup: z0_i does not integrate while tau_i is
 /// clipped in the direction its growth would push.
 #include "../controller.h"
+#include "bandwidth_rule.h"
 
 namespace vt {
 
 class BacksteppingController final : public Controller {
  public:
+  /// Parameters with the study's defaults (CyberShip II, the paper's circle).
   static ParamSchema Schema();
+  /// Parameters with defaults (and gain bounds) derived for a scenario by the rule of bandwidth_rule.h.
+  static ParamSchema Schema(const GainContext& ctx);
   explicit BacksteppingController(const ParamValues& params);
   void Reset(const ControllerContext& ctx) override;
   Vec3 Output(const ControllerInput& in) override;
@@ -33,7 +37,6 @@ class BacksteppingController final : public Controller {
   bool anti_windup_{true};
   // Model
   VesselParams model_;
-  Vec3 m_diag_{Vec3::Ones()};
   double h_{0.01};
   // States
   Vec3 z0_{Vec3::Zero()};  ///< integral of z1 (body frame)

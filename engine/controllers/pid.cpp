@@ -1,5 +1,6 @@
 #include "pid.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "../angle.h"
@@ -7,8 +8,6 @@
 
 namespace vt {
 namespace {
-
-const VesselParams kModel{};
 
 // Bandwidth rule (bandwidth_rule.h). tlc has two PI loops per axis: a pole
 // pair at the kinematic bandwidth w1 and one at the kinetic w2. A PID has three
@@ -24,10 +23,16 @@ double Kd(double m, double d, double w1, double xi2, double w2) { return m * (w1
 
 }  // namespace
 
-ParamSchema PidController::Schema() {
-  const StudyBandwidths& b = TlcDefaultBandwidths();
-  const double m[3] = {kModel.m11, kModel.m22, kModel.m33};
-  const double d[3] = {kModel.d11, kModel.d22, kModel.d33};
+ParamSchema PidController::Schema() { return Schema(StudyGainContext()); }
+
+ParamSchema PidController::Schema(const GainContext& ctx) {
+  const StudyBandwidths b = ScaledBandwidths(ctx);
+  // A coupled M enters through its diagonal: each axis is placed on its own.
+  const VesselParams& model = ctx.model;
+  const VesselParams study;
+  const double m[3] = {model.m11, model.m22, model.m33};
+  const double d[3] = {model.d11, model.d22, model.d33};
+  const double m_study[3] = {study.m11, study.m22, study.m33};
   const char* axis[3] = {"surge", "sway", "yaw"};
   const char* unit_p[3] = {"N/m", "N/m", "N m/rad"};
   const char* unit_i[3] = {"N/(m s)", "N/(m s)", "N m/(rad s)"};
@@ -36,9 +41,11 @@ ParamSchema PidController::Schema() {
   for (int j = 0; j < 3; ++j) {
     const std::string n = std::to_string(j + 1);
     const double w1 = b.w1[j], xi2 = b.xi2[j], w2 = b.w2[j];
-    s.push_back({"kp_" + n, Kp(m[j], w1, xi2, w2), 0.0, 1e4, unit_p[j], std::string("proportional gain, ") + axis[j], true, false});
-    s.push_back({"ki_" + n, Ki(m[j], w1, w2), 0.0, 1e4, unit_i[j], std::string("integral gain, ") + axis[j], true, false});
-    s.push_back({"kd_" + n, Kd(m[j], d[j], w1, xi2, w2), 0.0, 1e4, unit_d[j], std::string("derivative gain, ") + axis[j], true, false});
+    // Bounds grow with the mass: 1e4 for CyberShip II's masses or lighter.
+    const double hi = Scaled(1e4, std::max(1.0, m[j] / m_study[j]));
+    s.push_back({"kp_" + n, Kp(m[j], w1, xi2, w2), 0.0, hi, unit_p[j], std::string("proportional gain, ") + axis[j], true, false});
+    s.push_back({"ki_" + n, Ki(m[j], w1, w2), 0.0, hi, unit_i[j], std::string("integral gain, ") + axis[j], true, false});
+    s.push_back({"kd_" + n, std::max(0.0, Kd(m[j], d[j], w1, xi2, w2)), 0.0, hi, unit_d[j], std::string("derivative gain, ") + axis[j], true, false});
   }
   return s;
 }

@@ -9,12 +9,16 @@
 /// at (s + w1)(s^2 + 2 xi2 w2 s + w2^2) with tlc's bandwidths (bandwidth_rule.h,
 /// docs/controllers.md).
 #include "../controller.h"
+#include "bandwidth_rule.h"
 
 namespace vt {
 
 class PidController final : public Controller {
  public:
+  /// Parameters with the study's defaults (CyberShip II, the paper's circle).
   static ParamSchema Schema();
+  /// Parameters with defaults (and gain bounds) derived for a scenario by the rule of bandwidth_rule.h.
+  static ParamSchema Schema(const GainContext& ctx);
   explicit PidController(const ParamValues& params);
   void Reset(const ControllerContext& ctx) override;
   Vec3 Output(const ControllerInput& in) override;

@@ -15,8 +15,7 @@ void KineticLoop::Advance(double h, const Vec3& dtau) {
 }
 
 const Vec3& KineticLoop::Law(const Vec3& nu, const Vec3& nu_c, const Vec3& nu_c_dot) {
-  const Vec3 m(model_.m11, model_.m22, model_.m33);
-  tel_.tau_bar = m.cwiseProduct(nu_c_dot - NominalDrift(model_, nu_c));
+  tel_.tau_bar = MassTimes(model_, nu_c_dot - NominalDrift(model_, nu_c));
   tel_.error = nu - nu_c;
   const Gains g = PiGains(A2(nu_c));
   tel_.tau_k = tel_.tau_bar - g.kp * tel_.error - g.ki * tel_.integral;

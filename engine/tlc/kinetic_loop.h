@@ -3,7 +3,7 @@
 ///   nominal inverse (27):  tau_bar = G1(nu*)^-1 (nu*_dot - F1(nu*)) = M (nu*_dot - F1(nu*))
 ///   error (28):            E2 = nu - nu*,  E2_dot = A2(t) E2 + B2 tau_tilde,
 ///     A2(t) = dF1/dnu at nu* (G1 = M^-1 is constant), B2 = M^-1. The printed
-///     alpha11 divides by m32; M is diagonal, the Jacobian has m33 (docs/model.md).
+///     alpha11 divides by m32; the Jacobian has M^-1 (m33 for a diagonal M, docs/model.md).
 ///   PI (29), gains (34):   K_I2 = -B2^-1 H21,  K_P2 = B2^-1 (A2 - H22)
 ///   so that (31) A_2c = [[0, I], [-B2 K_I2, A2 - B2 K_P2]] equals (32) [[0, I], [H21, H22]].
 ///   law (35):              tau_k = tau_bar - K_P2 E2 - K_I2 int E2

@@ -1,5 +1,6 @@
 #include "tlc_controller.h"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -14,6 +15,10 @@ constexpr double kOmega1[3] = {1.0, 1.0, 1.0};  // kinematic bandwidths (rad/s)
 constexpr double kOmega2[3] = {4.0, 4.0, 4.0};  // kinetic bandwidths (rad/s), >= 3 x kinematic
 constexpr double kXi1 = 1.0;
 constexpr double kXi2 = 1.0;
+// r1 >= 100 s^-1 x the reference's peak speed and 1000 x its peak acceleration
+// (the study's circle, 0.05 m/s and 0.001 m/s^2, keeps r1 = 20).
+constexpr double kR1PerSpeed = 100.0;
+constexpr double kR1PerAccel = 1000.0;
 
 const char* kAxisKinematic[3] = {"x", "y", "psi"};
 const char* kAxisKinetic[3] = {"surge", "sway", "yaw"};
@@ -43,11 +48,19 @@ int IntegerOf(const ParamValues& p, const std::string& name) {
 
 }  // namespace
 
-ParamSchema TlcController::Schema() {
+ParamSchema TlcController::Schema() { return Schema(StudyGainContext()); }
+
+ParamSchema TlcController::Schema(const GainContext& ctx) {
+  // Bandwidths follow the vessel's time scale, force-valued settings its
+  // actuators, r1 the reference (bandwidth_rule.h); all exactly the study's
+  // values for the study's context.
+  const double f = 1.0 / ctx.time_scale;
+  const double r1 = std::max({20.0, kR1PerSpeed * ctx.ref_speed, kR1PerAccel * ctx.ref_accel});
+  const double force = ctx.force_scale.minCoeff();
   ParamSchema s;
   for (int j = 0; j < 3; ++j) {
     const std::string n = std::to_string(j + 1), a = kAxisKinematic[j];
-    s.push_back(Gain("omega_1" + n, kOmega1[j], 0.01, 10.0, "rad/s",
+    s.push_back(Gain("omega_1" + n, Scaled(kOmega1[j], f), 0.01, 10.0, "rad/s",
                      "kinematic loop bandwidth w_1" + n + " (" + a + "), eq. (24)", true));
   }
   for (int j = 0; j < 3; ++j) {
@@ -57,7 +70,7 @@ ParamSchema TlcController::Schema() {
   }
   for (int j = 0; j < 3; ++j) {
     const std::string n = std::to_string(j + 1), a = kAxisKinetic[j];
-    s.push_back(Gain("omega_2" + n, kOmega2[j], 0.03, 50.0, "rad/s",
+    s.push_back(Gain("omega_2" + n, Scaled(kOmega2[j], f), 0.03, 50.0, "rad/s",
                      "kinetic loop bandwidth w_2" + n + " (" + a + "), eq. (33); rule: >= 3 omega_1" + n, true));
   }
   for (int j = 0; j < 3; ++j) {
@@ -70,7 +83,7 @@ ParamSchema TlcController::Schema() {
   s.push_back(Switch("damping_rule", 1, "a_j2 of (24)/(33): 1 = 2 xi w (standard), 0 = xi w (as printed)"));
   // Reference filter
   s.push_back(Switch("ntd", 1, "reference filter: 1 = NTD eq. (18), 0 = SOLD eq. (17)"));
-  s.push_back(Gain("r1", 20.0, 0.01, 1e4, "m/s^2", "NTD acceleration factor r1 (bound on |fh|), eq. (18)", true));
+  s.push_back(Gain("r1", r1, 0.01, 1e4, "m/s^2", "NTD acceleration factor r1 (bound on |fh|), eq. (18)", true));
   s.push_back(Gain("h1", 0.01, 1e-4, 1.0, "s",
                    "NTD step and fhan filter factor h1; h1 < h sub-steps the NTD (ceil(h/h1) per sample)", true));
   s.push_back(Gain("t_m", 0.5, 1e-3, 10.0, "s", "SOLD time constant T_m, eq. (17) (used when ntd = 0)", true));
@@ -78,10 +91,10 @@ ParamSchema TlcController::Schema() {
   s.push_back(Switch("ref_bypass", 0, "beyond the paper: 1 = no filter, eta_d and its analytic derivative"));
   s.push_back(Switch("lag_comp", 0, "beyond the paper: 1 = advance the filter output by its measured ramp lag"));
   // Pseudo-differentiator
-  s.push_back(Gain("k_pd", 4.0, 0.1, 100.0, "rad/s", "pseudo-differentiator corner k of G(s) = k s/(s+k)", true));
+  s.push_back(Gain("k_pd", Scaled(4.0, f), 0.1, 100.0, "rad/s", "pseudo-differentiator corner k of G(s) = k s/(s+k)", true));
   // ESO
   s.push_back(Switch("eso", 1, "reduced-order ESO (36) and its compensation u_0 on/off"));
-  s.push_back(Gain("beta1", 5.0, 0.01, 100.0, "1/s", "ESO gain beta1 (estimate error decays at beta1), eq. (36)",
+  s.push_back(Gain("beta1", Scaled(5.0, f), 0.01, 100.0, "1/s", "ESO gain beta1 (estimate error decays at beta1), eq. (36)",
                    true));
   // MLP neural network
   s.push_back(Switch("nn", 1, "MLP neural network (38)-(39) and its compensation u_n on/off"));
@@ -101,7 +114,7 @@ ParamSchema TlcController::Schema() {
   s.push_back(Gain("k_zeta", 1.0, 1e-3, 100.0, "1/s", "auxiliary system decay K_zeta = k_zeta I, eq. (42)", true));
   s.push_back(Gain("k_s", 1.0, 1e-3, 100.0, "", "auxiliary system output gain K_s = k_s I, u_s = K_s zeta (43)",
                    true));
-  s.push_back(Gain("sigma", 0.01, 1e-6, 10.0, "N", "auxiliary system ball radius sigma, eq. (42)", true));
+  s.push_back(Gain("sigma", Scaled(0.01, force), 1e-6, Scaled(10.0, force), "N", "auxiliary system ball radius sigma, eq. (42)", true));
   s.push_back(Switch("aux_ball", 1, "inside ||zeta|| < sigma: 1 = zeta' = -K_zeta zeta + dtau, 0 = zeta' = 0 (text)"));
   return s;
 }
@@ -140,7 +153,6 @@ TlcController::TlcController(const ParamValues& p) {
 
 void TlcController::Reset(const ControllerContext& ctx) {
   model_ = ctx.model;
-  mass_ = Vec3(model_.m11, model_.m22, model_.m33);
   h_ = ctx.h;
 
   filter_ = tlc::ReferenceFilter(filter_params_);
@@ -189,7 +201,7 @@ Vec3 TlcController::Output(const ControllerInput& in) {
   internals_.v_r = on_.robust ? robust_.Output(internals_.psi) : Vec3::Zero();
   internals_.u_s = on_.aux ? aux_.Output() : Vec3::Zero();
   // (43) with u_n = M v_n, u_0 = M d_hat, u_r = M v_r.
-  internals_.tau_o = tau_k + internals_.u_s - mass_.cwiseProduct(internals_.v_n + internals_.d_hat + internals_.v_r);
+  internals_.tau_o = tau_k + internals_.u_s - MassTimes(model_, internals_.v_n + internals_.d_hat + internals_.v_r);
 
   telemetry_.eta_d_filtered = f.eta;
   telemetry_.nu_command = nu_c;
@@ -208,7 +220,7 @@ void TlcController::Advance(const ControllerInput& in, const Vec3& tau_applied) 
   pseudo_.Advance(kinematic_.telemetry().command);
   kinetic_.Advance(h_, dtau);
   if (on_.eso) {
-    const Vec3 phi = NominalDrift(model_, in.nu) + tau_applied.cwiseQuotient(mass_) + internals_.v_n;
+    const Vec3 phi = NominalDrift(model_, in.nu) + MassSolve(model_, tau_applied) + internals_.v_n;
     eso_.Advance(in.nu, phi);
   }
   if (on_.nn) nn_.Advance(internals_.psi, internals_.theta_sq);

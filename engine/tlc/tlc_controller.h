@@ -25,6 +25,7 @@
 /// both PI loops, on by default), lag_comp / ref_bypass / h1 < h for the NTD's
 /// lag (off: the faithful filter is the default), robust_eps (tanh boundary layer).
 #include "../controller.h"
+#include "../controllers/bandwidth_rule.h"
 #include "auxiliary_system.h"
 #include "kinematic_loop.h"
 #include "kinetic_loop.h"
@@ -50,7 +51,10 @@ class TlcController final : public Controller {
     Vec3 tau_o{Vec3::Zero()};
   };
 
+  /// Parameters with the study's defaults (CyberShip II, the paper's circle).
   static ParamSchema Schema();
+  /// Parameters with defaults (and gain bounds) derived for a scenario by the rule of bandwidth_rule.h.
+  static ParamSchema Schema(const GainContext& ctx);
   explicit TlcController(const ParamValues& params);
   void Reset(const ControllerContext& ctx) override;
   Vec3 Output(const ControllerInput& in) override;
@@ -79,7 +83,6 @@ class TlcController final : public Controller {
   Switches on_;
   // Blocks (their states) and the model
   VesselParams model_;
-  Vec3 mass_{Vec3::Ones()};
   double h_{0.01};
   Mat6 p2_{Mat6::Identity()};
   tlc::ReferenceFilter filter_;

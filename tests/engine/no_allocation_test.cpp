@@ -33,8 +33,7 @@ namespace {
 
 // Steps a controller with the simulator's own order and counts allocations
 // after the first sample (initialisation may allocate).
-long AllocationsInStepLoop(const std::string& controller, const std::string& scenario) {
-  const Scenario s = FindScenario(scenario);
+long AllocationsInStepLoop(const std::string& controller, const Scenario& s) {
   auto ctl = MakeController({controller, {}, {}});
   SimOptions options;
   options.record = false;
@@ -52,12 +51,40 @@ long AllocationsInStepLoop(const std::string& controller, const std::string& sce
   testing::ArmAllocationCounter(false);
   return long_run - short_run;  // per-step allocations would double this
 }
+long AllocationsInStepLoop(const std::string& controller, const std::string& scenario) {
+  return AllocationsInStepLoop(controller, FindScenario(scenario));
+}
 
 TEST(NoAllocation, PidStepLoopAllocatesNothing) { EXPECT_EQ(AllocationsInStepLoop("pid", "paper-case2"), 0); }
 
 TEST(NoAllocation, EveryControllerStepLoopAllocatesNothing) {
   for (const ControllerInfo& info : Controllers()) {
     EXPECT_EQ(AllocationsInStepLoop(info.name, "paper-case2"), 0) << info.name;
+  }
+}
+
+}  // namespace
+}  // namespace vt
+
+namespace vt {
+namespace {
+
+// Every reference kind and every disturbance kind at once, with model error.
+TEST(NoAllocation, NewReferencesDisturbancesAndModelErrorAllocateNothing) {
+  for (const char* name : {"otter-lemniscate", "supply-waypoints", "cybership2-survey", "cybership2-table"}) {
+    Scenario s = FindScenario(name);
+    s.T = 20.0;
+    s.disturbance.gauss_markov.sigma = s.tau_max * 0.05;
+    s.disturbance.gauss_markov.time_constant = Vec3::Constant(5.0);
+    s.disturbance.waves.hs = 1.0;
+    s.disturbance.waves.gain = s.tau_max * 0.01;
+    s.disturbance.current = {0.2, 0.5};
+    VesselParams model = s.vessel;
+    model.m11 *= 1.2;
+    s.controller_vessel = model;
+    for (const char* controller : {"tlc", "pid", "adsmc"}) {
+      EXPECT_EQ(AllocationsInStepLoop(controller, s), 0) << name << " " << controller;
+    }
   }
 }
 
