@@ -276,11 +276,12 @@ ReferenceSample ReferenceGenerator::Table(double t) const {
   ReferenceSample s;
   s.eta_dot.setZero();
   s.eta_ddot.setZero();
-  if (t <= knots_.front() || t >= knots_.back()) {
-    s.eta = t <= knots_.front() ? table_first_ : table_last_;  // held before the first and after the last row
+  if (t < knots_.front() || t > knots_.back()) {
+    s.eta = t < knots_.front() ? table_first_ : table_last_;  // held before the first and after the last row
     return s;
   }
-  const size_t i = static_cast<size_t>(std::upper_bound(knots_.begin(), knots_.end(), t) - knots_.begin()) - 1;
+  const size_t i = std::min(
+      static_cast<size_t>(std::upper_bound(knots_.begin(), knots_.end(), t) - knots_.begin()) - 1, cubics_.size() - 1);
   const double x = t - knots_[i];
   for (int c = 0; c < 3; ++c) {
     const Cubic& q = cubics_[i][c];

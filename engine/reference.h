@@ -45,7 +45,8 @@ struct ReferenceSpec {
   double leg_length{20.0};  ///< survey leg length (m)
   double spacing{5.0};      ///< distance between survey legs (m)
   int legs{4};              ///< number of survey legs
-  // Table: natural cubic splines through (t, x, y, psi); held at the last row after it.
+  // Table: natural cubic splines through (t, x, y, psi), from the first row's
+  // time to the last's; held (zero derivatives) outside that span.
   std::vector<ReferenceRow> table;
 };
 

@@ -29,6 +29,7 @@ double ScenarioCost(const ObjectiveSpec& spec, const Metrics& m, double horizon)
   for (int i = 0; i < 3; ++i) {
     cost += spec.weights[i] * e[i] + spec.effort_weight * m.control_energy[i] +
             spec.saturation_weight * m.saturated_fraction[i];
+    if (spec.tv_weight != 0.0) cost += spec.tv_weight * m.total_variation[i];
   }
   // A run that stays finite but whose cost is not (overflowed integrals) is
   // treated as diverged from the start.
@@ -37,8 +38,10 @@ double ScenarioCost(const ObjectiveSpec& spec, const Metrics& m, double horizon)
 
 double Aggregate(const ObjectiveSpec& spec, const std::vector<ScenarioOutcome>& scenarios) {
   double total = 0.0;
-  for (const ScenarioOutcome& s : scenarios) {
-    total = spec.aggregate == Aggregate::kMax ? std::max(total, s.cost) : total + s.cost;
+  for (size_t i = 0; i < scenarios.size(); ++i) {
+    const double w = spec.scenario_weights.empty() ? 1.0 : spec.scenario_weights[i];
+    const double cost = w == 1.0 ? scenarios[i].cost : w * scenarios[i].cost;
+    total = spec.aggregate == Aggregate::kMax ? std::max(total, cost) : total + cost;
   }
   return total;
 }
@@ -60,7 +63,8 @@ std::optional<EvaluationOutcome> SimulationObjective::Evaluate(const ParamMap& p
   config.params = params;
   pool_.Run(scenarios_.size(), [&](size_t i) {
     if (cancel.load(std::memory_order_relaxed)) return;
-    auto controller = MakeController(config);
+    // Parameters the search leaves out take the defaults derived for this scenario.
+    auto controller = MakeController(config, scenarios_[i]);
     SimOptions options;
     options.record = keep_records;
     SimResult r = Simulate(scenarios_[i], *controller, options);

@@ -324,7 +324,9 @@ class TuningRun {
 
 TuningProblem ResolveTuningProblem(const TuningSpec& spec) {
   ValidateTuningSpec(spec);
-  return TuningProblem{BuildSearchSpace(spec, FindController(spec.controller).schema),
+  // Start point and bounds from the defaults derived for the first scenario's vessel and reference.
+  const ControllerInfo& info = FindController(spec.controller);
+  return TuningProblem{BuildSearchSpace(spec, info.schema_for(GainContextFor(spec.scenarios.front()))),
                        spec.algorithm,
                        spec.local_refine,
                        spec.max_evals,

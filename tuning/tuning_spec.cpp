@@ -73,6 +73,15 @@ void ValidateTuningSpec(const TuningSpec& spec) {
   if (weight_sum <= 0.0) throw ConfigError("objective.weights", "at least one weight must be > 0");
   RequireFiniteInRange("objective.effort_weight", o.effort_weight, 0.0, 1e9);
   RequireFiniteInRange("objective.saturation_weight", o.saturation_weight, 0.0, 1e12);
+  RequireFiniteInRange("objective.tv_weight", o.tv_weight, 0.0, 1e9);
+  if (!o.scenario_weights.empty() && o.scenario_weights.size() != spec.scenarios.size()) {
+    throw ConfigError("objective.scenario_weights", "needs one weight per scenario (" +
+                                                        std::to_string(spec.scenarios.size()) + "), got " +
+                                                        std::to_string(o.scenario_weights.size()));
+  }
+  for (size_t i = 0; i < o.scenario_weights.size(); ++i) {
+    RequireFiniteInRange("objective.scenario_weights[" + std::to_string(i) + "]", o.scenario_weights[i], 0.0, 1e9);
+  }
   if (spec.max_evals < 1 || spec.max_evals > kMaxTuningEvals) {
     throw ConfigError("max_evals", "must be an integer in [1, " + std::to_string(kMaxTuningEvals) + "], got " +
                                        std::to_string(spec.max_evals));

@@ -39,13 +39,17 @@ struct ParameterRange {
 };
 
 /// The per-scenario cost: sum_i w_i metric_i + effort_weight sum_i int|tau_i| dt
-/// + saturation_weight sum_i saturated_fraction_i; scenarios combined by sum or max.
+/// + saturation_weight sum_i saturated_fraction_i + tv_weight sum_i TV(tau_i)
+/// (total variation sum_k |tau_i,k - tau_i,k-1|, which chattering inflates);
+/// scenario s's cost times scenario_weights[s], combined by sum or max.
 struct ObjectiveSpec {
   std::string metric{"itae"};  ///< itae, itae_vs_filtered, iae, ise, max_error_after_settle
   std::array<double, 3> weights{1.0, 1.0, 1.0};
   Aggregate aggregate{Aggregate::kSum};
   double effort_weight{0.0};
   double saturation_weight{0.0};
+  double tv_weight{0.0};
+  std::vector<double> scenario_weights;  ///< one per scenario; empty = all 1
 };
 
 struct TuningSpec {

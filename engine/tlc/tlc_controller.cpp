@@ -57,6 +57,11 @@ ParamSchema TlcController::Schema(const GainContext& ctx) {
   const double f = 1.0 / ctx.time_scale;
   const double r1 = std::max({20.0, kR1PerSpeed * ctx.ref_speed, kR1PerAccel * ctx.ref_accel});
   const double force = ctx.force_scale.minCoeff();
+  // Psi2 = E^T P2 [0; I] grows with the time scale squared (P2 with 1 / bandwidth,
+  // the velocity error E with the Froude speed): the robust boundary layer
+  // follows it, the NN's update (quadratic in Psi2) its inverse square, and the
+  // robust gain's rate (an acceleration per time per Psi2) its inverse cube.
+  const double ts = ctx.time_scale, psi = ts * ts, psi_sq = 1.0 / (psi * psi), psi_rate = 1.0 / (psi * ts);
   ParamSchema s;
   for (int j = 0; j < 3; ++j) {
     const std::string n = std::to_string(j + 1), a = kAxisKinematic[j];
@@ -98,7 +103,7 @@ ParamSchema TlcController::Schema(const GainContext& ctx) {
                    true));
   // MLP neural network
   s.push_back(Switch("nn", 1, "MLP neural network (38)-(39) and its compensation u_n on/off"));
-  s.push_back(Gain("gamma1", 1.0, 1e-4, 1e4, "", "NN adaptation gain Gamma1, eq. (39)", true));
+  s.push_back(Gain("gamma1", Scaled(1.0, psi_sq), Scaled(1e-4, psi_sq), 1e4, "", "NN adaptation gain Gamma1, eq. (39)", true));
   s.push_back(Gain("kappa", 0.01, 1e-6, 10.0, "", "NN kappa-correction (leakage), eq. (39)", true));
   s.push_back(Setting("nn_nodes", 5, 1, tlc::MlpNetwork::kMaxNodes, "", "NN hidden nodes l (integer)"));
   s.push_back(Setting("nn_span", 1.0, 0.0, 10.0, "m/s", "NN Gaussian centres spread over [-span, span] per axis"));
@@ -106,9 +111,9 @@ ParamSchema TlcController::Schema(const GainContext& ctx) {
   s.push_back(Setting("q2", 1.0, 1e-3, 1e3, "", "Q2 = q2 I in the Lyapunov equation for P2, eq. (46)"));
   // Robust term
   s.push_back(Switch("robust", 1, "adaptive robust term (40)-(41) and its compensation u_r on/off"));
-  s.push_back(Gain("gamma2", 1.0, 1e-4, 1e4, "", "robust term adaptation gain Gamma2, eq. (41)", true));
+  s.push_back(Gain("gamma2", Scaled(1.0, psi_rate), Scaled(1e-4, psi_rate), 1e4, "", "robust term adaptation gain Gamma2, eq. (41)", true));
   s.push_back(Gain("gamma", 0.1, 1e-6, 10.0, "", "robust term leakage gamma, eq. (41)", true));
-  s.push_back(Setting("robust_eps", 0.01, 0.0, 10.0, "", "beyond the paper: tanh(Psi2/eps) boundary layer; 0 = sgn"));
+  s.push_back(Setting("robust_eps", Scaled(0.01, psi), 0.0, Scaled(10.0, psi), "", "beyond the paper: tanh(Psi2/eps) boundary layer; 0 = sgn"));
   // Auxiliary system
   s.push_back(Switch("aux", 1, "auxiliary anti-saturation system (42) and u_s on/off"));
   s.push_back(Gain("k_zeta", 1.0, 1e-3, 100.0, "1/s", "auxiliary system decay K_zeta = k_zeta I, eq. (42)", true));

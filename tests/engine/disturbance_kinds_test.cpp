@@ -154,6 +154,12 @@ TEST(ModelError, EveryControllerUsesTheModelItIsGivenAndThePlantIsUnchanged) {
     // The true disturbance (plant) is the same M^-1 b at t = 0.
     EXPECT_EQ(ra.record[kD1][0], rb.record[kD1][0]) << name;
   }
+  // pid has no model inside, but its default gains are placed on the model it is given.
+  auto pa = MakeController({"pid", {}, {}}, s);
+  auto pb = MakeController({"pid", {}, {}}, wrong);
+  const SimResult qa = Simulate(s, *pa), qb = Simulate(wrong, *pb);
+  EXPECT_EQ(qa.record[kX][0], qb.record[kX][0]);
+  EXPECT_NE(qa.record[kTauO1][0], qb.record[kTauO1][0]);
   // An open loop is blind to either model: identical runs prove the plant ignores controller_vessel.
   auto a = MakeController({"open_loop", {{"tau_u", 1.0}}, {}});
   auto b = MakeController({"open_loop", {{"tau_u", 1.0}}, {}});

@@ -132,8 +132,8 @@ TEST(ReferenceKinds, LawnmowerFollowsParallelLegs) {
   EXPECT_NEAR(w[0].x, 20.0 * c, 1e-12);
   EXPECT_NEAR(w[1].y, 20.0 * s + 4.0 * c, 1e-12);
   EXPECT_NEAR(w[4].x, 20.0 * c - 8.0 * s, 1e-12);
-  // Halfway down the second leg the vessel heads back (psi0 + pi, the left turn).
-  const ReferenceSample mid = ReferenceGenerator(r).At((20.0 + 4.0 + 10.0) / 0.5 + 3 * 3.0);
+  // Late on the second leg (48 s to 88 s) the vessel heads back (psi0 + pi, the left turn).
+  const ReferenceSample mid = ReferenceGenerator(r).At(86.0);
   EXPECT_NEAR(mid.eta(2), 0.3 + std::numbers::pi, 1e-3);
 }
 
