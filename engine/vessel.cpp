@@ -27,18 +27,14 @@ const std::vector<VesselCoefficient>& VesselCoefficients() {
 }
 
 void ValidateVessel(const VesselParams& v, const std::string& prefix) {
-  for (const char* name : {"m11", "m22", "m33"}) {
-    for (const VesselCoefficient& c : VesselCoefficients()) {
-      if (std::string(c.name) == name) RequireFiniteInRange(prefix + "." + name, v.*c.field, 1e-9, 1e12);
-    }
+  for (const VesselCoefficient& c : VesselCoefficients()) {
+    const std::string name = c.name;
+    const bool mass = name == "m11" || name == "m22" || name == "m33";
+    const bool quadratic = name == "d11q" || name == "d22q" || name == "d33q";
+    const double lo = mass ? 1e-9 : (quadratic ? 0.0 : (name == "length" ? 1e-3 : -1e12));
+    const double hi = name == "length" ? 1e4 : 1e12;
+    RequireFiniteInRange(prefix + "." + name, v.*c.field, lo, hi);
   }
-  for (const VesselCoefficient& c : VesselCoefficients()) RequireFiniteInRange(prefix + "." + c.name, v.*c.field, -1e12, 1e12);
-  for (const char* name : {"d11q", "d22q", "d33q"}) {
-    for (const VesselCoefficient& c : VesselCoefficients()) {
-      if (std::string(c.name) == name) RequireFiniteInRange(prefix + "." + name, v.*c.field, 0.0, 1e12);
-    }
-  }
-  RequireFiniteInRange(prefix + ".length", v.length, 1e-3, 1e4);
   // The sway-yaw block must be invertible with the sign of a physical inertia.
   if (v.m22 * v.m33 - v.m23 * v.m32 <= 1e-12 * v.m22 * v.m33) {
     throw ConfigError(prefix + ".m23", "m22 m33 - m23 m32 must be > 0 (M positive definite)");
