@@ -76,3 +76,54 @@ TEST(ObjectiveTerms, ChatteringCandidateLosesWhenTvIsCharged) {
 
 }  // namespace
 }  // namespace vt
+
+#include "tuning/tuner.h"
+
+namespace vt {
+namespace {
+
+// Robust tuning over three Gauss-Markov seeds of a user-defined vessel on a
+// waypoint path with a 20 % mass error in the controller's model: the search
+// starts from the defaults derived for that vessel and improves on them.
+TEST(ObjectiveTerms, RobustTuningOverThreeSeedsOfAUserScenario) {
+  Scenario base = FindScenario("cybership2-survey");
+  base.name = "my-boat";
+  base.vessel.name = "my-boat";
+  base.vessel.m11 = 40.0;
+  base.vessel.m22 = 55.0;
+  base.vessel.m33 = 4.5;
+  base.vessel.m23 = base.vessel.m32 = 0.8;
+  base.vessel.d22q = 5.0;
+  base.vessel.length = 1.6;
+  base.reference.kind = ReferenceSpec::Kind::kWaypoints;
+  base.reference.waypoints = {{5.0, 0.0}, {5.0, 3.0}, {0.0, 3.0}};
+  base.T = 40.0;
+  VesselParams model = base.vessel;
+  model.m11 *= 1.2;
+  model.m22 *= 1.2;
+  model.m33 *= 1.2;
+  base.controller_vessel = model;
+  base.disturbance.gauss_markov.sigma = Vec3(1.0, 1.0, 0.2);
+  base.disturbance.gauss_markov.time_constant = Vec3::Constant(10.0);
+  TuningSpec spec;
+  spec.controller = "pid";
+  for (std::uint64_t seed : {1, 2, 3}) {
+    Scenario s = base;
+    s.disturbance.gauss_markov.seed = seed;
+    spec.scenarios.push_back(s);
+  }
+  spec.parameters = {{"kp_1", 1.0, 2000.0, ParamScale::kLog}, {"kd_1", 1.0, 2000.0, ParamScale::kLog}};
+  spec.objective.tv_weight = 1e-3;
+  spec.max_evals = 20;
+  spec.keep_runs = KeepRuns::kNone;
+  const TuningResult r = RunTuning(spec);
+  ASSERT_TRUE(r.best.has_value());
+  EXPECT_LE(r.best->objective, r.baseline.objective);
+  EXPECT_FALSE(r.best->diverged);
+  // The baseline is the derived default for this vessel's (model) surge mass, not CyberShip II's.
+  const ParamValues defaults = ResolveParams({"pid", {}, {}}, spec.scenarios[0]);
+  EXPECT_GT(defaults.Get("kp_1"), ParamValues::Resolve(FindController("pid").schema, {}).Get("kp_1") * 1.5);
+}
+
+}  // namespace
+}  // namespace vt
