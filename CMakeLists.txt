@@ -30,6 +30,7 @@ find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(nlohmann_json 3.11 REQUIRED)
 find_package(SQLite3 REQUIRED)
 find_package(NLopt REQUIRED)
+find_package(pagmo 2.18 REQUIRED)
 find_package(Threads REQUIRED)
 
 include(CTest)

@@ -1,4 +1,4 @@
-# NLopt auto-tuner on top of the engine.
+# NLopt and pagmo2 auto-tuner on top of the engine.
 file(GLOB_RECURSE TUNING_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 if(TUNING_SOURCES)
   add_library(vesseltune_tuning STATIC ${TUNING_SOURCES})
@@ -8,5 +8,5 @@ endif()
 add_library(vesseltune::tuning ALIAS vesseltune_tuning)
 if(TUNING_SOURCES)
   target_include_directories(vesseltune_tuning PUBLIC ${CMAKE_SOURCE_DIR})
-  target_link_libraries(vesseltune_tuning PUBLIC vesseltune::engine NLopt::nlopt Threads::Threads)
+  target_link_libraries(vesseltune_tuning PUBLIC vesseltune::engine NLopt::nlopt Pagmo::pagmo Threads::Threads)
 endif()

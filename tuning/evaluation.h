@@ -12,11 +12,12 @@ namespace vt {
 
 struct EvaluationRecord {
   long index{0};
-  std::string stage;         ///< "global", "local", "restart" (resume from best), "baseline"
+  std::string stage;         ///< "global", "local", "restart" (resume from best), "baseline", "pagmo"
   ParamMap params;           ///< the searched parameters as simulated: within bounds, constraints met
   ParamMap requested;        ///< what the optimiser asked for when a constraint projection moved it, else empty
   double objective{0.0};     ///< the objective at `params` (finite)
   double search_value{0.0};  ///< what NLopt was given: objective, plus the penalty where constraints are penalised
+  std::vector<double> objectives;  ///< a multi-objective job's values at `params`, in the spec's order
   bool feasible{true};  ///< false: no feasible point near the request, nothing simulated, search_value is a penalty
   bool diverged{false};
   std::vector<ScenarioOutcome> scenarios;  ///< per-scenario metrics (records only when runs are kept)

@@ -7,7 +7,6 @@
 #include "engine/simulator.h"
 
 namespace vt {
-namespace {
 
 const Axis3& MetricAxes(const std::string& name, const Metrics& m) {
   if (name == "itae_vs_filtered") return m.itae_vs_filtered;
@@ -15,6 +14,21 @@ const Axis3& MetricAxes(const std::string& name, const Metrics& m) {
   if (name == "ise") return m.ise;
   if (name == "max_error_after_settle") return m.max_error_after_settle;
   return m.itae;
+}
+
+namespace {
+
+double TermCost(const ObjectiveTerm& term, const Metrics& m) {
+  const Axis3& e = term.metric == "effort"       ? m.control_energy
+                   : term.metric == "saturation" ? m.saturated_fraction
+                                                 : MetricAxes(term.metric, m);
+  double cost = 0.0;
+  for (int i = 0; i < 3; ++i) cost += term.weights[i] * e[i];
+  return cost;
+}
+
+double Combine(enum Aggregate aggregate, double total, double cost) {
+  return aggregate == Aggregate::kMax ? std::max(total, cost) : total + cost;
 }
 
 }  // namespace
@@ -35,46 +49,113 @@ double ScenarioCost(const ObjectiveSpec& spec, const Metrics& m, double horizon)
   return std::isfinite(cost) ? std::min(cost, kDivergencePenalty) : 2.0 * kDivergencePenalty;
 }
 
-double Aggregate(const ObjectiveSpec& spec, const std::vector<ScenarioOutcome>& scenarios) {
+std::vector<ScenarioGroup> SingleGroups(size_t scenarios) {
+  std::vector<ScenarioGroup> groups(scenarios);
+  for (size_t i = 0; i < scenarios; ++i) groups[i].first = i;
+  return groups;
+}
+
+namespace {
+
+template <class Cost>
+double Grouped(const ObjectiveSpec& spec, const std::vector<ScenarioGroup>& groups,
+               const std::vector<ScenarioOutcome>& scenarios, Cost cost) {
   double total = 0.0;
-  for (const ScenarioOutcome& s : scenarios) {
-    total = spec.aggregate == Aggregate::kMax ? std::max(total, s.cost) : total + s.cost;
+  std::vector<double> costs;
+  for (const ScenarioGroup& g : groups) {
+    costs.clear();
+    for (size_t i = g.first; i < g.first + g.count; ++i) costs.push_back(cost(scenarios[i]));
+    total = Combine(spec.aggregate, total, g.ensemble ? AggregateCosts(*g.ensemble, costs) : costs.front());
   }
   return total;
 }
 
+}  // namespace
+
+double Aggregate(const ObjectiveSpec& spec, const std::vector<ScenarioGroup>& groups,
+                 const std::vector<ScenarioOutcome>& scenarios) {
+  return Grouped(spec, groups, scenarios, [](const ScenarioOutcome& s) { return s.cost; });
+}
+
+std::vector<double> ObjectiveValues(const ObjectiveSpec& spec, const std::vector<ObjectiveTerm>& terms,
+                                    const std::vector<ScenarioGroup>& groups,
+                                    const std::vector<ScenarioOutcome>& scenarios) {
+  std::vector<double> values;
+  for (const ObjectiveTerm& term : terms) {
+    values.push_back(Grouped(spec, groups, scenarios, [&](const ScenarioOutcome& s) {
+      // A diverged run's integrals are cut short: it costs the penalty instead.
+      const double c = s.metrics.diverged ? s.cost : TermCost(term, s.metrics);
+      return std::isfinite(c) ? std::min(c, kDivergencePenalty) : 2.0 * kDivergencePenalty;
+    }));
+  }
+  return values;
+}
+
+std::vector<std::optional<EvaluationOutcome>> Objective::EvaluateBatch(const std::vector<ParamMap>& candidates,
+                                                                       bool keep_records,
+                                                                       const std::atomic<bool>& cancel) {
+  std::vector<std::optional<EvaluationOutcome>> out;
+  out.reserve(candidates.size());
+  for (const ParamMap& c : candidates) out.push_back(Evaluate(c, keep_records, cancel));
+  return out;
+}
+
 SimulationObjective::SimulationObjective(std::string controller, std::vector<Scenario> scenarios, ObjectiveSpec spec,
-                                         int threads)
+                                         int threads, std::vector<ObjectiveTerm> terms,
+                                         std::vector<ScenarioEnsemble> ensembles)
     : controller_(std::move(controller)),
       scenarios_(std::move(scenarios)),
       spec_(std::move(spec)),
-      pool_(std::min<int>(threads, static_cast<int>(scenarios_.size()))) {}
+      terms_(std::move(terms)),
+      ensembles_(std::move(ensembles)),
+      groups_(SingleGroups(scenarios_.size())),
+      pool_(threads) {
+  for (const ScenarioEnsemble& e : ensembles_) {
+    groups_.push_back({scenarios_.size(), static_cast<size_t>(e.samples), &e});
+    for (Scenario& s : DrawEnsemble(e)) scenarios_.push_back(std::move(s));
+  }
+}
 
 std::optional<EvaluationOutcome> SimulationObjective::Evaluate(const ParamMap& params, bool keep_records,
                                                                const std::atomic<bool>& cancel) {
-  EvaluationOutcome out;
-  out.scenarios.resize(scenarios_.size());
-  std::vector<char> ran(scenarios_.size(), 0);
-  ControllerConfig config;
-  config.name = controller_;
-  config.params = params;
-  pool_.Run(scenarios_.size(), [&](size_t i) {
+  return std::move(EvaluateBatch({params}, keep_records, cancel).front());
+}
+
+std::vector<std::optional<EvaluationOutcome>> SimulationObjective::EvaluateBatch(
+    const std::vector<ParamMap>& candidates, bool keep_records, const std::atomic<bool>& cancel) {
+  const size_t per = scenarios_.size();
+  std::vector<EvaluationOutcome> outs(candidates.size());
+  for (EvaluationOutcome& o : outs) o.scenarios.resize(per);
+  std::vector<char> ran(candidates.size() * per, 0);
+  // Task k is (candidate k / per, scenario k % per); each writes only its own
+  // slot, so the result does not depend on which thread ran what.
+  pool_.Run(ran.size(), [&](size_t k) {
     if (cancel.load(std::memory_order_relaxed)) return;
+    const size_t c = k / per, i = k % per;
+    ControllerConfig config;
+    config.name = controller_;
+    config.params = candidates[c];
     auto controller = MakeController(config);
     SimOptions options;
     options.record = keep_records;
     SimResult r = Simulate(scenarios_[i], *controller, options);
-    ScenarioOutcome& s = out.scenarios[i];
+    ScenarioOutcome& s = outs[c].scenarios[i];
     s.scenario = scenarios_[i].name;
     s.cost = ScenarioCost(spec_, r.metrics, scenarios_[i].T);
     s.metrics = r.metrics;
     if (keep_records) s.record = std::move(r.record);
-    ran[i] = 1;
+    ran[k] = 1;
   });
-  if (std::find(ran.begin(), ran.end(), 0) != ran.end()) return std::nullopt;
-  for (const ScenarioOutcome& s : out.scenarios) out.diverged = out.diverged || s.metrics.diverged;
-  out.objective = Aggregate(spec_, out.scenarios);
-  return out;
+  std::vector<std::optional<EvaluationOutcome>> result(candidates.size());
+  for (size_t c = 0; c < candidates.size(); ++c) {
+    if (std::find(ran.begin() + c * per, ran.begin() + (c + 1) * per, 0) != ran.begin() + (c + 1) * per) continue;
+    EvaluationOutcome& out = outs[c];
+    for (const ScenarioOutcome& s : out.scenarios) out.diverged = out.diverged || s.metrics.diverged;
+    out.objective = Aggregate(spec_, groups_, out.scenarios);
+    if (!terms_.empty()) out.objectives = ObjectiveValues(spec_, terms_, groups_, out.scenarios);
+    result[c] = std::move(out);
+  }
+  return result;
 }
 
 }  // namespace vt

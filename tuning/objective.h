@@ -11,6 +11,7 @@
 
 #include "engine/metrics.h"
 #include "engine/record.h"
+#include "ensemble.h"
 #include "search_space.h"
 #include "thread_pool.h"
 #include "tuning_spec.h"
@@ -29,8 +30,9 @@ struct ScenarioOutcome {
 };
 
 struct EvaluationOutcome {
-  double objective{0.0};  ///< finite
-  bool diverged{false};   ///< some scenario diverged (objective is the penalty)
+  double objective{0.0};          ///< finite
+  std::vector<double> objectives;  ///< a multi-objective job's values, in the spec's order (finite)
+  bool diverged{false};            ///< some scenario diverged (objective is the penalty)
   std::vector<ScenarioOutcome> scenarios;
 };
 
@@ -42,24 +44,57 @@ class Objective {
   /// configuration and end the job.
   virtual std::optional<EvaluationOutcome> Evaluate(const ParamMap& params, bool keep_records,
                                                     const std::atomic<bool>& cancel) = 0;
+  /// Every candidate of a generation at once; element i is Evaluate(candidates[i]).
+  /// The default runs them one after another; SimulationObjective runs every
+  /// (candidate, scenario) pair on its threads.
+  virtual std::vector<std::optional<EvaluationOutcome>> EvaluateBatch(const std::vector<ParamMap>& candidates,
+                                                                      bool keep_records,
+                                                                      const std::atomic<bool>& cancel);
 };
 
+/// The per-axis values of a tracking metric named in ObjectiveMetricNames.
+const Axis3& MetricAxes(const std::string& name, const Metrics& m);
 /// The cost of one scenario's metrics as the spec's objective says.
 double ScenarioCost(const ObjectiveSpec& spec, const Metrics& m, double horizon);
-/// Sum or max of the scenario costs.
-double Aggregate(const ObjectiveSpec& spec, const std::vector<ScenarioOutcome>& scenarios);
+/// Consecutive scenarios that count as one: a plain scenario alone, or the
+/// samples of an ensemble, whose value is the ensemble's aggregate.
+struct ScenarioGroup {
+  size_t first{0};
+  size_t count{1};
+  const ScenarioEnsemble* ensemble{nullptr};
+};
+
+/// One group per scenario.
+std::vector<ScenarioGroup> SingleGroups(size_t scenarios);
+/// Sum or max over the groups of each group's value.
+double Aggregate(const ObjectiveSpec& spec, const std::vector<ScenarioGroup>& groups,
+                 const std::vector<ScenarioOutcome>& scenarios);
+/// The value of each term, combined like Aggregate; a diverged scenario costs
+/// its divergence penalty in every term.
+std::vector<double> ObjectiveValues(const ObjectiveSpec& spec, const std::vector<ObjectiveTerm>& terms,
+                                    const std::vector<ScenarioGroup>& groups,
+                                    const std::vector<ScenarioOutcome>& scenarios);
 
 class SimulationObjective final : public Objective {
  public:
-  /// `threads` workers run the scenarios of one candidate in parallel.
-  SimulationObjective(std::string controller, std::vector<Scenario> scenarios, ObjectiveSpec spec, int threads);
+  /// `threads` workers run the scenarios of the candidates in parallel;
+  /// `terms` (multi-objective jobs) fill EvaluationOutcome::objectives. The
+  /// samples of each ensemble run after the plain scenarios, in order.
+  SimulationObjective(std::string controller, std::vector<Scenario> scenarios, ObjectiveSpec spec, int threads,
+                      std::vector<ObjectiveTerm> terms = {}, std::vector<ScenarioEnsemble> ensembles = {});
   std::optional<EvaluationOutcome> Evaluate(const ParamMap& params, bool keep_records,
                                             const std::atomic<bool>& cancel) override;
+  std::vector<std::optional<EvaluationOutcome>> EvaluateBatch(const std::vector<ParamMap>& candidates,
+                                                              bool keep_records,
+                                                              const std::atomic<bool>& cancel) override;
 
  private:
   std::string controller_;
   std::vector<Scenario> scenarios_;
   ObjectiveSpec spec_;
+  std::vector<ObjectiveTerm> terms_;
+  std::vector<ScenarioEnsemble> ensembles_;
+  std::vector<ScenarioGroup> groups_;
   ThreadPool pool_;
 };
 

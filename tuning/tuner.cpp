@@ -4,11 +4,14 @@
 #include <chrono>
 #include <cmath>
 #include <exception>
+#include <map>
 #include <nlopt.hpp>
+#include <pagmo/utils/multi_objective.hpp>
 #include <stdexcept>
 
 #include "engine/config_error.h"
 #include "engine/controller_registry.h"
+#include "pagmo_stage.h"
 
 namespace vt {
 namespace {
@@ -51,7 +54,7 @@ double Seconds(Clock::time_point since) { return std::chrono::duration<double>(C
 /// Why the objective stopped NLopt.
 enum class StopCause { kNone, kBudget, kTime, kCancel, kReplayMismatch, kError };
 
-class TuningRun {
+class TuningRun final : public GenerationEvaluator {
  public:
   TuningRun(const TuningProblem& problem, Objective& objective, const TuneControl& control)
       : p_(problem), objective_(objective), control_(control), cancel_(control.cancel ? *control.cancel : no_cancel_) {}
@@ -90,7 +93,7 @@ class TuningRun {
       if (done_ >= p_.max_evals) return Stop(StopCause::kBudget);
       if (p_.max_seconds > 0.0 && control_.prior_seconds + Seconds(start_) >= p_.max_seconds)
         return Stop(StopCause::kTime);
-      return Evaluate(x, stage, native_constraints);
+      return Next(x, stage, native_constraints).search_value;
     } catch (const nlopt::forced_stop&) {
       throw;
     } catch (...) {
@@ -98,6 +101,63 @@ class TuningRun {
       return Stop(StopCause::kError);
     }
   }
+
+  // GenerationEvaluator: a pagmo stage's requests.
+  std::vector<double> Fitness(const std::vector<double>& x) override {
+    try {
+      if (cancel_.load()) Stop(StopCause::kCancel);
+      if (done_ >= p_.max_evals) Stop(StopCause::kBudget);
+      if (p_.max_seconds > 0.0 && control_.prior_seconds + Seconds(start_) >= p_.max_seconds) Stop(StopCause::kTime);
+      return SearchVector(Next(x.data(), pagmo_stage_, false));
+    } catch (const nlopt::forced_stop&) {
+      throw;
+    } catch (...) {
+      error_ = std::current_exception();
+      Stop(StopCause::kError);
+    }
+  }
+
+  std::optional<std::vector<double>> Known(const std::vector<double>& x, size_t position) override {
+    const Candidate c = Resolve(x.data());
+    const size_t r = replay_next_ + position;
+    if (r < control_.prior.size()) {
+      const EvaluationRecord& stored = control_.prior[r];
+      if (Replayable(stored, c)) return SearchVector(stored);
+      return std::nullopt;  // the real pass ends the replay there
+    }
+    if (!c.feasible) return SearchVector(MakeRecord(c, nullptr, pagmo_stage_, false));
+    const auto it = prefetched_.find(x);
+    if (it == prefetched_.end()) return std::nullopt;
+    return SearchVector(MakeRecord(c, &it->second.outcome, pagmo_stage_, false));
+  }
+
+  void Prefetch(const std::vector<std::vector<double>>& xs) override {
+    std::vector<ParamMap> batch;
+    std::vector<std::vector<double>> keys;
+    for (const std::vector<double>& x : xs) {
+      if (prefetched_.count(x) || std::find(keys.begin(), keys.end(), x) != keys.end()) continue;
+      Candidate c = Resolve(x.data());
+      if (!c.feasible) continue;
+      batch.push_back(std::move(c.params));
+      keys.push_back(x);
+    }
+    if (batch.empty() || cancel_.load()) return;
+    try {
+      const auto t0 = Clock::now();
+      std::vector<std::optional<EvaluationOutcome>> outs =
+          objective_.EvaluateBatch(batch, p_.keep_runs == KeepRuns::kAll, cancel_);
+      const double each = Seconds(t0) / static_cast<double>(batch.size());
+      for (size_t i = 0; i < keys.size(); ++i) {
+        if (outs[i]) prefetched_.emplace(keys[i], Prefetched{std::move(*outs[i]), each});
+      }
+    } catch (...) {
+      error_ = std::current_exception();
+      Stop(StopCause::kError);
+    }
+  }
+
+  long Remaining() const override { return p_.max_evals - done_; }
+  int Threads() const override { return p_.threads; }
 
   double Constraint(size_t i, const double* x) const {
     // Pure arithmetic on finite inputs; the guard keeps the promise anyway.
@@ -109,17 +169,21 @@ class TuningRun {
   }
 
  private:
+  /// Throws the exception NLopt's wrapper turns into force_stop (the pagmo
+  /// stage catches it too).
   [[noreturn]] double Stop(StopCause cause) {
     stop_ = cause;
     throw nlopt::forced_stop();
   }
 
   Algorithm LocalAlgorithm() const {
+    if (IsPagmo(p_.algorithm)) return p_.algorithm;  // a multi-objective job has no scalar refinement
     if (!IsGlobal(p_.algorithm) && p_.algorithm != Algorithm::kAuto) return p_.algorithm;
     return p_.space.constraints().empty() ? Algorithm::kBobyqa : Algorithm::kCobyla;
   }
 
   std::vector<Stage> PlanStages(Algorithm a) const {
+    if (IsPagmo(a)) return {{"pagmo", a, p_.max_evals, false}};
     if (!IsGlobal(a) && a != Algorithm::kAuto) return {{"local", a, p_.max_evals, false}};
     const Algorithm global = a == Algorithm::kAuto ? Algorithm::kDirectL : a;
     const bool refine = a == Algorithm::kAuto || p_.local_refine;
@@ -133,6 +197,7 @@ class TuningRun {
   StopCause RunStage(const Stage& stage, unsigned stage_index) {
     if (done_ >= stage.end) return StopCause::kNone;
     if (control_.sink) control_.sink->OnStage(stage.name, AlgorithmName(stage.algorithm), stage.end);
+    if (IsPagmo(stage.algorithm)) return RunPagmo(stage, stage_index);
     const unsigned n = static_cast<unsigned>(p_.space.size());
     nlopt::opt opt(NloptAlgorithm(stage.algorithm), n);
     opt.set_lower_bounds(std::vector<double>(n, 0.0));
@@ -153,11 +218,7 @@ class TuningRun {
     }
     if (IsStochastic(stage.algorithm)) nlopt::srand(p_.seed + stage_index);
 
-    // A refinement starts from the best point so far, or from the defaults
-    // when the baseline beat every evaluation (the result is then never worse).
-    const bool best_beats_defaults = result_.best && result_.best->objective <= result_.baseline.objective;
-    std::vector<double> x =
-        p_.space.ToUnit(stage.from_best && best_beats_defaults ? WithBase(result_.best->params) : p_.space.base());
+    std::vector<double> x = StartPoint(stage);
     double f = 0.0;
     stop_ = StopCause::kNone;
     try {
@@ -174,6 +235,34 @@ class TuningRun {
     } catch (const std::exception& e) {
       if (stop_ == StopCause::kError) return stop_;
       throw std::runtime_error(std::string("NLopt ") + AlgorithmName(stage.algorithm) + ": " + e.what());
+    }
+  }
+
+  /// A refinement starts from the best point so far, or from the defaults
+  /// when the baseline beat every evaluation (the result is then never worse).
+  std::vector<double> StartPoint(const Stage& stage) const {
+    const bool best_beats_defaults = result_.best && result_.best->objective <= result_.baseline.objective;
+    return p_.space.ToUnit(stage.from_best && best_beats_defaults ? WithBase(result_.best->params) : p_.space.base());
+  }
+
+  StopCause RunPagmo(const Stage& stage, unsigned stage_index) {
+    pagmo_stage_ = stage.name;
+    PagmoStageOptions options;
+    options.algorithm = stage.algorithm;
+    options.dimension = p_.space.size();
+    options.objectives = std::max<size_t>(1, p_.objectives);
+    options.seed = p_.seed + stage_index;
+    options.max_evals = p_.max_evals;
+    options.start = StartPoint(stage);
+    stop_ = StopCause::kNone;
+    try {
+      if (RunPagmoStage(options, *this)) converged_ = true;
+      return done_ >= p_.max_evals ? StopCause::kBudget : StopCause::kNone;
+    } catch (const nlopt::forced_stop&) {
+      return stop_ == StopCause::kNone ? StopCause::kBudget : stop_;
+    } catch (const std::exception& e) {
+      if (stop_ == StopCause::kError) return stop_;
+      throw std::runtime_error(AlgorithmName(stage.algorithm) + ": " + e.what());
     }
   }
 
@@ -203,51 +292,115 @@ class TuningRun {
     ++done_;
     ++result_.replayed;
     if (e.feasible && (!result_.best || e.objective < result_.best->objective)) result_.best = e;
+    UpdateFront(e);
   }
 
-  double Evaluate(const double* x, const std::string& stage, bool native_constraints) {
-    const ParamMap requested = p_.space.ToParams(x);
-    ParamMap params = requested;
-    const double violation = p_.space.Violation(requested);
-    const bool feasible = p_.space.Project(params);
+  /// A requested point: where it is simulated and how far it broke the constraints.
+  struct Candidate {
+    ParamMap requested, params;
+    double violation{0.0};
+    bool feasible{true};
+  };
+  Candidate Resolve(const double* x) const {
+    Candidate c;
+    c.requested = c.params = p_.space.ToParams(x);
+    c.violation = p_.space.Violation(c.requested);
+    c.feasible = p_.space.Project(c.params);
+    return c;
+  }
 
+  bool Replayable(const EvaluationRecord& stored, const Candidate& c) const {
+    return stored.params == p_.space.Searched(c.params) && stored.objectives.size() == p_.objectives;
+  }
+
+  /// Everything but the index, timing and best-so-far fields.
+  EvaluationRecord MakeRecord(const Candidate& c, const EvaluationOutcome* out, const std::string& stage,
+                              bool native_constraints) const {
+    EvaluationRecord e;
+    e.stage = stage;
+    e.params = p_.space.Searched(c.params);
+    if (c.violation > 0.0) e.requested = p_.space.Searched(c.requested);
+    e.feasible = c.feasible;
+    if (c.feasible) {
+      e.objective = out->objective;
+      e.objectives = out->objectives;
+      e.diverged = out->diverged;
+      e.scenarios = out->scenarios;
+      e.search_value = native_constraints ? e.objective : e.objective * (1.0 + kConstraintPenalty * c.violation);
+    } else {
+      e.objective = e.search_value = 2.0 * kDivergencePenalty * (1.0 + c.violation);
+      e.objectives.assign(p_.objectives, e.objective);
+    }
+    return e;
+  }
+
+  /// What pagmo is given: the search value, or each objective with the same
+  /// constraint penalty factor.
+  std::vector<double> SearchVector(const EvaluationRecord& e) const {
+    if (p_.objectives == 0) return {e.search_value};
+    if (!e.feasible) return e.objectives;
+    const double factor = e.requested.empty() ? 1.0 : 1.0 + kConstraintPenalty * p_.space.Violation(WithBase(e.requested));
+    std::vector<double> v = e.objectives;
+    for (double& o : v) o *= factor;
+    return v;
+  }
+
+  /// The record of the point the optimiser asks for next: replayed from the
+  /// store, taken from a prefetched batch, or simulated now.
+  EvaluationRecord Next(const double* x, const std::string& stage, bool native_constraints) {
+    const Candidate c = Resolve(x);
     if (replay_next_ < control_.prior.size()) {
       const EvaluationRecord& stored = control_.prior[replay_next_];
-      if (stored.params != p_.space.Searched(params)) return Stop(StopCause::kReplayMismatch);
+      if (!Replayable(stored, c)) Stop(StopCause::kReplayMismatch);
       ++replay_next_;
       CountPrior(stored);
-      return stored.search_value;
+      return stored;
     }
 
     const auto t0 = Clock::now();
     EvaluationRecord e;
-    e.index = done_;
-    e.stage = stage;
-    e.params = p_.space.Searched(params);
-    if (violation > 0.0) e.requested = p_.space.Searched(requested);
-    e.feasible = feasible;
-    if (feasible) {
-      std::optional<EvaluationOutcome> out = objective_.Evaluate(params, p_.keep_runs == KeepRuns::kAll, cancel_);
-      if (!out) return Stop(StopCause::kCancel);  // cut short: not counted, not stored
-      e.objective = out->objective;
-      e.diverged = out->diverged;
-      e.scenarios = std::move(out->scenarios);
-      e.search_value = native_constraints ? e.objective : e.objective * (1.0 + kConstraintPenalty * violation);
+    if (c.feasible) {
+      std::optional<EvaluationOutcome> out;
+      double seconds = 0.0;
+      const auto it = prefetched_.find(std::vector<double>(x, x + p_.space.size()));
+      if (it != prefetched_.end()) {
+        out = std::move(it->second.outcome);
+        seconds = it->second.seconds;
+        prefetched_.erase(it);
+      } else {
+        out = objective_.Evaluate(c.params, p_.keep_runs == KeepRuns::kAll, cancel_);
+        if (!out) Stop(StopCause::kCancel);  // cut short: not counted, not stored
+        seconds = Seconds(t0);
+      }
+      e = MakeRecord(c, &*out, stage, native_constraints);
+      e.seconds = seconds;
     } else {
-      e.objective = e.search_value = 2.0 * kDivergencePenalty * (1.0 + violation);
+      e = MakeRecord(c, nullptr, stage, native_constraints);
+      e.seconds = Seconds(t0);
     }
-    e.seconds = Seconds(t0);
+    e.index = done_;
     ++done_;
     ++fresh_;
-    const bool improved = feasible && (!result_.best || e.objective < result_.best->objective);
+    const bool improved = e.feasible && (!result_.best || e.objective < result_.best->objective);
     e.best_index = improved ? e.index : (result_.best ? result_.best->index : -1);
     e.best_objective = improved ? e.objective : (result_.best ? result_.best->objective : e.objective);
     if (improved) result_.best = e;
+    UpdateFront(e);
     if (control_.sink) control_.sink->OnEvaluation(e, Progress(stage));
     if (improved) {
       for (ScenarioOutcome& s : result_.best->scenarios) s.record = Record{};  // metrics only in memory
     }
-    return e.search_value;
+    return e;
+  }
+
+  /// Keeps the non-dominated feasible evaluations of a multi-objective job, in index order.
+  void UpdateFront(const EvaluationRecord& e) {
+    if (p_.objectives == 0 || !e.feasible || e.diverged || e.objectives.size() != p_.objectives) return;
+    for (const ParetoPoint& q : front_) {
+      if (q.objectives == e.objectives || pagmo::pareto_dominance(q.objectives, e.objectives)) return;
+    }
+    std::erase_if(front_, [&](const ParetoPoint& q) { return pagmo::pareto_dominance(e.objectives, q.objectives); });
+    front_.push_back({e.index, e.params, e.objectives});
   }
 
   TuningProgress Progress(const std::string& stage) const {
@@ -271,6 +424,10 @@ class TuningRun {
                           : cause == StopCause::kTime          ? "time_limit"
                           : converged_ && done_ < p_.max_evals ? "converged"
                                                                : "budget";
+    for (ParetoPoint& q : front_) {
+      for (const auto& [k, v] : p_.fixed) q.params[k] = v;
+    }
+    result_.pareto = std::move(front_);
     if (result_.best) {
       result_.best_params = result_.best->params;
       for (const auto& [k, v] : p_.fixed) result_.best_params[k] = v;
@@ -318,6 +475,13 @@ class TuningRun {
   bool converged_{false};
   StopCause stop_{StopCause::kNone};
   std::exception_ptr error_;
+  struct Prefetched {
+    EvaluationOutcome outcome;
+    double seconds;  ///< the batch's wall time per candidate
+  };
+  std::map<std::vector<double>, Prefetched> prefetched_;  ///< by unit-cube point
+  std::string pagmo_stage_;
+  std::vector<ParetoPoint> front_;
 };
 
 }  // namespace
@@ -331,7 +495,9 @@ TuningProblem ResolveTuningProblem(const TuningSpec& spec) {
                        spec.max_seconds,
                        spec.seed,
                        spec.keep_runs,
-                       spec.fixed};
+                       spec.fixed,
+                       spec.objectives.size(),
+                       spec.threads};
 }
 
 TuningResult Tune(const TuningProblem& problem, Objective& objective, const TuneControl& control) {
@@ -339,10 +505,54 @@ TuningResult Tune(const TuningProblem& problem, Objective& objective, const Tune
   return run.Run();
 }
 
+namespace {
+
+std::vector<EnsembleReport> ReportEnsembles(const TuningSpec& spec, const TuningProblem& problem,
+                                            const TuningResult& result, const std::atomic<bool>& cancel) {
+  std::vector<EnsembleReport> reports;
+  if (!result.best) return reports;
+  ParamMap best = problem.space.base();
+  for (const auto& [k, v] : result.best->params) best[k] = v;
+  size_t first = spec.scenarios.size();  // the samples follow the plain scenarios
+  for (const ScenarioEnsemble& e : spec.ensembles) {
+    EnsembleReport r;
+    r.base = e.base.name;
+    r.samples = e.samples;
+    r.seed = e.seed;
+    r.held_out_seed = HeldOut(e).seed;
+    r.metric = spec.objective.metric;
+    auto slice = [&](const std::vector<ScenarioOutcome>& all) {
+      return all.size() >= first + e.samples
+                 ? std::vector<ScenarioOutcome>(all.begin() + first, all.begin() + first + e.samples)
+                 : std::vector<ScenarioOutcome>{};
+    };
+    r.best = Distribute(e, r.metric, slice(result.best->scenarios));
+    r.baseline = Distribute(e, r.metric, slice(result.baseline.scenarios));
+    first += e.samples;
+    if (result.status != TuningStatus::kCancelled) {
+      SimulationObjective held(spec.controller, {}, spec.objective, spec.threads, {}, {HeldOut(e)});
+      auto outs = held.EvaluateBatch({best, problem.space.base()}, false, cancel);
+      if (outs[0] && outs[1]) {
+        r.has_held_out = true;
+        r.held_out_best = Distribute(e, r.metric, outs[0]->scenarios);
+        r.held_out_baseline = Distribute(e, r.metric, outs[1]->scenarios);
+      }
+    }
+    reports.push_back(std::move(r));
+  }
+  return reports;
+}
+
+}  // namespace
+
 TuningResult RunTuning(const TuningSpec& spec, const TuneControl& control) {
   const TuningProblem problem = ResolveTuningProblem(spec);
-  SimulationObjective objective(spec.controller, spec.scenarios, spec.objective, spec.threads);
-  return Tune(problem, objective, control);
+  SimulationObjective objective(spec.controller, spec.scenarios, spec.objective, spec.threads, spec.objectives,
+                                spec.ensembles);
+  TuningResult result = Tune(problem, objective, control);
+  static const std::atomic<bool> never{false};
+  result.ensembles = ReportEnsembles(spec, problem, result, control.cancel ? *control.cancel : never);
+  return result;
 }
 
 }  // namespace vt

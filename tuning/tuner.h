@@ -1,7 +1,8 @@
 #pragma once
 /// The auto-tuner: a thin wrapper over NLopt 2.7.1 (issue 7).
 ///
-/// Stages. A local algorithm runs alone from the defaults. A global one
+/// Stages. A pagmo algorithm (pagmo_stage.h) runs alone for the whole budget
+/// (stage "pagmo"; local_refine applies to NLopt's global algorithms). A local algorithm runs alone from the defaults. A global one
 /// (GN_*) with local_refine, and `auto` (GN_DIRECT_L then LN_BOBYQA), spend
 /// kGlobalShare of the budget globally, then refine locally from the best point
 /// (LN_BOBYQA, or LN_COBYLA when the spec has constraints), or from the
@@ -41,6 +42,7 @@
 #include <optional>
 #include <vector>
 
+#include "ensemble_report.h"
 #include "evaluation.h"
 #include "objective.h"
 #include "search_space.h"
@@ -60,7 +62,16 @@ struct TuningProblem {
   double max_seconds{0.0};
   unsigned seed{1};
   KeepRuns keep_runs{KeepRuns::kBest};
-  ParamMap fixed;  ///< reported with the best parameters
+  ParamMap fixed;        ///< reported with the best parameters
+  size_t objectives{0};  ///< a multi-objective job's number of terms, else 0
+  int threads{1};        ///< how many simulations run at once (sizes pagmo's batches)
+};
+
+/// One non-dominated evaluation of a multi-objective job.
+struct ParetoPoint {
+  long index{0};
+  ParamMap params;  ///< searched parameters plus the fixed ones
+  std::vector<double> objectives;
 };
 
 /// ValidateTuningSpec + BuildSearchSpace; throws ConfigError naming the field.
@@ -86,13 +97,16 @@ struct TuningResult {
   long replayed{0};
   bool restarted_from_best{false};
   double seconds{0.0};  ///< wall time, earlier attempts included
+  std::vector<ParetoPoint> pareto;  ///< multi-objective jobs: the non-dominated feasible evaluations, by index
+  std::vector<EnsembleReport> ensembles;  ///< RunTuning: one per ensemble of the spec
 };
 
 /// Runs the search; throws ConfigError / std::runtime_error on failure (the
 /// evaluations already reported to the sink stay valid for a resume).
 TuningResult Tune(const TuningProblem& problem, Objective& objective, const TuneControl& control = {});
 
-/// Resolve + SimulationObjective on spec.threads threads + Tune.
+/// Resolve + SimulationObjective on spec.threads threads + Tune, then the
+/// ensemble reports (the held-out ensembles simulated unless cancelled).
 TuningResult RunTuning(const TuningSpec& spec, const TuneControl& control = {});
 
 }  // namespace vt

@@ -13,7 +13,10 @@ const std::vector<std::pair<Algorithm, std::string>>& AlgorithmNames() {
       {Algorithm::kIsres, "GN_ISRES"},      {Algorithm::kEsch, "GN_ESCH"},
       {Algorithm::kBobyqa, "LN_BOBYQA"},    {Algorithm::kNelderMead, "LN_NELDERMEAD"},
       {Algorithm::kSbplx, "LN_SBPLX"},      {Algorithm::kCobyla, "LN_COBYLA"},
-      {Algorithm::kAuto, "auto"},
+      {Algorithm::kAuto, "auto"},           {Algorithm::kPagmoCmaes, "pagmo:cmaes"},
+      {Algorithm::kPagmoXnes, "pagmo:xnes"}, {Algorithm::kPagmoSade, "pagmo:sade"},
+      {Algorithm::kPagmoPso, "pagmo:pso"},   {Algorithm::kPagmoNsga2, "pagmo:nsga2"},
+      {Algorithm::kPagmoMoead, "pagmo:moead"},
   };
   return names;
 }
@@ -22,7 +25,8 @@ const std::string& AlgorithmName(Algorithm a) {
   for (const auto& [alg, name] : AlgorithmNames()) {
     if (alg == a) return name;
   }
-  return AlgorithmNames().back().second;
+  static const std::string unknown = "?";
+  return unknown;
 }
 
 Algorithm ParseAlgorithm(const std::string& name, const std::string& field) {
@@ -42,15 +46,87 @@ bool IsStochastic(Algorithm a) { return a == Algorithm::kCrs2Lm || a == Algorith
 
 bool SupportsInequalityConstraints(Algorithm a) { return a == Algorithm::kIsres || a == Algorithm::kCobyla; }
 
+bool IsPagmo(Algorithm a) {
+  return a == Algorithm::kPagmoCmaes || a == Algorithm::kPagmoXnes || a == Algorithm::kPagmoSade ||
+         a == Algorithm::kPagmoPso || IsMultiObjective(a);
+}
+
+bool IsMultiObjective(Algorithm a) { return a == Algorithm::kPagmoNsga2 || a == Algorithm::kPagmoMoead; }
+
 const std::vector<std::string>& ObjectiveMetricNames() {
   static const std::vector<std::string> names = {"itae", "itae_vs_filtered", "iae", "ise", "max_error_after_settle"};
   return names;
 }
 
+const std::vector<std::string>& ObjectiveTermNames() {
+  static const std::vector<std::string> names = [] {
+    std::vector<std::string> n = ObjectiveMetricNames();
+    n.push_back("effort");
+    n.push_back("saturation");
+    return n;
+  }();
+  return names;
+}
+
+namespace {
+
+std::string Joined(const std::vector<std::string>& names) {
+  std::string known;
+  for (const std::string& m : names) known += (known.empty() ? "" : ", ") + m;
+  return known;
+}
+
+void RequireWeights(const std::string& field, const std::array<double, 3>& weights) {
+  double sum = 0.0;
+  for (size_t i = 0; i < 3; ++i) {
+    RequireFiniteInRange(field + "[" + std::to_string(i) + "]", weights[i], 0.0, 1e9);
+    sum += weights[i];
+  }
+  if (sum <= 0.0) throw ConfigError(field, "at least one weight must be > 0");
+}
+
+void ValidateObjectives(const TuningSpec& spec) {
+  const bool multi = IsMultiObjective(spec.algorithm);
+  if (!multi && !spec.objectives.empty()) {
+    throw ConfigError("objectives", "needs a multi-objective algorithm (pagmo:nsga2, pagmo:moead); '" +
+                                        AlgorithmName(spec.algorithm) + "' minimises `objective`");
+  }
+  if (!multi) return;
+  if (spec.objectives.size() < 2 || spec.objectives.size() > 8) {
+    throw ConfigError("objectives", AlgorithmName(spec.algorithm) + " needs 2 to 8 objectives, got " +
+                                        std::to_string(spec.objectives.size()));
+  }
+  const auto& names = ObjectiveTermNames();
+  for (size_t i = 0; i < spec.objectives.size(); ++i) {
+    const std::string field = "objectives[" + std::to_string(i) + "]";
+    const ObjectiveTerm& t = spec.objectives[i];
+    if (std::find(names.begin(), names.end(), t.metric) == names.end()) {
+      throw ConfigError(field + ".metric", "unknown metric '" + t.metric + "' (known: " + Joined(names) + ")");
+    }
+    RequireWeights(field + ".weights", t.weights);
+  }
+}
+
+}  // namespace
+
 void ValidateTuningSpec(const TuningSpec& spec) {
   FindController(spec.controller);
-  if (spec.scenarios.empty()) throw ConfigError("scenarios", "needs at least one scenario");
+  if (spec.scenarios.empty() && spec.ensembles.empty()) throw ConfigError("scenarios", "needs at least one scenario");
   if (spec.scenarios.size() > 64) throw ConfigError("scenarios", "at most 64 scenarios");
+  long simulations = static_cast<long>(spec.scenarios.size());
+  for (size_t k = 0; k < spec.ensembles.size(); ++k) {
+    try {
+      ValidateEnsemble(spec.ensembles[k]);
+    } catch (const ConfigError& e) {
+      throw ConfigError("ensembles[" + std::to_string(k) + "]." + e.field(), e.message());
+    }
+    simulations += spec.ensembles[k].samples;
+  }
+  if (simulations > kMaxTuningSimulations) {
+    throw ConfigError("scenarios", "at most " + std::to_string(kMaxTuningSimulations) +
+                                       " simulations per candidate (plain scenarios plus ensemble samples), got " +
+                                       std::to_string(simulations));
+  }
   for (size_t i = 0; i < spec.scenarios.size(); ++i) {
     try {
       ValidateScenario(spec.scenarios[i]);
@@ -61,16 +137,10 @@ void ValidateTuningSpec(const TuningSpec& spec) {
   const ObjectiveSpec& o = spec.objective;
   const auto& metrics = ObjectiveMetricNames();
   if (std::find(metrics.begin(), metrics.end(), o.metric) == metrics.end()) {
-    std::string known;
-    for (const std::string& m : metrics) known += (known.empty() ? "" : ", ") + m;
-    throw ConfigError("objective.metric", "unknown metric '" + o.metric + "' (known: " + known + ")");
+    throw ConfigError("objective.metric", "unknown metric '" + o.metric + "' (known: " + Joined(metrics) + ")");
   }
-  double weight_sum = 0.0;
-  for (size_t i = 0; i < 3; ++i) {
-    RequireFiniteInRange("objective.weights[" + std::to_string(i) + "]", o.weights[i], 0.0, 1e9);
-    weight_sum += o.weights[i];
-  }
-  if (weight_sum <= 0.0) throw ConfigError("objective.weights", "at least one weight must be > 0");
+  RequireWeights("objective.weights", o.weights);
+  ValidateObjectives(spec);
   RequireFiniteInRange("objective.effort_weight", o.effort_weight, 0.0, 1e9);
   RequireFiniteInRange("objective.saturation_weight", o.saturation_weight, 0.0, 1e12);
   if (spec.max_evals < 1 || spec.max_evals > kMaxTuningEvals) {

@@ -10,10 +10,27 @@
 #include <vector>
 
 #include "engine/scenario.h"
+#include "ensemble.h"
 
 namespace vt {
 
-enum class Algorithm { kDirectL, kCrs2Lm, kIsres, kEsch, kBobyqa, kNelderMead, kSbplx, kCobyla, kAuto };
+enum class Algorithm {
+  kDirectL,
+  kCrs2Lm,
+  kIsres,
+  kEsch,
+  kBobyqa,
+  kNelderMead,
+  kSbplx,
+  kCobyla,
+  kAuto,
+  kPagmoCmaes,
+  kPagmoXnes,
+  kPagmoSade,
+  kPagmoPso,
+  kPagmoNsga2,
+  kPagmoMoead,
+};
 
 /// "GN_DIRECT_L", ..., "auto": the names of the spec, in the order.
 const std::vector<std::pair<Algorithm, std::string>>& AlgorithmNames();
@@ -25,6 +42,10 @@ bool IsGlobal(Algorithm a);
 bool IsStochastic(Algorithm a);
 /// Takes NLopt inequality constraints natively (the others get a penalty).
 bool SupportsInequalityConstraints(Algorithm a);
+/// A pagmo2 population algorithm (evaluated a generation at a time, in parallel).
+bool IsPagmo(Algorithm a);
+/// pagmo:nsga2 and pagmo:moead: they take the spec's `objectives` and give a Pareto front.
+bool IsMultiObjective(Algorithm a);
 
 enum class ParamScale { kLinear, kLog };
 enum class Aggregate { kSum, kMax };
@@ -48,12 +69,22 @@ struct ObjectiveSpec {
   double saturation_weight{0.0};
 };
 
+/// One objective of a multi-objective job: a tracking metric (weighted sum
+/// over the axes), "effort" (sum_i int |tau_i| dt) or "saturation" (sum_i
+/// saturated_fraction_i); scenarios combined as objective.aggregate says.
+struct ObjectiveTerm {
+  std::string metric;
+  std::array<double, 3> weights{1.0, 1.0, 1.0};
+};
+
 struct TuningSpec {
   std::string controller;
   std::vector<Scenario> scenarios;
+  std::vector<ScenarioEnsemble> ensembles;  ///< each counts as one scenario: its samples' aggregate
   std::vector<ParameterRange> parameters;  ///< empty: every tunable parameter of the schema
   std::map<std::string, double> fixed;     ///< held at these values, never searched
   ObjectiveSpec objective;
+  std::vector<ObjectiveTerm> objectives;  ///< multi-objective algorithms only: 2 to 8 terms
   std::vector<std::string> constraints;  ///< "kinetic_bandwidth_ratio>=3", "omega_21/omega_11>=3"
   Algorithm algorithm{Algorithm::kAuto};
   bool local_refine{true};  ///< after a global algorithm, refine locally from its best point
@@ -66,8 +97,12 @@ struct TuningSpec {
 
 inline constexpr long kMaxTuningEvals = 1'000'000;
 inline constexpr int kMaxTuningThreads = 64;
+/// Plain scenarios plus every ensemble's samples.
+inline constexpr long kMaxTuningSimulations = 4096;
 
 const std::vector<std::string>& ObjectiveMetricNames();
+/// ObjectiveMetricNames plus "effort" and "saturation".
+const std::vector<std::string>& ObjectiveTermNames();
 
 /// Checks everything that does not need the search space (names the field:
 /// "scenarios[1].h", "objective.weights[2]", "max_evals", ...). The parameters,

@@ -43,6 +43,7 @@ INSTANTIATE_TEST_SUITE_P(Algorithms, FindsKnownMinimum,
 
 TEST(Tuner, BudgetIsNeverExceeded) {
   for (const auto& [algorithm, name] : AlgorithmNames()) {
+    if (IsMultiObjective(algorithm)) continue;  // needs objectives: pagmo_test
     BowlObjective objective;
     const TuningResult r = Tune(BowlProblem(algorithm, 37), objective);
     EXPECT_LE(r.evaluations, 37) << name;

@@ -3,6 +3,7 @@
 // on the same path as an uninterrupted job.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <chrono>
 #include <thread>
 
@@ -131,8 +132,14 @@ TEST_P(Resume, FinishesTheBudgetOnTheUninterruptedPath) {
 
 INSTANTIATE_TEST_SUITE_P(Algorithms, Resume,
                          ::testing::Values(ResumeCase{Algorithm::kCrs2Lm, 17}, ResumeCase{Algorithm::kAuto, 45},
-                                           ResumeCase{Algorithm::kNelderMead, 1}, ResumeCase{Algorithm::kIsres, 30}),
-                         [](const auto& info) { return AlgorithmName(info.param.algorithm); });
+                                           ResumeCase{Algorithm::kNelderMead, 1}, ResumeCase{Algorithm::kIsres, 30},
+                                           ResumeCase{Algorithm::kPagmoCmaes, 13}, ResumeCase{Algorithm::kPagmoSade, 20},
+                                           ResumeCase{Algorithm::kPagmoPso, 8}),
+                         [](const auto& info) {
+                           std::string name = AlgorithmName(info.param.algorithm);
+                           std::replace(name.begin(), name.end(), ':', '_');
+                           return name;
+                         });
 
 TEST(Resume, RestartsFromTheBestWhenTheStoredPathCannotBeFollowed) {
   const long budget = 50;

@@ -21,6 +21,7 @@ TuningSpec PidSpec(Algorithm algorithm, int threads) {
   spec.seed = 42;
   spec.threads = threads;
   spec.keep_runs = KeepRuns::kNone;
+  if (IsMultiObjective(algorithm)) spec.objectives = {{"itae"}, {"effort"}};
   return spec;
 }
 
@@ -31,7 +32,9 @@ std::vector<double> Values(const testing::RecordingSink& sink) {
 }
 
 TEST(Determinism, OneAndTwoThreadsGiveIdenticalResults) {
-  for (Algorithm algorithm : {Algorithm::kCrs2Lm, Algorithm::kAuto}) {
+  for (Algorithm algorithm : {Algorithm::kCrs2Lm, Algorithm::kAuto, Algorithm::kPagmoCmaes, Algorithm::kPagmoSade,
+                              Algorithm::kPagmoXnes, Algorithm::kPagmoPso, Algorithm::kPagmoNsga2,
+                              Algorithm::kPagmoMoead}) {
     testing::RecordingSink one, two;
     TuneControl c1, c2;
     c1.sink = &one;
@@ -44,7 +47,12 @@ TEST(Determinism, OneAndTwoThreadsGiveIdenticalResults) {
     EXPECT_EQ(r1.evaluations, r2.evaluations);
     EXPECT_EQ(Values(one), Values(two));
     ASSERT_EQ(one.evaluations.size(), two.evaluations.size());
-    for (size_t i = 0; i < one.evaluations.size(); ++i) EXPECT_EQ(one.evaluations[i].params, two.evaluations[i].params);
+    for (size_t i = 0; i < one.evaluations.size(); ++i) {
+      EXPECT_EQ(one.evaluations[i].params, two.evaluations[i].params);
+      EXPECT_EQ(one.evaluations[i].objectives, two.evaluations[i].objectives);
+    }
+    ASSERT_EQ(r1.pareto.size(), r2.pareto.size());
+    for (size_t i = 0; i < r1.pareto.size(); ++i) EXPECT_EQ(r1.pareto[i].objectives, r2.pareto[i].objectives);
   }
 }
 
