@@ -4,10 +4,17 @@
 //   ./build/bench/tuning_bench --benchmark_filter=TwoCaseObjective
 // A 1,000-evaluation job takes about 1000 / evals_per_s seconds plus the
 // optimiser's own time (negligible next to a simulation).
+//
+// TuneJob: a whole tlc job (48 evaluations, seed 1) per algorithm on
+// paper-case1+2 ("two") or paper-case1 alone ("one"), 1 or 2 threads: the
+// job's evaluations per second, so the 2-thread / 1-thread ratio shows how
+// well the algorithm keeps both cores busy. Run:
+//   ./build/bench/tuning_bench --benchmark_filter=TuneJob
 #include <benchmark/benchmark.h>
 
 #include "engine/controller_registry.h"
 #include "tuning/objective.h"
+#include "tuning/tuner.h"
 
 namespace {
 
@@ -25,7 +32,33 @@ void BM_TwoCaseObjective(benchmark::State& state, const std::string& controller)
       benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
 }
 
+void BM_TuneJob(benchmark::State& state, vt::Algorithm algorithm, bool two_cases) {
+  vt::TuningSpec spec;
+  spec.controller = "tlc";
+  spec.scenarios = {vt::FindScenario("paper-case1")};
+  if (two_cases) spec.scenarios.push_back(vt::FindScenario("paper-case2"));
+  spec.algorithm = algorithm;
+  spec.max_evals = 48;
+  spec.threads = static_cast<int>(state.range(0));
+  spec.keep_runs = vt::KeepRuns::kNone;
+  long evaluations = 0;
+  for (auto _ : state) evaluations += vt::RunTuning(spec).evaluations + 1;  // the baseline too
+  state.counters["evals_per_s"] = benchmark::Counter(static_cast<double>(evaluations), benchmark::Counter::kIsRate);
+}
+
 int Register() {
+  for (vt::Algorithm a : {vt::Algorithm::kAuto, vt::Algorithm::kPagmoCmaes, vt::Algorithm::kPagmoXnes,
+                          vt::Algorithm::kPagmoSade, vt::Algorithm::kPagmoPso}) {
+    for (bool two : {true, false}) {
+      benchmark::RegisterBenchmark(("TuneJob/" + vt::AlgorithmName(a) + (two ? "/two" : "/one")).c_str(),
+                                   [a, two](benchmark::State& st) { BM_TuneJob(st, a, two); })
+          ->Arg(1)
+          ->Arg(2)
+          ->Iterations(1)
+          ->Unit(benchmark::kSecond)
+          ->UseRealTime();
+    }
+  }
   for (const char* name : {"tlc", "pid", "backstepping", "adsmc"}) {
     benchmark::RegisterBenchmark((std::string("TwoCaseObjective/") + name).c_str(),
                                  [n = std::string(name)](benchmark::State& st) { BM_TwoCaseObjective(st, n); })

@@ -136,11 +136,11 @@ bool RunPagmoStage(const PagmoStageOptions& options, GenerationEvaluator& evalua
     for (double& v : x) v = random.Uniform();
     first.push_back(std::move(x));
   }
-  if (static_cast<long>(first.size()) > evaluator.Remaining()) {
-    evaluator.Prefetch({first.begin(), first.begin() + std::max(0L, evaluator.Remaining())});
-  } else {
-    evaluator.Prefetch(first);
+  std::vector<pagmo::vector_double> unknown;
+  for (size_t i = 0; i < first.size() && static_cast<long>(i) < evaluator.Remaining(); ++i) {
+    if (!evaluator.Known(first[i], i)) unknown.push_back(first[i]);
   }
+  evaluator.Prefetch(unknown);
   channel.StartReal();
   for (const pagmo::vector_double& x : first) pop.push_back(x, pop.get_problem().fitness(x));
 
