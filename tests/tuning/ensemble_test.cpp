@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "engine/config_error.h"
+#include "engine/controller_registry.h"
 #include "test_objectives.h"
 #include "tuning/ensemble.h"
 #include "tuning/portable_random.h"
@@ -110,6 +111,32 @@ TEST(Ensemble, BadInputNamesTheField) {
   e = PaperEnsemble(4, 1);
   e.vary["vessel.m11"] = {DistributionKind::kRelUniform, 1.5};  // a mass could reach zero or below
   EXPECT_THROW(ValidateEnsemble(e), ConfigError);
+}
+
+TEST(Ensemble, CountsAsOneEntryAndBatchesMatchSingleEvaluations) {
+  Scenario plain = FindScenario("paper-case1");
+  plain.T = 5.0;
+  ScenarioEnsemble e = PaperEnsemble(3, 5);
+  e.base.T = 5.0;
+  e.aggregate = EnsembleAggregate::kMax;
+  SimulationObjective objective("pid", {plain}, ObjectiveSpec{}, 2, {{"itae"}, {"effort"}}, {e});
+  const ParamMap defaults = ParamValues::Resolve(FindController("pid").schema, {}).values();
+  ParamMap other = defaults;
+  other["kp_1"] *= 2.0;
+  const std::atomic<bool> no{false};
+  const auto one = objective.Evaluate(defaults, false, no);
+  ASSERT_TRUE(one);
+  ASSERT_EQ(one->scenarios.size(), 4u);
+  EXPECT_EQ(one->scenarios[2].scenario, "paper-case2#1");
+  const double worst = std::max({one->scenarios[1].cost, one->scenarios[2].cost, one->scenarios[3].cost});
+  EXPECT_EQ(one->objective, one->scenarios[0].cost + worst);
+  ASSERT_EQ(one->objectives.size(), 2u);
+  EXPECT_EQ(one->objectives[0], one->objective);  // itae with weights 1 is the cost
+  const auto batch = objective.EvaluateBatch({other, defaults}, false, no);
+  ASSERT_TRUE(batch[0] && batch[1]);
+  EXPECT_EQ(batch[1]->objective, one->objective);
+  EXPECT_EQ(batch[1]->objectives, one->objectives);
+  EXPECT_NE(batch[0]->objective, one->objective);
 }
 
 TEST(Ensemble, TuningReportsTheBestAndBaselineAndAHeldOutEnsemble) {
