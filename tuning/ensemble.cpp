@@ -166,6 +166,9 @@ std::uint64_t SampleSeed(std::uint64_t seed, std::uint64_t index) { return Split
 
 Scenario DrawSample(const ScenarioEnsemble& e, int index) {
   Scenario s = e.base;
+  // A perturbed vessel is the plant: the controller keeps the base's model,
+  // so the ensemble tests model error rather than moving the model with it.
+  if (!s.controller_vessel) s.controller_vessel = e.base.vessel;
   PortableRandom r(SampleSeed(e.seed, static_cast<std::uint64_t>(index)));
   for (const auto& [key, d] : e.vary) Apply(s, key, d, r);
   s.name = e.base.name + "#" + std::to_string(index);

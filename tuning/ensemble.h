@@ -6,6 +6,8 @@
 /// harmonics in order), so a sample depends only on (base, vary, seed, i): the
 /// same on every machine and thread count, and reproducible alone.
 ///
+/// The vessel keys perturb the plant; the controller keeps the base's model
+/// (controller_vessel, or the base vessel when it has none).
 /// Keys: vessel.m11 ... vessel.d33, theta, eta0, nu0, tau_max, tau_min,
 /// tau_limits (one draw scales both limits of an axis), disturbance.amplitude
 /// (each harmonic's amplitude), disturbance.phase (each harmonic's phase, rad),

@@ -43,6 +43,7 @@ double ScenarioCost(const ObjectiveSpec& spec, const Metrics& m, double horizon)
   for (int i = 0; i < 3; ++i) {
     cost += spec.weights[i] * e[i] + spec.effort_weight * m.control_energy[i] +
             spec.saturation_weight * m.saturated_fraction[i];
+    if (spec.tv_weight != 0.0) cost += spec.tv_weight * m.total_variation[i];
   }
   // A run that stays finite but whose cost is not (overflowed integrals) is
   // treated as diverged from the start.
@@ -65,7 +66,10 @@ double Grouped(const ObjectiveSpec& spec, const std::vector<ScenarioGroup>& grou
   for (const ScenarioGroup& g : groups) {
     costs.clear();
     for (size_t i = g.first; i < g.first + g.count; ++i) costs.push_back(cost(scenarios[i]));
-    total = Combine(spec.aggregate, total, g.ensemble ? AggregateCosts(*g.ensemble, costs) : costs.front());
+    // scenario_weights weigh the plain scenarios (the first entries); an ensemble counts with weight 1.
+    const double w = !g.ensemble && g.first < spec.scenario_weights.size() ? spec.scenario_weights[g.first] : 1.0;
+    const double value = g.ensemble ? AggregateCosts(*g.ensemble, costs) : costs.front();
+    total = Combine(spec.aggregate, total, w == 1.0 ? value : w * value);
   }
   return total;
 }
@@ -135,7 +139,8 @@ std::vector<std::optional<EvaluationOutcome>> SimulationObjective::EvaluateBatch
     ControllerConfig config;
     config.name = controller_;
     config.params = candidates[c];
-    auto controller = MakeController(config);
+    // Parameters the search leaves out take the defaults derived for this scenario.
+    auto controller = MakeController(config, scenarios_[i]);
     SimOptions options;
     options.record = keep_records;
     SimResult r = Simulate(scenarios_[i], *controller, options);

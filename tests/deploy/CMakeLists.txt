@@ -1,4 +1,4 @@
-add_executable(deploy_tests nightly_schedule_test.cpp)
+add_executable(deploy_tests nightly_schedule_test.cpp server_url_test.cpp)
 target_link_libraries(deploy_tests PRIVATE vesseltune::server GTest::gtest_main)
 gtest_discover_tests(deploy_tests DISCOVERY_TIMEOUT 60)
 
@@ -9,3 +9,24 @@ add_test(NAME deploy.compose_and_dockerfile
 add_test(NAME deploy.remote_tune_and_nightly
          COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/remote_tune_test.py $<TARGET_FILE:vesseltune>)
 set_tests_properties(deploy.remote_tune_and_nightly PROPERTIES TIMEOUT 600)
+
+# The dashboard test carries the label the image build and browser-less machines leave out.
+add_test(NAME deploy.browser_label COMMAND ${CMAKE_CTEST_COMMAND} --test-dir ${CMAKE_BINARY_DIR} -N -L browser)
+set_tests_properties(deploy.browser_label PROPERTIES PASS_REGULAR_EXPRESSION "web\\.dashboard")
+
+add_test(NAME deploy.nginx_config COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/nginx_config_test.sh ${CMAKE_SOURCE_DIR})
+
+# The image and the compose stack for real (scripts/container-test), where podman is installed.
+# Opt-in (-DVESSELTUNE_CONTAINER_TEST=ON) until the test has passed end to end on this machine:
+# it has never completed here, and a first image build takes most of CI's time budget.
+option(VESSELTUNE_CONTAINER_TEST "Register scripts/container-test with ctest (needs podman)" OFF)
+find_program(PODMAN_EXECUTABLE podman)
+if(PODMAN_EXECUTABLE AND VESSELTUNE_CONTAINER_TEST)
+  add_test(NAME deploy.container COMMAND ${CMAKE_SOURCE_DIR}/scripts/container-test)
+  set_tests_properties(deploy.container PROPERTIES LABELS container TIMEOUT 2700 RUN_SERIAL TRUE)
+endif()
+
+add_test(NAME deploy.health_url
+         COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/health_url_test.py $<TARGET_FILE:vesseltune>)
+add_test(NAME deploy.db_backup_cli
+         COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/db_cli_test.py $<TARGET_FILE:vesseltune>)
