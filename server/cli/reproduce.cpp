@@ -1,6 +1,7 @@
 // vesseltune reproduce: the paper's study in one command. Eight runs (two
 // cases x four controllers) in parallel threads; our ITAE beside the paper's
-// Tables 3 and 4, JSON with --json, the series of Figs. 4-13 with --out.
+// Tables 3 and 4 under a measurement convention (--variant), JSON with --json,
+// the series of Figs. 4-13 with --out; --ablation runs tlc's stress ablation.
 #include <chrono>
 #include <cstdio>
 #include <iostream>
@@ -12,8 +13,27 @@
 #include "server/store/study_storage.h"
 #include "server/study/paper_figures.h"
 #include "server/study/reproduction.h"
+#include "server/study/stress_ablation.h"
 
 namespace vt {
+namespace {
+
+int RunStressAblation(const Args& args) {
+  for (const char* other : {"out", "db", "params", "variant", "record-every"}) {
+    if (args.Has(other)) throw ConfigError(std::string("--") + other, "does not apply with --ablation");
+  }
+  SimOptions options;
+  options.record = false;
+  const std::vector<StudyRun> runs = RunStudy(StressAblationJobs(), options);
+  if (args.Has("json")) {
+    std::cout << StressAblationToJson(runs).dump() << "\n";
+  } else {
+    std::cout << StressAblationTable(runs);
+  }
+  return 0;
+}
+
+}  // namespace
 
 int RunReproduce(int argc, char** argv) {
   const std::vector<OptionSpec> specs = {
@@ -23,15 +43,26 @@ int RunReproduce(int argc, char** argv) {
       {"params", true, false,
        "JSON file of parameters keyed by controller, e.g. {\"tlc\": {\"lag_comp\": 1}} (default: all defaults)"},
       {"db", true, false, "store the eight runs with their series and the comparison in this database"},
+      {"variant", true, false,
+       "measurement convention (scenario, tlc parameter and ITAE overrides) to compare with the paper; "
+       "'list' prints them (default: faithful)"},
+      {"ablation", false, false, "instead: tlc's blocks removed one at a time under stress scenarios"},
   };
   const Args args(argc, argv, 2, specs);
   if (args.Has("help")) {
     std::cout << Usage("reproduce",
                        "Runs paper-case1 and paper-case2 with tlc, backstepping, adsmc and pid and prints our "
-                       "ITAE beside the paper's Tables 3 and 4.",
+                       "ITAE beside the paper's Tables 3 and 4 (under --variant's convention), or with --ablation tlc's blocks "
+                       "removed under stress.",
                        specs);
     return 0;
   }
+  if (args.Get("variant") == "list") {
+    std::cout << PaperVariantList();
+    return 0;
+  }
+  if (args.Has("ablation")) return RunStressAblation(args);
+  const PaperVariant& variant = FindPaperVariant(args.Has("variant") ? args.Get("variant") : "faithful");
   SimOptions options;
   options.record = args.Has("out") || args.Has("db");
   const long every = args.GetInteger("record-every", 1);
@@ -42,6 +73,7 @@ int RunReproduce(int argc, char** argv) {
   std::string overrides;
   for (StudyJob& job : jobs) {
     job.config = ControllerConfigFromArgs(args, job.config.name);
+    variant.overrides.Apply(job);
     if (job.scenario.name != jobs.front().scenario.name) continue;
     for (const auto& [key, value] : job.config.params) {
       overrides += (overrides.empty() ? "" : ", ") + job.config.name + "." + key + " = " + FormatNumber(value);
@@ -61,7 +93,7 @@ int RunReproduce(int argc, char** argv) {
   bool diverged = false;
   for (const StudyRun& r : runs) diverged = diverged || r.result.metrics.diverged;
   if (args.Has("json")) {
-    json out = ReproductionToJson(runs);
+    json out = ReproductionToJson(runs, variant);
     out["wall_ms"] = wall_ms;
     out["files"] = written;
     if (stored) {
@@ -71,7 +103,7 @@ int RunReproduce(int argc, char** argv) {
     std::cout << out.dump() << "\n";
   } else {
     std::printf("configuration: %s\n\n", overrides.empty() ? "every controller at its defaults" : overrides.c_str());
-    std::cout << ReproductionTable(runs);
+    std::cout << ReproductionTable(runs, variant);
     std::printf("%zu runs in %.1f ms%s\n", runs.size(), wall_ms, diverged ? " (some DIVERGED)" : "");
     for (const std::string& f : written) std::printf("wrote %s\n", f.c_str());
     if (stored) PrintStoredStudy(*stored, args.Get("db"));

@@ -145,5 +145,69 @@ class Compare(unittest.TestCase):
         self.assertIn("--record-every", p.stderr)
 
 
+class ReproduceVariants(unittest.TestCase):
+    def test_list_names_every_variant_and_marks_the_best_fit(self):
+        p = run("reproduce", "--variant", "list")
+        self.assertEqual(p.returncode, 0, p.stderr)
+        for name in ["faithful", "loop-error", "loop-error-heading-on-reference", "h-1ms", "h-0.1ms",
+                     "loop-bw-0.5-beta1-10"]:
+            self.assertRegex(p.stdout, r"(?m)^%s\b" % re.escape(name))
+        self.assertIn("loop-bw-0.5-beta1-10  (best fit)", p.stdout)
+
+    def test_json_carries_the_convention_and_the_ratio_to_the_paper(self):
+        p = run("reproduce", "--variant", "loop-error-heading-on-reference", "--json")
+        self.assertEqual(p.returncode, 0, p.stderr)
+        out = json.loads(p.stdout)
+        self.assertEqual(out["variant"], "loop-error-heading-on-reference")
+        self.assertIn("eta_d*", out["convention"])
+        self.assertIn("eta0 = (0.5, 0.5, 0)", out["convention"])
+        self.assertIn("tlc / paper per axis", out["convention_note"])
+        for name, values in PAPER.items():
+            case = out["cases"][name]
+            for c in CONTROLLERS:
+                entry = case["controllers"][c]
+                self.assertEqual(entry["itae_compared"], entry["itae_vs_filtered"])
+                for a in range(3):
+                    self.assertAlmostEqual(case["ratio_to_paper"][c][a], entry["itae_compared"][a] / values[c][a])
+        # the default run says it is faithful: the paper columns beside ITAE against eta_d
+        p = run("reproduce", "--json")
+        out = json.loads(p.stdout)
+        self.assertEqual(out["variant"], "faithful")
+        tlc = out["cases"]["paper-case1"]["controllers"]["tlc"]
+        self.assertEqual(tlc["itae_compared"], tlc["itae"])
+
+    def test_a_users_parameters_win_over_the_variants(self):
+        with tempfile.TemporaryDirectory() as d:
+            path = os.path.join(d, "p.json")
+            with open(path, "w") as f:
+                json.dump({"tlc": {"beta1": 7}}, f)
+            p = run("reproduce", "--variant", "loop-bw-0.5-beta1-10", "--params", path, "--json")
+        self.assertEqual(p.returncode, 0, p.stderr)
+        params = json.loads(p.stdout)["cases"]["paper-case1"]["controllers"]["tlc"]["params"]
+        self.assertEqual(params["beta1"], 7)
+        self.assertEqual(params["omega_11"], 0.5)
+
+    def test_unknown_variant_names_the_option(self):
+        p = run("reproduce", "--variant", "nope")
+        self.assertEqual(p.returncode, 2)
+        self.assertIn("error: --variant:", p.stderr)
+        self.assertIn("faithful", p.stderr)
+
+    def test_ablation_prints_every_stress_case(self):
+        p = run("reproduce", "--ablation", "--json")
+        self.assertEqual(p.returncode, 0, p.stderr)
+        out = json.loads(p.stdout)
+        self.assertEqual(out["metric"], "itae_vs_filtered")
+        names = [c["name"] for c in out["cases"]]
+        self.assertIn("slow-eso-strong-robust", names)
+        p = run("reproduce", "--ablation")
+        self.assertEqual(p.returncode, 0, p.stderr)
+        for name in names:
+            self.assertIn(name, p.stdout)
+        p = run("reproduce", "--ablation", "--variant", "faithful")
+        self.assertEqual(p.returncode, 2)
+        self.assertIn("error: --variant:", p.stderr)
+
+
 if __name__ == "__main__":
     unittest.main()
