@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 
 #include "engine/config_error.h"
+#include "engine/controller_registry.h"
 #include "engine/scenario.h"
 #include "tuning/objective.h"
 
@@ -28,11 +29,11 @@ TEST(ObjectiveTerms, ScenarioWeightsScaleEachScenariosCost) {
   s[1].cost = 2.0;
   s[2].cost = 4.0;
   ObjectiveSpec spec;
-  EXPECT_EQ(Aggregate(spec, s), 7.0);
+  EXPECT_EQ(Aggregate(spec, SingleGroups(s.size()), s), 7.0);
   spec.scenario_weights = {1.0, 0.5, 2.0};
-  EXPECT_EQ(Aggregate(spec, s), 1.0 + 1.0 + 8.0);
+  EXPECT_EQ(Aggregate(spec, SingleGroups(s.size()), s), 1.0 + 1.0 + 8.0);
   spec.aggregate = Aggregate::kMax;
-  EXPECT_EQ(Aggregate(spec, s), 8.0);
+  EXPECT_EQ(Aggregate(spec, SingleGroups(s.size()), s), 8.0);
 }
 
 TEST(ObjectiveTerms, WeightsAreValidatedWithTheirPath) {
