@@ -73,8 +73,10 @@ class Database {
   std::optional<Series> GetSeries(int64_t run_id, const std::vector<std::string>& channels = {});
   /// Min/max decimation (db/decimate.h) of each channel to at most max_points
   /// points, against the channel named "t" (sample index when there is none).
+  /// With a window only the samples with t_from <= t <= t_to are read and
+  /// decimated (a zoomed plot gets real samples); the window needs "t".
   std::optional<DecimatedSeries> GetSeriesDecimated(int64_t run_id, const std::vector<std::string>& channels,
-                                                    size_t max_points);
+                                                    size_t max_points, std::optional<TimeWindow> window = {});
   /// Replaces the run's tags (one transaction). false when it does not exist.
   bool SetRunTags(int64_t id, const std::vector<std::string>& tags);
   /// Deletes the run, its series and its comparison memberships; evaluations

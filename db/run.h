@@ -70,6 +70,12 @@ struct DecimatedChannel {
   std::vector<double> values;
 };
 
+/// A closed time interval [t_from, t_to] of a stored series (seconds).
+struct TimeWindow {
+  double t_from{0.0};
+  double t_to{0.0};
+};
+
 struct DecimatedSeries {
   size_t source_samples{0};  ///< samples per channel before decimation
   bool decimated{false};     ///< false when the whole series fitted in max_points

@@ -359,14 +359,13 @@ std::optional<Series> Database::GetSeries(int64_t run_id, const std::vector<std:
 }
 
 std::optional<DecimatedSeries> Database::GetSeriesDecimated(int64_t run_id, const std::vector<std::string>& channels,
-                                                            size_t max_points) {
+                                                            size_t max_points, std::optional<TimeWindow> window) {
   Transaction tx(conn_, Transaction::kRead);
   if (!RunExists(conn_, run_id)) return std::nullopt;
   const std::vector<ChannelRef> all = ChannelRefs(conn_, run_id);
   const std::vector<ChannelRef> refs = SelectChannels(all, channels);
   DecimatedSeries out;
   out.source_samples = all.empty() ? 0 : static_cast<size_t>(all.front().samples);
-  out.decimated = out.source_samples > std::max<size_t>(max_points, 2);
 
   ChannelReader reader(conn_);
   std::vector<double> t;  // the time stamps of every sample; indices when there is no "t"
@@ -375,17 +374,28 @@ std::optional<DecimatedSeries> Database::GetSeriesDecimated(int64_t run_id, cons
     reader.Open(*it);
     t.resize(static_cast<size_t>(it->samples));
     reader.Read(0, t);
+  } else if (window) {
+    throw FieldError("t_from", "this run has no time channel to window");
   }
+  // The samples [first, last) to decimate: all, or those inside the window (t is ascending).
+  size_t first = 0, last = out.source_samples;
+  if (window) {
+    first = static_cast<size_t>(std::lower_bound(t.begin(), t.end(), window->t_from) - t.begin());
+    last = static_cast<size_t>(std::upper_bound(t.begin(), t.end(), window->t_to) - t.begin());
+    if (last < first) last = first;
+  }
+  out.decimated = last - first > std::max<size_t>(max_points, 2);
   // Each channel streamed through a small buffer: decimating never holds a
   // whole channel, so the cost is the read itself.
   std::vector<double> chunk(8192);
   for (const ChannelRef& ref : refs) {
     reader.Open(ref);
-    const size_t n = static_cast<size_t>(ref.samples);
-    MinMaxDecimator decimator(n, max_points);
-    for (size_t first = 0; first < n; first += chunk.size()) {
-      const std::span<double> part(chunk.data(), std::min(chunk.size(), n - first));
-      reader.Read(first, part);
+    const size_t end = std::min(last, static_cast<size_t>(ref.samples));
+    const size_t begin = std::min(first, end);
+    MinMaxDecimator decimator(end - begin, max_points);
+    for (size_t at = begin; at < end; at += chunk.size()) {
+      const std::span<double> part(chunk.data(), std::min(chunk.size(), end - at));
+      reader.Read(at, part);
       decimator.Add(part);
     }
     decimator.Finish();
@@ -393,7 +403,10 @@ std::optional<DecimatedSeries> Database::GetSeriesDecimated(int64_t run_id, cons
     dc.name = ref.name;
     dc.values = decimator.values();
     dc.t.reserve(dc.values.size());
-    for (size_t i : decimator.indices()) dc.t.push_back(i < t.size() ? t[i] : static_cast<double>(i));
+    for (size_t i : decimator.indices()) {
+      const size_t k = begin + i;
+      dc.t.push_back(k < t.size() ? t[k] : static_cast<double>(k));
+    }
     out.channels.push_back(std::move(dc));
   }
   tx.Commit();

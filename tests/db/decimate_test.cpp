@@ -71,4 +71,29 @@ TEST(MinMaxDecimation, StoredSeriesDecimatesEachChannelAgainstItsTime) {
   EXPECT_FALSE(database.GetSeriesDecimated(id + 1, {}, 10));
 }
 
+TEST(MinMaxDecimation, AWindowReadsOnlyItsSamples) {
+  TempDir dir;
+  db::Database database(dir.File("window.db"));
+  auto s = vt_test::MakeSyntheticRun(2, 3, 30'001);
+  const int64_t id = database.InsertRun(s.run);
+  // 2 s of a 0.01 s series: 201 real samples, fewer than max_points, so kept whole.
+  const std::vector<double>& t = s.data[0];
+  const auto d = database.GetSeriesDecimated(id, {"c1"}, 2000, db::TimeWindow{t[10'000], t[10'200]});
+  ASSERT_TRUE(d);
+  EXPECT_FALSE(d->decimated);
+  const auto& c1 = d->channels[0];
+  ASSERT_EQ(c1.values.size(), 201u);
+  EXPECT_EQ(c1.t.front(), t[10'000]);
+  EXPECT_EQ(c1.t.back(), t[10'200]);
+  for (size_t i = 0; i < c1.values.size(); ++i) EXPECT_EQ(c1.values[i], s.data[1][10'000 + i]);
+  // A wider window is decimated within itself.
+  const auto wide = database.GetSeriesDecimated(id, {"c1"}, 100, db::TimeWindow{t[5'000], t[15'000]});
+  EXPECT_TRUE(wide->decimated);
+  EXPECT_LE(wide->channels[0].values.size(), 100u);
+  EXPECT_EQ(wide->channels[0].t.front(), t[5'000]);
+  EXPECT_EQ(wide->channels[0].t.back(), t[15'000]);
+  // An empty window gives empty channels, not an error.
+  EXPECT_TRUE(database.GetSeriesDecimated(id, {"c1"}, 100, db::TimeWindow{500.0, 600.0})->channels[0].values.empty());
+}
+
 }  // namespace
