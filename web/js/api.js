@@ -100,11 +100,14 @@ const toArray = (a) => Float64Array.from(a, (v) => (v === null ? NaN : v));
 /**
  * A run's series as {channel: {t, v}} (Float64Arrays; null values become NaN).
  * Each channel has its own time stamps: the server's min/max decimation keeps
- * different samples per channel. maxPoints 0 = every sample.
+ * different samples per channel. maxPoints 0 = every sample; `window`
+ * {min, max} (seconds) limits the answer to the samples inside it.
  */
-export async function series(id, channels, maxPoints) {
+export async function series(id, channels, maxPoints, window) {
   const query = { channels: channels.join(',') };
   if (maxPoints) query.max_points = maxPoints;
+  // A zoomed plot asks for its visible window only (decimated within it).
+  if (window) { query.t_from = window.min; query.t_to = window.max; }
   const r = await get(withQuery(`/api/runs/${encodeURIComponent(id)}/series`, query));
   const out = {};
   for (const c of r.channels) out[c.name] = { t: toArray(c.t), v: toArray(c.values) };

@@ -3,10 +3,12 @@
 // invalid input is marked before anything is sent; the server's 422 `field`
 // is shown beside the field it names.
 
+import { groupByBlock, isSwitch } from './blocks.js';
+
 let uid = 0;
 
-/** A labelled number input with unit, tooltip and an error slot. */
-export function numberField({ name, label, value, min, max, unit, doc, step = 'any', placeholder, required = true }) {
+/** A labelled number input with unit, tooltip, its one-line doc (`showDoc`) and an error slot. */
+export function numberField({ name, label, value, min, max, unit, doc, step = 'any', placeholder, required = true, showDoc = false }) {
   const id = `f${++uid}-${name.replace(/[^a-zA-Z0-9_-]/g, '_')}`;
   const wrap = document.createElement('div');
   wrap.className = 'field';
@@ -30,6 +32,7 @@ export function numberField({ name, label, value, min, max, unit, doc, step = 'a
   const tip = [doc, unit ? `unit: ${unit}` : '', bounds ? `bounds: ${bounds}` : ''].filter(Boolean).join('\n');
   if (tip) { input.title = tip; labelEl.title = tip; }
   wrap.querySelector('.unit').textContent = unit || '';
+  if (showDoc && doc) wrap.querySelector('.input-row').after(docLine(doc));
   const field = {
     name, wrap, input, min, max, required,
     /** The value, or throws a message naming what is wrong. */
@@ -55,6 +58,38 @@ export function numberField({ name, label, value, min, max, unit, doc, step = 'a
     },
   };
   input.addEventListener('input', () => field.check());
+  return field;
+}
+
+function docLine(text) {
+  const p = document.createElement('span');
+  p.className = 'field-doc';
+  p.textContent = text;
+  return p;
+}
+
+/** A 0/1 switch as a checkbox, with the same interface as a number field. */
+export function switchField({ name, value, doc }) {
+  const id = `f${++uid}-${name.replace(/[^a-zA-Z0-9_-]/g, '_')}`;
+  const wrap = document.createElement('div');
+  wrap.className = 'field switch';
+  wrap.dataset.field = name;
+  wrap.innerHTML = `<label class="check" for="${id}"><input id="${id}" name="${name}" type="checkbox"> <span></span></label>
+    <span class="field-error" id="${id}-err" aria-live="polite"></span>`;
+  wrap.querySelector('label span').textContent = name;
+  const input = wrap.querySelector('input');
+  input.checked = Number(value) === 1;
+  input.setAttribute('aria-describedby', `${id}-err`);
+  if (doc) wrap.querySelector('label').after(docLine(doc));
+  const field = {
+    name, wrap, input,
+    value() { return input.checked ? 1 : 0; },
+    setError(message) {
+      wrap.classList.toggle('invalid', Boolean(message));
+      wrap.querySelector('.field-error').textContent = message || '';
+    },
+    check() { field.setError(''); return true; },
+  };
   return field;
 }
 
@@ -108,23 +143,41 @@ export class FieldSet {
   }
 }
 
-/** Fields for every parameter of a controller schema, in a grid inside `container`. */
+/**
+ * Fields for every parameter of a controller schema inside `container`, one
+ * fieldset per block of the controller (blocks.js), switches as checkboxes,
+ * each with its unit and its one-line doc visible.
+ */
 export function schemaFields(container, schema, values = {}) {
   const set = new FieldSet();
   container.replaceChildren();
-  for (const p of schema.params || schema.parameters || []) {
-    const f = numberField({
-      name: p.name,
-      label: p.name,
-      value: values[p.name] ?? p.default,
-      min: p.min,
-      max: p.max,
-      unit: p.unit,
-      doc: `${p.doc || ''}${p.tunable ? ' (tunable)' : ''}\ndefault: ${p.default}`,
-    });
-    f.wrap.dataset.tunable = p.tunable ? '1' : '0';
-    container.appendChild(f.wrap);
-    set.add(f, `params.${p.name}`);
+  for (const [block, params] of groupByBlock(schema.name, schema.params || schema.parameters || [])) {
+    const group = document.createElement('fieldset');
+    group.className = 'param-block';
+    group.dataset.block = block;
+    group.innerHTML = '<legend></legend><div class="grid"></div>';
+    group.querySelector('legend').textContent = block;
+    const grid = group.querySelector('.grid');
+    for (const p of params) {
+      const value = values[p.name] ?? p.default;
+      const f = isSwitch(p)
+        ? switchField({ name: p.name, value, doc: p.doc })
+        : numberField({
+          name: p.name,
+          label: p.name,
+          value,
+          min: p.min,
+          max: p.max,
+          unit: p.unit,
+          doc: p.doc,
+          showDoc: true,
+        });
+      f.wrap.dataset.tunable = p.tunable ? '1' : '0';
+      if (!isSwitch(p)) f.input.title = `${p.doc || ''}${p.tunable ? ' (tunable)' : ''}\ndefault: ${p.default}; bounds [${p.min}, ${p.max}]`;
+      grid.appendChild(f.wrap);
+      set.add(f, `params.${p.name}`);
+    }
+    container.appendChild(group);
   }
   return set;
 }

@@ -17,16 +17,18 @@ export const PAPER_ITAE = {
 const PAPER_NAMES = { tlc: 'proposed', backstepping: 'backstepping with integrator', adsmc: 'adaptive SMC', pid: 'PID' };
 const AXES = ['x', 'y', 'ψ'];
 
+/** Per axis, the smallest value over the rows that did not diverge (a diverged run is never "best"). */
 function columnBest(rows, get) {
-  return [0, 1, 2].map((a) => Math.min(...rows.map(get).filter(Boolean).map((v) => v[a]).filter(Number.isFinite)));
+  const ok = rows.filter((r) => !r.diverged);
+  return [0, 1, 2].map((a) => Math.min(...ok.map(get).filter(Boolean).map((v) => v[a]).filter(Number.isFinite)));
 }
 
-function valueCell(v, best) {
+function valueCell(v, best, diverged = false) {
   const td = document.createElement('td');
   td.className = 'num';
   if (v === undefined || v === null) { td.textContent = '–'; return td; }
   td.dataset.value = String(v);
-  const ratio = best > 0 && Number.isFinite(v) ? v / best : NaN;
+  const ratio = !diverged && best > 0 && Number.isFinite(v) ? v / best : NaN;
   td.innerHTML = `<span class="v"></span> <span class="ratio"></span>`;
   td.querySelector('.v').textContent = fmt(v);
   const r = td.querySelector('.ratio');
@@ -39,8 +41,9 @@ function valueCell(v, best) {
 }
 
 /**
- * rows: [{label, controller, itae: [x, y, psi], runId}]. For the paper's cases
- * adds the paper's value and its ratio to the paper's best beside ours.
+ * rows: [{label, controller, itae: [x, y, psi], runId, diverged}]. For the
+ * paper's cases adds the paper's value and its ratio to the paper's best
+ * beside ours. A diverged row is flagged and takes no part in "best".
  */
 export function itaeTable(rows, scenarioName) {
   const paper = PAPER_ITAE[scenarioName];
@@ -63,10 +66,21 @@ export function itaeTable(rows, scenarioName) {
     if (r.runId !== undefined) tr.dataset.run = r.runId;
     const th = document.createElement('th');
     th.scope = 'row';
-    th.textContent = r.label;
+    if (r.runId !== undefined) {
+      const a = document.createElement('a');
+      a.href = `#/run?run=${encodeURIComponent(r.runId)}`;
+      a.textContent = r.label;
+      th.appendChild(a);
+    } else {
+      th.textContent = r.label;
+    }
+    if (r.diverged) {
+      tr.classList.add('diverged');
+      th.insertAdjacentHTML('beforeend', ' <span class="flag">diverged</span>');
+    }
     if (paper && PAPER_NAMES[r.controller]) th.title = `paper: ${PAPER_NAMES[r.controller]}`;
     tr.appendChild(th);
-    for (let a = 0; a < 3; a++) tr.appendChild(valueCell(r.itae?.[a], ours[a]));
+    for (let a = 0; a < 3; a++) tr.appendChild(valueCell(r.itae?.[a], ours[a], r.diverged));
     if (paper) {
       for (let a = 0; a < 3; a++) {
         const td = valueCell(paperRows[i]?.[a], paperBest[a]);
@@ -76,6 +90,69 @@ export function itaeTable(rows, scenarioName) {
     }
     body.appendChild(tr);
   });
+  table.appendChild(body);
+  return table;
+}
+
+/**
+ * The line that explains the gap to the paper's Table 3/4 beside our numbers:
+ * the server's note when it sends one (`gap_note`), else the measured reason,
+ * our ITAE against the filtered reference eta_d* (itae_vs_filtered) beside the
+ * ITAE against eta_d, for the tlc rows.
+ * rows: [{controller, itae, metrics}]. null when the scenario is not the paper's.
+ */
+export function paperGapNote(rows, scenarioName, serverNote) {
+  if (!PAPER_ITAE[scenarioName]) return null;
+  const p = document.createElement('p');
+  p.className = 'gap-note';
+  const tlc = rows.find((r) => r.controller === 'tlc' && r.metrics?.itae_vs_filtered);
+  let text = serverNote || 'Our ITAE is measured against the true reference η_d (eq. 65). ';
+  if (!serverNote && tlc) {
+    text += `Most of the gap to the paper is the NTD filter's lag on the ramping reference: against the filtered reference η_d* the same tlc run has ITAE ${tlc.metrics.itae_vs_filtered.map(fmt).join(' / ')} (itae_vs_filtered) instead of ${tlc.itae.map(fmt).join(' / ')}. `;
+  } else if (!serverNote) {
+    text += 'The paper does not say which reference its tables use; the filtered reference η_d* (itae_vs_filtered, in each run\'s metrics) explains most of the gap. ';
+  }
+  p.textContent = text;
+  const a = document.createElement('a');
+  a.href = 'vendor/docs/reproduction.md';
+  a.textContent = 'docs/reproduction.md';
+  a.target = '_blank';
+  p.append('See ', a, '.');
+  return p;
+}
+
+const EFFORT_ROWS = [
+  ['control_energy', 'control energy ∫|τ| dt', (v) => fmt(v)],
+  ['saturated_fraction', 'time saturated', (v) => `${fmt(100 * v)} %`],
+];
+
+/** Control effort and saturation per axis beside the ITAE: rows [{label, metrics, runId}]. */
+export function effortTable(rows) {
+  const table = document.createElement('table');
+  table.className = 'effort';
+  const head = ['Controller', ...EFFORT_ROWS.flatMap(([, label]) => ['τ1', 'τ2', 'τ3'].map((a) => `${label} ${a}`))];
+  table.innerHTML = `<caption>Control effort and saturation (surge, sway, yaw)</caption><thead><tr>${head.map((h) => `<th scope="col">${h}</th>`).join('')}</tr></thead>`;
+  const body = document.createElement('tbody');
+  for (const r of rows) {
+    const tr = document.createElement('tr');
+    if (r.runId !== undefined) tr.dataset.run = r.runId;
+    const th = document.createElement('th');
+    th.scope = 'row';
+    th.textContent = r.label;
+    tr.appendChild(th);
+    for (const [key, , show] of EFFORT_ROWS) {
+      for (let a = 0; a < 3; a++) {
+        const td = document.createElement('td');
+        td.className = 'num';
+        td.dataset.metric = key;
+        const v = r.metrics?.[key]?.[a];
+        td.textContent = v === undefined ? '–' : show(v);
+        if (v !== undefined) td.dataset.value = String(v);
+        tr.appendChild(td);
+      }
+    }
+    body.appendChild(tr);
+  }
   table.appendChild(body);
   return table;
 }

@@ -7,13 +7,33 @@ import * as runsPage from './pages/runs.js';
 import * as tuningPage from './pages/tuning.js';
 import { clearErrors, showError } from './ui.js';
 
+// Other pages (a Scenarios page, ...) register here: name -> module with mount(main, query).
 const PAGES = { run: runPage, compare: comparePage, runs: runsPage, tuning: tuningPage };
+
+/** The view for an address that names no page: says so and links to the pages. */
+const notFound = {
+  mount(main, query, name) {
+    const section = document.createElement('section');
+    section.className = 'page page-not-found';
+    section.innerHTML = '<h2>Page not found</h2><p>There is no page <code></code>. The pages are:</p><ul></ul>';
+    section.querySelector('code').textContent = `#/${name}`;
+    section.querySelector('ul').replaceChildren(...Object.keys(PAGES).map((p) => {
+      const li = document.createElement('li');
+      li.innerHTML = `<a href="#/${p}">${p[0].toUpperCase()}${p.slice(1)}</a>`;
+      return li;
+    }));
+    main.replaceChildren(section);
+    return null;
+  },
+};
 let unmount = null;
 
 function route() {
   const hash = location.hash.replace(/^#\/?/, '');
   const [name, queryString] = hash.split('?');
-  const page = PAGES[name] ? name : 'run';
+  // An empty address opens the Run page; an unknown one the not-found view.
+  const page = name === '' ? 'run' : name;
+  const view = PAGES[page] ?? notFound;
   if (unmount) unmount();
   unmount = null;
   // "plots drawn" marks belong to the page that made them (read by the browser test).
@@ -24,10 +44,10 @@ function route() {
     if (a.dataset.page === page) a.setAttribute('aria-current', 'page');
     else a.removeAttribute('aria-current');
   }
-  document.title = `vesseltune · ${page}`;
+  document.title = `vesseltune · ${PAGES[page] ? page : 'not found'}`;
   const main = document.getElementById('main');
   try {
-    unmount = PAGES[page].mount(main, new URLSearchParams(queryString || '')) || null;
+    unmount = view.mount(main, new URLSearchParams(queryString || ''), page) || null;
   } catch (e) {
     showError(e, `${page} page`);
   }

@@ -147,29 +147,33 @@ function polylinePath(u, seriesIdx) {
 
 /**
  * Home ranges of an x-y plot. `equal`: the same span on both axes (the plot is
- * near square), so a circle looks round; else each axis fits its data.
+ * near square), so a circle looks round; else each axis fits its data. A log
+ * axis is padded in log10 and keeps to positive values.
  */
-function homeRanges(seriesList, equal) {
+function homeRanges(seriesList, equal, logX = false, logY = false) {
   let x0 = Infinity; let x1 = -Infinity; let y0 = Infinity; let y1 = -Infinity;
+  const fx = logX ? Math.log10 : (v) => v;
+  const fy = logY ? Math.log10 : (v) => v;
   for (const s of seriesList) {
     for (let i = 0; i < s.x.length; i++) {
-      const x = s.x[i]; const y = s.y[i];
+      const x = fx(s.x[i]); const y = fy(s.y[i]);
       if (!Number.isFinite(x) || !Number.isFinite(y)) continue;
       if (x < x0) x0 = x; if (x > x1) x1 = x; if (y < y0) y0 = y; if (y > y1) y1 = y;
     }
   }
-  if (!Number.isFinite(x0)) return { x: [-1, 1], y: [-1, 1] };
-  const pad = (lo, hi, span) => {
+  if (!Number.isFinite(x0)) return { x: logX ? [0.1, 10] : [-1, 1], y: logY ? [0.1, 10] : [-1, 1] };
+  const pad = (lo, hi, span, log) => {
     const c = (lo + hi) / 2;
     // All points at one value (a parameter the search has not moved yet): show ±10 % around it.
-    const w = span > Math.abs(c) * 1e-9 ? span * 1.08 : (Math.abs(c) * 0.2 || 1);
-    return [c - w / 2, c + w / 2];
+    const w = span > Math.abs(c) * 1e-9 ? span * 1.08 : (log ? 0.2 : (Math.abs(c) * 0.2 || 1));
+    const r = [c - w / 2, c + w / 2];
+    return log ? r.map((v) => 10 ** v) : r;
   };
   if (equal) {
     const span = Math.max(x1 - x0, y1 - y0);
-    return { x: pad(x0, x1, span), y: pad(y0, y1, span) };
+    return { x: pad(x0, x1, span, logX), y: pad(y0, y1, span, logY) };
   }
-  return { x: pad(x0, x1, x1 - x0), y: pad(y0, y1, y1 - y0) };
+  return { x: pad(x0, x1, x1 - x0, logX), y: pad(y0, y1, y1 - y0, logY) };
 }
 
 /**
@@ -223,86 +227,197 @@ class PlotCard {
     if (Math.abs(w - this.u.width) > 2) this.u.setSize({ width: w, height: this.height(w) });
   }
 
+  /** File name stem: `run-<id>-<plot>` when the page names it, else the title. */
+  fileStem() { return this.stem || this.slug(); }
+
   exportCsv() {
-    downloadBlob(new Blob([this.csv()], { type: 'text/csv' }), `${this.slug()}.csv`);
+    downloadBlob(new Blob([this.csv()], { type: 'text/csv' }), `${this.fileStem()}.csv`);
   }
 
-  /** The chart canvas on white with its title, so the PNG reads on its own. */
-  exportPng() {
-    this.pngCanvas().toBlob((blob) => downloadBlob(blob, `${this.slug()}.png`), 'image/png');
+  /** The chart at 2x resolution on white, with its title and legend, so the PNG reads on its own. */
+  async exportPng() {
+    const canvas = await this.pngCanvas();
+    canvas.toBlob((blob) => downloadBlob(blob, `${this.fileStem()}.png`), 'image/png');
   }
 
-  pngCanvas() {
-    const src = this.u.ctx.canvas;
-    const pad = 28 * devicePixelRatio;
+  /**
+   * A copy of the chart drawn by a second uPlot at twice the size, fonts and
+   * line widths (so 2x pixels whatever the screen), below the title, above a
+   * legend of the shown lines.
+   */
+  async pngCanvas() {
+    const k = 2 / devicePixelRatio;
+    const holder = document.createElement('div');
+    holder.style.cssText = 'position:absolute;left:-100000px;top:0';
+    document.body.appendChild(holder);
+    const copy = new uPlot(this.options(k, true), this.u.data, holder);
+    copy.batch(() => {
+      for (const key of Object.keys(this.u.scales)) {
+        const sc = this.u.scales[key];
+        if (sc.min != null && sc.max != null) copy.setScale(key, { min: sc.min, max: sc.max });
+      }
+      this.u.series.forEach((se, i) => { if (i > 0 && !se.show) copy.setSeries(i, { show: false }); });
+    });
+    await new Promise((resolve) => requestAnimationFrame(resolve));
+    const src = copy.ctx.canvas;
+    const s = 2;  // output pixels per CSS pixel
+    const shown = this.legendEntries();
+    const perRow = Math.max(1, Math.floor(src.width / (220 * s)));
+    const legendH = Math.ceil(shown.length / perRow) * 20 * s + 8 * s;
+    const pad = 28 * s;
     const out = document.createElement('canvas');
     out.width = src.width;
-    out.height = src.height + pad;
+    out.height = src.height + pad + legendH;
     const ctx = out.getContext('2d');
     ctx.fillStyle = '#fff';
     ctx.fillRect(0, 0, out.width, out.height);
     ctx.fillStyle = '#000';
-    ctx.font = `${14 * devicePixelRatio}px sans-serif`;
-    ctx.fillText(this.title, 8 * devicePixelRatio, 19 * devicePixelRatio);
+    ctx.font = `${14 * s}px sans-serif`;
+    ctx.fillText(this.title, 8 * s, 19 * s);
     ctx.drawImage(src, 0, pad);
+    ctx.font = `${12 * s}px sans-serif`;
+    shown.forEach((e, i) => {
+      const x = 8 * s + (i % perRow) * 220 * s;
+      const y = src.height + pad + 4 * s + Math.floor(i / perRow) * 20 * s;
+      ctx.strokeStyle = e.color;
+      ctx.lineWidth = 3 * s;
+      ctx.setLineDash((e.dash || []).map((d) => d * s));
+      ctx.beginPath();
+      ctx.moveTo(x, y + 8 * s);
+      ctx.lineTo(x + 24 * s, y + 8 * s);
+      ctx.stroke();
+      ctx.setLineDash([]);
+      ctx.fillStyle = '#000';
+      ctx.fillText(e.label, x + 30 * s, y + 12 * s);
+    });
+    copy.destroy();
+    holder.remove();
+    out.dataset.legend = shown.map((e) => e.label).join('|');
     return out;
   }
 
+  /** [{label, color, dash}] of the lines currently shown. */
+  legendEntries() {
+    return this.lineSpecs().filter((l, i) => this.u.series[i + 1].show);
+  }
+
   destroy() {
+    clearTimeout(this.zoomTimer);
     this.resizer.disconnect();
     this.u?.destroy();
     this.card.remove();
   }
 }
 
+/** Axis options at scale k (k = 2 for the exported PNG). */
+function axisOpts(label, k, labelSize, size, values) {
+  const a = { label, labelSize: labelSize * k, size: size * k, font: `${12 * k}px sans-serif`, labelFont: `bold ${12 * k}px sans-serif`, gap: 5 * k, ticks: { size: 10 * k } };
+  if (values) a.values = values;
+  return a;
+}
+
+/** Shades each mark {from, to, label} (e.g. the settling window) behind the lines. */
+function marksPlugin(marks) {
+  return {
+    hooks: {
+      drawClear: (u) => {
+        const { ctx } = u;
+        const { top, height } = u.bbox;
+        for (const m of marks) {
+          const x0 = Math.max(u.bbox.left, u.valToPos(m.from, 'x', true));
+          const x1 = Math.min(u.bbox.left + u.bbox.width, u.valToPos(m.to, 'x', true));
+          if (!(x1 > x0)) continue;
+          ctx.save();
+          ctx.fillStyle = 'rgba(255, 191, 71, 0.16)';
+          ctx.fillRect(x0, top, x1 - x0, height);
+          ctx.fillStyle = '#7a5a00';
+          ctx.font = `${11 * devicePixelRatio}px sans-serif`;
+          ctx.fillText(m.label, x0 + 4 * devicePixelRatio, top + 12 * devicePixelRatio);
+          ctx.restore();
+        }
+      },
+    },
+  };
+}
+
 /**
  * x(t) plot: `t` the time base, `lines` [{label, values, color, dash, width}].
- * `limits` [{label, value}] draws horizontal saturation lines.
+ * `limits` [{label, value}] draws horizontal saturation lines; `marks`
+ * [{from, to, label}] shades time intervals; `onZoom(min, max)` is called
+ * (debounced) after the visible time window changed, `null` after a reset.
  */
 export class TimePlot extends PlotCard {
-  constructor(parent, { id, title, xLabel = 't (s)', yLabel, t, lines, limits = [], logY = false }) {
+  constructor(parent, { id, title, xLabel = 't (s)', yLabel, t, lines, limits = [], marks = [], logY = false, onZoom }) {
     super(parent, title, id);
     this.t = t;
+    this.home = [t[0], t[t.length - 1]];
+    this.xLabel = xLabel;
+    this.yLabel = yLabel;
+    this.logY = logY;
+    this.marks = marks;
+    this.onZoom = onZoom;
     this.lines = lines.concat(limits.map((l) => ({
-      label: l.label, values: new Float64Array(t.length).fill(l.value), color: LIMIT_COLOR, dash: [3, 3], width: 1.5,
+      label: l.label, values: new Float64Array(t.length).fill(l.value), color: LIMIT_COLOR, dash: [3, 3], width: 1.5, limit: l.value,
     })));
-    const w = widthOf(this.card);
-    const opts = {
+    this.u = new uPlot(this.options(1, false), [t, ...this.lines.map((l) => l.values)], this.body);
+    this.card.querySelector('.plot-readout').remove();
+  }
+
+  lineSpecs() { return this.lines; }
+
+  /** uPlot options at scale k; `still` (the PNG copy) has no cursor, sync or hooks into this card. */
+  options(k, still) {
+    const w = still ? this.u.width * k : widthOf(this.card);
+    const zoomed = () => {
+      if (!this.onZoom) return;
+      clearTimeout(this.zoomTimer);
+      this.zoomTimer = setTimeout(() => {
+        const { min, max } = this.u.scales.x;
+        const home = min <= this.home[0] && max >= this.home[1];
+        const key = home ? 'home' : `${min}:${max}`;
+        if (key === (this.zoomKey ?? 'home')) return;
+        this.zoomKey = key;
+        this.onZoom(home ? null : { min, max });
+      }, 120);
+    };
+    return {
       width: w,
-      height: this.height(w),
-      cursor: { sync: { key: SYNC_KEY }, drag: { x: true, y: false } },
+      height: still ? this.u.height * k : this.height(w),
+      cursor: still ? { show: false } : { sync: { key: SYNC_KEY, setSeries: false }, drag: { x: true, y: false } },
       // logY: objectives spanning decades (a diverged candidate's penalty beside good ones).
-      scales: { x: { time: false }, ...(logY ? { y: { distr: 3 } } : {}) },
+      scales: { x: { time: false }, ...(this.logY ? { y: { distr: 3 } } : {}) },
       axes: [
-        { label: xLabel, labelSize: 16, size: 36 },
-        { label: yLabel, labelSize: 18, size: 62, values: (u, ticks) => ticks.map(fmt) },
+        axisOpts(this.xLabel, k, 16, 36),
+        axisOpts(this.yLabel, k, 18, 62, (u, ticks) => ticks.map(fmt)),
       ],
       series: [
-        { label: xLabel, value: (u, v) => fmt(v) },
+        { label: this.xLabel, value: (u, v) => fmt(v) },
         ...this.lines.map((l) => ({
-          label: l.label, stroke: l.color, width: l.width ?? 1.5, dash: l.dash, show: l.show ?? true,
+          label: l.label, stroke: l.color, width: (l.width ?? 1.5) * k, dash: l.dash?.map((d) => d * k), show: l.show ?? true,
           paths: l.pointsOnly ? () => null : undefined,
-          points: l.pointsOnly ? { show: true, size: 5, fill: l.color } : { show: false },
+          points: l.pointsOnly ? { show: true, size: 5 * k, fill: l.color } : { show: false },
           value: (u, v) => fmt(v),
         })),
       ],
-      legend: { live: true },
-      plugins: [navigationPlugin(), legendKeysPlugin()],
-      hooks: { draw: [() => this.resolveDrawn()] },
+      legend: { show: !still, live: true },
+      plugins: still ? [marksPlugin(this.marks)] : [navigationPlugin(), legendKeysPlugin(), marksPlugin(this.marks)],
+      hooks: still ? {} : { draw: [() => this.resolveDrawn()], setScale: [(u, key) => { if (key === 'x') zoomed(); }] },
     };
-    this.u = new uPlot(opts, [t, ...this.lines.map((l) => l.values)], this.body);
-    this.card.querySelector('.plot-readout').remove();
   }
 
   height(w) { return Math.round(Math.min(260, Math.max(180, w * 0.32))); }
 
-  resetZoom() { this.u.setScale('x', { min: this.t[0], max: this.t[this.t.length - 1] }); }
+  resetZoom() { this.u.setScale('x', { min: this.home[0], max: this.home[1] }); }
 
-  /** New data for the same lines (live plots): `t` and one array per line. */
-  update(t, values) {
+  /** New data for the same lines (live plots): `t` and one array per line (limits are refilled). */
+  update(t, values, { keepScale = false } = {}) {
     this.t = t;
+    if (!keepScale) this.home = [t[0], t[t.length - 1]];
     values.forEach((v, i) => { this.lines[i].values = v; });
-    this.u.setData([t, ...values]);
+    for (const l of this.lines) if (l.limit !== undefined) l.values = new Float64Array(t.length).fill(l.limit);
+    const x = keepScale ? { min: this.u.scales.x.min, max: this.u.scales.x.max } : null;
+    this.u.setData([t, ...this.lines.map((l) => l.values)], !keepScale);
+    if (x) this.u.setScale('x', x);
     this.card.dataset.points = String(t.length);
   }
 
@@ -320,47 +435,60 @@ export class TimePlot extends PlotCard {
   }
 }
 
-/** x-y plot: `paths` [{label, x, y, color, dash}], equal scale on both axes. */
+/**
+ * x-y plot: `paths` [{label, x, y, color, dash}], equal scale on both axes for
+ * trajectories; `points` draws dots (scatter); `logX`/`logY` put an axis on a
+ * log scale (a parameter the schema searches in log).
+ */
 export class XYPlot extends PlotCard {
-  constructor(parent, { id, title, xLabel, yLabel, paths, points = false, equal = !points }) {
+  constructor(parent, { id, title, xLabel, yLabel, paths, points = false, equal = !points, logX = false, logY = false }) {
     super(parent, title, id);
     this.paths = paths;
     this.points = points;
-    this.equal = equal;
-    this.home = homeRanges(paths, equal);
-    const w = widthOf(this.card);
-    const opts = {
+    this.equal = equal && !logX && !logY;
+    this.logX = logX;
+    this.logY = logY;
+    this.xLabel = xLabel;
+    this.yLabel = yLabel;
+    this.home = homeRanges(paths, this.equal, logX, logY);
+    this.u = new uPlot(this.options(1, false), [null, ...paths.map((p) => [p.x, p.y])], this.body);
+    this.u.setScale('x', { min: this.home.x[0], max: this.home.x[1] });
+    this.u.setScale('y', { min: this.home.y[0], max: this.home.y[1] });
+  }
+
+  lineSpecs() { return this.paths; }
+
+  options(k, still) {
+    const w = still ? this.u.width * k : widthOf(this.card);
+    return {
       mode: 2,
       width: w,
-      height: this.height(w),
-      cursor: { drag: { x: true, y: true, uni: 20 }, points: { show: false }, dataIdx: () => null },
+      height: still ? this.u.height * k : this.height(w),
+      cursor: still ? { show: false } : { drag: { x: true, y: true, uni: 20 }, points: { show: false }, dataIdx: () => null },
       scales: {
-        x: { time: false, auto: false, range: () => this.home.x },
-        y: { auto: false, range: () => this.home.y },
+        x: { time: false, auto: false, range: (u, lo, hi) => (still ? [lo, hi] : this.home.x), ...(this.logX ? { distr: 3 } : {}) },
+        y: { auto: false, range: (u, lo, hi) => (still ? [lo, hi] : this.home.y), ...(this.logY ? { distr: 3 } : {}) },
       },
       axes: [
-        { label: xLabel, labelSize: 16, size: 36, values: (u, ticks) => ticks.map(fmt) },
-        { label: yLabel, labelSize: 18, size: 62, values: (u, ticks) => ticks.map(fmt) },
+        axisOpts(this.xLabel, k, 16, 36, (u, ticks) => ticks.map(fmt)),
+        axisOpts(this.yLabel, k, 18, 62, (u, ticks) => ticks.map(fmt)),
       ],
       series: [
         {},
-        ...paths.map((p) => ({
-          label: p.label, stroke: p.color, fill: p.fill, width: p.width ?? 1.5, dash: p.dash,
+        ...this.paths.map((p) => ({
+          label: p.label, stroke: p.color, fill: p.fill, width: (p.width ?? 1.5) * k, dash: p.dash?.map((d) => d * k),
           facets: [{ scale: 'x', auto: false }, { scale: 'y', auto: false }],
-          paths: points ? scatterPath(p.radius ?? 3) : polylinePath,
+          paths: this.points ? scatterPath((p.radius ?? 3) * k) : polylinePath,
           points: { show: false },
         })),
       ],
-      legend: { live: false },
-      plugins: [navigationPlugin(), legendKeysPlugin()],
-      hooks: {
+      legend: { show: !still, live: false },
+      plugins: still ? [] : [navigationPlugin(), legendKeysPlugin()],
+      hooks: still ? {} : {
         draw: [() => this.resolveDrawn()],
         setCursor: [(u) => this.showCursor(u)],
       },
     };
-    this.u = new uPlot(opts, [null, ...paths.map((p) => [p.x, p.y])], this.body);
-    this.u.setScale('x', { min: this.home.x[0], max: this.home.x[1] });
-    this.u.setScale('y', { min: this.home.y[0], max: this.home.y[1] });
   }
 
   height(w) { return this.equal ? Math.round(Math.min(w, 600)) : Math.round(Math.min(420, Math.max(240, w * 0.7))); }
@@ -379,7 +507,7 @@ export class XYPlot extends PlotCard {
   }
 
   resetZoom() {
-    this.home = homeRanges(this.paths, this.equal);
+    this.home = homeRanges(this.paths, this.equal, this.logX, this.logY);
     this.u.batch(() => {
       this.u.setScale('x', { min: this.home.x[0], max: this.home.x[1] });
       this.u.setScale('y', { min: this.home.y[0], max: this.home.y[1] });

@@ -3,10 +3,12 @@
 // saturation limits (Fig. 6), disturbance estimate vs true (Fig. 7) and
 // unmodeled-dynamics estimate vs true (Fig. 8) for tlc, and the tracking errors.
 import * as api from './api.js';
+import { colorsFor } from './colors.js';
 import { PALETTE, REFERENCE_COLOR, TimePlot, XYPlot, allDrawn } from './plots.js';
 
 const AXIS = ['x', 'y', 'psi'];
 const AXIS_LABEL = { x: 'x (m)', y: 'y (m)', psi: 'ψ (rad)' };
+const AXIS_UNIT = { x: 'm', y: 'm', psi: 'rad' };
 const TAU_LABEL = ['τ1 surge (N)', 'τ2 sway (N)', 'τ3 yaw (N·m)'];
 const BASE = ['x', 'y', 'psi', 'x_d', 'y_d', 'psi_d', 'tau1', 'tau2', 'tau3', 'tau_o1', 'tau_o2', 'tau_o3'];
 const ESTIMATES = ['d1', 'd2', 'd3', 'd_hat1', 'd_hat2', 'd_hat3', 'xi1', 'xi2', 'xi3', 'xi_hat1', 'xi_hat2', 'xi_hat3'];
@@ -16,10 +18,11 @@ export const DEFAULT_MAX_POINTS = 2000;
 
 function hasEstimator(run) { return run.controller === 'tlc'; }
 
-/** Fetches what the figures of `run` need. maxPoints 0 = every sample. */
-export async function loadSeries(run, maxPoints = DEFAULT_MAX_POINTS) {
-  const channels = hasEstimator(run) ? BASE.concat(ESTIMATES) : BASE;
-  return api.series(run.id, channels, maxPoints);
+function channelsOf(run) { return hasEstimator(run) ? BASE.concat(ESTIMATES) : BASE; }
+
+/** Fetches what the figures of `run` need. maxPoints 0 = every sample; `window` {min, max} in s. */
+export async function loadSeries(run, maxPoints = DEFAULT_MAX_POINTS, window) {
+  return api.series(run.id, channelsOf(run), maxPoints, window);
 }
 
 /** The sorted union of several time bases (one array when they are the same). */
@@ -59,7 +62,7 @@ function align(channels) {
 }
 
 /** e = eta_d - eta with psi wrapped to (-pi, pi], as the metrics define it. */
-function trackingError(s, axis) {
+function trackingError(s, axis, abs = false) {
   const { base, values: [d, v] } = align([s[`${axis}_d`], s[axis]]);
   const e = new Float64Array(base.length);
   for (let i = 0; i < base.length; i++) {
@@ -68,15 +71,33 @@ function trackingError(s, axis) {
       x = Math.atan2(Math.sin(x), Math.cos(x));
       if (x === -Math.PI) x = Math.PI;
     }
-    e[i] = x;
+    e[i] = abs ? Math.abs(x) : x;
   }
   return { t: base, v: e };
 }
 
-/** A time plot of `lines` [{label, channel: {t, v}, color, ...}] aligned on one base. */
-function timePlot(grid, { lines, ...rest }) {
+/**
+ * A time plot whose lines come from `build(seriesList)` -> [{label, channel:
+ * {t, v}, color, ...}], aligned on one base. `zoom(window)` resolves with the
+ * series of every entry for a time window (full resolution there), or the
+ * stored ones for null; the plot is then redrawn from them.
+ */
+function timePlot(grid, { build, seriesList, zoom, ...rest }) {
+  const lines = build(seriesList);
   const { base, values } = align(lines.map((l) => l.channel));
-  return new TimePlot(grid, { ...rest, t: base, lines: lines.map((l, i) => ({ ...l, values: values[i] })) });
+  let generation = 0;
+  const onZoom = zoom && (async (win) => {
+    const mine = ++generation;
+    try {
+      const fresh = build(await zoom(win));
+      if (mine !== generation || !plot.u) return;
+      const aligned = align(fresh.map((l) => l.channel));
+      plot.update(aligned.base, aligned.values, { keepScale: true });
+      plot.card.dataset.zoomed = win ? `${win.min}:${win.max}` : '';
+    } catch (e) { plot.card.dataset.zoomError = e.message; }
+  });
+  const plot = new TimePlot(grid, { ...rest, onZoom, t: base, lines: lines.map((l, i) => ({ ...l, values: values[i] })) });
+  return plot;
 }
 
 function section(parent, title, id) {
@@ -92,21 +113,39 @@ function section(parent, title, id) {
 /**
  * Draws the figures into `parent`. entries: [{run, series, label, color}];
  * scenario: the scenario object of the first run (its tau limits are drawn).
+ * Each colour is the controller's (colors.js) unless the entry gives one.
+ * Zooming a time plot fetches the visible window at full resolution (min/max
+ * per window); maxPoints is the resolution asked for (0 = every sample).
  * Returns {plots, drawn} where drawn resolves when every plot has drawn.
  */
-export function renderFigures(parent, entries, scenario) {
+export function renderFigures(parent, entries, scenario, { maxPoints = DEFAULT_MAX_POINTS } = {}) {
   const plots = [];
   const single = entries.length === 1;
+  const colors = colorsFor(entries.map((e) => e.run.controller));
+  const color = (e, i) => e.color || colors[i];
+  const stored = entries.map((e) => e.series);
+  // One fetch per window for every plot that asks for it at once (several plots zoom in sync).
+  const windows = new Map();
+  const zoom = maxPoints === 0 ? null : (win) => {
+    if (!win) return Promise.resolve(stored);
+    const key = `${win.min}:${win.max}`;
+    if (!windows.has(key)) {
+      windows.clear();
+      windows.set(key, Promise.all(entries.map((e) => loadSeries(e.run, maxPoints, win))));
+    }
+    return windows.get(key);
+  };
+  const stem = (plotId) => (single ? `run-${entries[0].run.id}-${plotId}` : `runs-${entries.map((e) => e.run.id).join('-')}-${plotId}`);
+  const add = (plot) => { plot.stem = stem(plot.card.dataset.plot); plots.push(plot); return plot; };
   const ref = entries[0].series;
-  const color = (e, i) => e.color || PALETTE[i % PALETTE.length];
-  const refLine = (name, label) => ({ label, channel: ref[name], color: REFERENCE_COLOR, dash: [6, 4] });
+  const refLine = (list, name, label) => ({ label, channel: list[0][name], color: REFERENCE_COLOR, dash: [6, 4] });
 
   const traj = section(parent, 'Trajectory in the x-y plane (paper Figs. 4, 9)', 'trajectory');
   const xy = (s, xName, yName) => {
     const { values: [x, y] } = align([s[xName], s[yName]]);
     return { x, y };
   };
-  plots.push(new XYPlot(traj, {
+  add(new XYPlot(traj, {
     id: 'trajectory',
     title: 'Trajectory',
     xLabel: 'x (m)',
@@ -119,31 +158,43 @@ export function renderFigures(parent, entries, scenario) {
 
   const track = section(parent, 'Position and heading against the reference (Figs. 5, 10)', 'tracking');
   for (const a of AXIS) {
-    plots.push(timePlot(track, {
+    add(timePlot(track, {
       id: `track-${a}`,
       title: `${a === 'psi' ? 'ψ' : a} and its reference`,
       yLabel: AXIS_LABEL[a],
-      lines: [
-        refLine(`${a}_d`, `${a}_d reference`),
-        ...entries.map((e, i) => ({ label: single ? a : `${a} ${e.label}`, channel: e.series[a], color: color(e, i) })),
+      seriesList: stored,
+      zoom,
+      build: (list) => [
+        refLine(list, `${a}_d`, `${a}_d reference`),
+        ...entries.map((e, i) => ({ label: single ? a : `${a} ${e.label}`, channel: list[i][a], color: color(e, i) })),
       ],
     }));
   }
 
   const tau = section(parent, 'Control forces with the saturation limits (Figs. 6, 11)', 'tau');
   for (let k = 0; k < 3; k++) {
-    const lines = entries.map((e, i) => ({ label: single ? `τ${k + 1} applied` : `τ${k + 1} ${e.label}`, channel: e.series[`tau${k + 1}`], color: color(e, i) }));
-    // Commanded tau starts hidden (its first-sample spike would flatten the applied
-    // one, which is what the paper plots); its legend entry shows it.
-    if (single) lines.push({ label: `τ${k + 1} commanded`, channel: ref[`tau_o${k + 1}`], color: PALETTE[3], dash: [2, 3], width: 1, show: false });
     const limits = scenario ? [
       { label: 'τ max', value: scenario.tau_max[k] },
       { label: 'τ min', value: scenario.tau_min[k] },
     ] : [];
-    plots.push(timePlot(tau, { id: `tau${k + 1}`, title: `τ${k + 1}`, yLabel: TAU_LABEL[k], lines, limits }));
+    add(timePlot(tau, {
+      id: `tau${k + 1}`,
+      title: `τ${k + 1}`,
+      yLabel: TAU_LABEL[k],
+      limits,
+      seriesList: stored,
+      zoom,
+      build: (list) => {
+        const lines = entries.map((e, i) => ({ label: single ? `τ${k + 1} applied` : `τ${k + 1} ${e.label}`, channel: list[i][`tau${k + 1}`], color: color(e, i) }));
+        // Commanded tau starts hidden (its first-sample spike would flatten the applied
+        // one, which is what the paper plots); its legend entry shows it.
+        if (single) lines.push({ label: `τ${k + 1} commanded`, channel: list[0][`tau_o${k + 1}`], color: PALETTE[7], dash: [2, 3], width: 1, show: false });
+        return lines;
+      },
+    }));
   }
 
-  const estimated = entries.filter((e) => hasEstimator(e.run) && e.series.d_hat1);
+  const estimated = entries.map((e, i) => ({ e, i })).filter(({ e }) => hasEstimator(e.run) && e.series.d_hat1);
   if (estimated.length) {
     const dist = section(parent, 'Disturbance M⁻¹b: estimate against true (Figs. 7, 12)', 'disturbance');
     const unmod = section(parent, 'Unmodeled dynamics θF₁: estimate against true (Figs. 8, 13)', 'unmodeled');
@@ -152,26 +203,56 @@ export function renderFigures(parent, entries, scenario) {
         [dist, `d${k}`, `d_hat${k}`, `d${k}`, k === 3 ? 'rad/s²' : 'm/s²'],
         [unmod, `xi${k}`, `xi_hat${k}`, `ξ${k}`, k === 3 ? 'rad/s²' : 'm/s²'],
       ]) {
-        const lines = [];
-        estimated.forEach((e, i) => {
-          const sfx = estimated.length > 1 ? ` ${e.label}` : '';
-          lines.push({ label: `${name} true${sfx}`, channel: e.series[trueKey], color: REFERENCE_COLOR, dash: [6, 4] });
-          lines.push({ label: `${name} estimate${sfx}`, channel: e.series[hatKey], color: color(e, i) });
-        });
-        plots.push(timePlot(grid, { id: hatKey, title: `${name}: estimate vs true`, yLabel: `${name} (${unit})`, lines }));
+        add(timePlot(grid, {
+          id: hatKey,
+          title: `${name}: estimate vs true`,
+          yLabel: `${name} (${unit})`,
+          seriesList: stored,
+          zoom,
+          build: (list) => estimated.flatMap(({ e, i }) => {
+            const sfx = estimated.length > 1 ? ` ${e.label}` : '';
+            return [
+              { label: `${name} true${sfx}`, channel: list[i][trueKey], color: REFERENCE_COLOR, dash: [6, 4] },
+              { label: `${name} estimate${sfx}`, channel: list[i][hatKey], color: color(e, i) },
+            ];
+          }),
+        }));
       }
     }
   }
 
   const errs = section(parent, 'Tracking errors e = η_d − η (ψ wrapped)', 'errors');
-  for (const a of AXIS) {
-    plots.push(timePlot(errs, {
+  const toggle = document.createElement('label');
+  toggle.className = 'check log-toggle';
+  toggle.innerHTML = '<input type="checkbox" class="log-errors"> log |e|';
+  errs.before(toggle);
+  const settle = entries[0].run.metrics?.settle_time;
+  const end = ref.x?.t[ref.x.t.length - 1];
+  const marks = Number.isFinite(settle) && Number.isFinite(end) && settle < end
+    ? [{ from: settle, to: end, label: `settling window (t ≥ ${settle} s)` }] : [];
+  const errorPlots = (abs) => AXIS.map((a) => {
+    const sym = a === 'psi' ? 'ψ' : a;
+    return add(timePlot(errs, {
       id: `error-${a}`,
-      title: `error ${a === 'psi' ? 'ψ' : a}`,
-      yLabel: AXIS_LABEL[a],
-      lines: entries.map((e, i) => ({ label: single ? `e_${a}` : `e_${a} ${e.label}`, channel: trackingError(e.series, a), color: color(e, i) })),
+      title: abs ? `|e_${sym}|` : `e_${sym}`,
+      yLabel: abs ? `|e_${sym}| (${AXIS_UNIT[a]})` : `e_${sym} (${AXIS_UNIT[a]})`,
+      logY: abs,
+      marks,
+      seriesList: stored,
+      zoom,
+      build: (list) => entries.map((e, i) => {
+        const err = trackingError(list[i], a, abs);
+        // |e| is exactly 0 at a few samples (the start): log scale cannot show 0.
+        if (abs) for (let j = 0; j < err.v.length; j++) if (!(err.v[j] > 0)) err.v[j] = NaN;
+        return { label: single ? `e_${sym}` : `e_${sym} ${e.label}`, channel: err, color: color(e, i) };
+      }),
     }));
-  }
+  });
+  let shownErrors = errorPlots(false);
+  toggle.querySelector('input').addEventListener('change', (ev) => {
+    for (const p of shownErrors) { p.destroy(); plots.splice(plots.indexOf(p), 1); }
+    shownErrors = errorPlots(ev.target.checked);
+  });
   return { plots, drawn: allDrawn(plots) };
 }
 /** Marks the moment every plot of a page has drawn (read by the browser test). */

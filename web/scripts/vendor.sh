@@ -17,3 +17,7 @@ cp "$src/uPlot.iife.min.js" vendor/uPlot.iife.min.js
 cp "$src/uPlot.min.css" vendor/uPlot.min.css
 cp node_modules/uplot/LICENSE vendor/uPlot.LICENSE
 echo "web/scripts/vendor.sh: uPlot $(node -p "require('./node_modules/uplot/package.json').version") -> web/vendor/"
+# The reproduction notes the ITAE tables link to ("why our numbers differ from
+# the paper's"), served beside uPlot so the link works from the dashboard.
+mkdir -p vendor/docs
+cp ../docs/reproduction.md vendor/docs/reproduction.md

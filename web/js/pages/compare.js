@@ -3,8 +3,7 @@
 // ITAE table in the paper's form and, for the paper's cases, its numbers.
 import * as api from '../api.js';
 import { fillSelect } from '../form.js';
-import { itaeTable } from '../itae.js';
-import { PALETTE } from '../plots.js';
+import { effortTable, itaeTable, paperGapNote } from '../itae.js';
 import { loadSeries, markDrawn, renderFigures } from '../runview.js';
 import { busy, clearErrors, html, runItae, scrollable, showError } from '../ui.js';
 
@@ -30,6 +29,7 @@ export function mount(main, query) {
   const note = page.querySelector('.form-note');
   let plots = [];
   let alive = true;
+  let compareNote = null;
 
   function clear() {
     for (const p of plots) p.destroy();
@@ -37,27 +37,54 @@ export function mount(main, query) {
     result.replaceChildren();
   }
 
-  async function showRuns(ids) {
+  /** The stored runs' scenario and controllers shown in the form, so it says what is plotted. */
+  function reflectInForm(runs) {
+    const names = new Set(runs.map((r) => r.scenario));
+    if (names.size === 1 && [...scenarioSel.options].some((o) => o.value === runs[0].scenario)) scenarioSel.value = runs[0].scenario;
+    const used = new Set(runs.map((r) => r.controller));
+    for (const box of checks.querySelectorAll('input')) box.checked = used.has(box.value);
+  }
+
+  async function showRuns(ids, scroll = false) {
     clear();
     const runs = await Promise.all(ids.map((id) => api.getRun(id)));
     const names = runs.map((r) => r.scenario);
     const sameScenario = names.every((n) => n === names[0]);
+    // "controller · scenario", and the run id when a pair repeats.
     const label = (r) => {
-      const dup = runs.filter((x) => x.controller === r.controller).length > 1;
-      return dup || !sameScenario ? `${r.controller} #${r.id}` : r.controller;
+      const base = `${r.controller} · ${r.scenario}`;
+      const dup = runs.filter((x) => x.controller === r.controller && x.scenario === r.scenario).length > 1;
+      return dup ? `${base} #${r.id}` : base;
     };
+    reflectInForm(runs);
     const [scenario, ...series] = await Promise.all([runs[0].scenario_spec ?? api.scenario(names[0]), ...runs.map((r) => loadSeries(r))]);
     if (!alive) return;
-    const head = html('<div class="run-head"><h3></h3></div>');
+    const head = html('<div class="run-head"><h3></h3><p class="run-links"></p></div>');
     head.querySelector('h3').textContent = sameScenario
-      ? `${runs.length} runs on ${names[0]}: ${runs.map((r) => r.id).join(', ')}`
+      ? `${runs.length} runs on ${names[0]}`
       : `${runs.length} runs on different scenarios (limits drawn are those of ${names[0]})`;
+    const links = head.querySelector('.run-links');
+    links.append('Runs: ');
+    runs.forEach((r, i) => {
+      const a = document.createElement('a');
+      a.href = `#/run?run=${encodeURIComponent(r.id)}`;
+      a.textContent = `#${r.id} ${label(r)}`;
+      a.dataset.run = r.id;
+      if (i) links.append(', ');
+      links.append(a);
+    });
     result.appendChild(head);
-    const rows = runs.map((r) => ({ label: label(r), controller: r.controller, itae: runItae(r), runId: r.id }));
-    result.appendChild(scrollable(itaeTable(rows, sameScenario ? names[0] : 'mixed scenarios')));
+    if (scroll) result.scrollIntoView({ block: 'start' });
+    const rows = runs.map((r) => ({ label: label(r), controller: r.controller, itae: runItae(r), runId: r.id, diverged: Boolean(r.metrics?.diverged), metrics: r.metrics }));
+    const tables = html('<div class="tables"></div>');
+    tables.appendChild(scrollable(itaeTable(rows, sameScenario ? names[0] : 'mixed scenarios')));
+    tables.appendChild(scrollable(effortTable(rows)));
+    result.appendChild(tables);
+    const gap = sameScenario && paperGapNote(rows, names[0], compareNote);
+    if (gap) result.appendChild(gap);
     const figures = html('<div class="figures"></div>');
     result.appendChild(figures);
-    const entries = runs.map((run, i) => ({ run, series: series[i], label: label(run), color: PALETTE[i % PALETTE.length] }));
+    const entries = runs.map((run, i) => ({ run, series: series[i], label: label(run) }));
     const view = renderFigures(figures, entries, scenario);
     plots = view.plots;
     await view.drawn;
@@ -74,8 +101,10 @@ export function mount(main, query) {
       try {
         const answer = await api.post('/api/compare', { scenario: scenarioSel.value, controllers });
         const ids = answer.run_ids;
+        // The measurement convention the server states for this comparison, when it sends one.
+        compareNote = answer.gap_note ?? answer.measurement?.note ?? null;
         history.replaceState(null, '', `#/compare?runs=${ids.join(',')}`);
-        await showRuns(ids);
+        await showRuns(ids, true);
       } catch (e) { showError(e, 'compare'); }
     });
   });

@@ -4,9 +4,10 @@
 // pre-fills the form (the tuning page's "apply best" uses it).
 import * as api from '../api.js';
 import { FieldSet, fillSelect, numberField, schemaFields } from '../form.js';
-import { itaeTable, metricsTable } from '../itae.js';
+import { itaeTable, metricsTable, paperGapNote } from '../itae.js';
+import { fmt } from '../plots.js';
 import { DEFAULT_MAX_POINTS, loadSeries, markDrawn, renderFigures } from '../runview.js';
-import { busy, clearErrors, html, runItae, scrollable, showError } from '../ui.js';
+import { busy, clearErrors, formatTime, html, runItae, scrollable, showError } from '../ui.js';
 
 const TEMPLATE = `
 <section class="page page-run">
@@ -22,7 +23,7 @@ const TEMPLATE = `
       <label class="tags">Tags (comma separated) <input name="tags" id="run-tags" type="text" autocomplete="off"></label>
     </fieldset>
     <fieldset class="params"><legend>Controller parameters <button type="button" class="link" data-act="defaults">reset to defaults</button></legend>
-      <div class="grid params-grid"></div>
+      <div class="params-grid"></div>
     </fieldset>
     <div class="actions">
       <button type="submit" class="primary" id="run-submit">Run</button>
@@ -36,6 +37,51 @@ const TEMPLATE = `
   </form>
   <div class="run-result"></div>
 </section>`;
+
+/** The run's identity: scenario, controller, tags, creation time, engine version, parameters, divergence. */
+function runHead(run, scenario) {
+  const head = html(`<div class="run-head"><h3></h3>
+    <p class="diverged-flag" hidden></p>
+    <dl class="run-facts"></dl>
+    <details class="run-params"><summary>Parameters</summary><div class="table-wrap"><table class="params-used">
+      <thead><tr><th scope="col">parameter</th><th scope="col">value</th></tr></thead><tbody></tbody></table></div></details>
+    <p class="links"><a class="csv">Download CSV</a> · <a class="compare">Compare with others</a> · <a class="json" target="_blank">JSON</a></p></div>`);
+  head.querySelector('h3').textContent = `Run ${run.id}: ${run.controller} on ${run.scenario}`;
+  const facts = head.querySelector('.run-facts');
+  const fact = (key, label, value) => {
+    if (value === undefined || value === null || value === '') return;
+    const dt = document.createElement('dt');
+    const dd = document.createElement('dd');
+    dt.textContent = label;
+    dd.textContent = value;
+    dd.dataset.fact = key;
+    facts.append(dt, dd);
+  };
+  fact('scenario', 'scenario', `${run.scenario}${scenario?.T ? ` (T = ${scenario.T} s, h = ${scenario.h} s)` : ''}`);
+  fact('controller', 'controller', run.controller);
+  fact('tags', 'tags', (run.tags || []).join(', ') || '(none)');
+  fact('label', 'label', run.label);
+  fact('created', 'created', formatTime(run.created_at));
+  fact('version', 'engine version', run.engine_version);
+  fact('samples', 'samples', run.samples);
+  if (run.metrics?.diverged) {
+    const flag = head.querySelector('.diverged-flag');
+    flag.hidden = false;
+    flag.textContent = `This run diverged at t = ${fmt(run.metrics.diverged_at)} s: its metrics cover the time before, and it is never marked best.`;
+  }
+  head.querySelector('.params-used tbody').replaceChildren(...Object.entries(run.params || {}).map(([k, v]) => {
+    const tr = html('<tr><th scope="row"></th><td class="num"></td></tr>');
+    tr.dataset.param = k;
+    tr.querySelector('th').textContent = k;
+    tr.querySelector('td').textContent = fmt(v);
+    return tr;
+  }));
+  head.querySelector('.csv').href = `/api/runs/${encodeURIComponent(run.id)}.csv`;
+  head.querySelector('.csv').setAttribute('download', `run-${run.id}.csv`);
+  head.querySelector('.json').href = `/api/runs/${encodeURIComponent(run.id)}`;
+  head.querySelector('.compare').href = `#/runs?select=${encodeURIComponent(run.id)}`;
+  return head;
+}
 
 export function mount(main, query) {
   const page = html(TEMPLATE);
@@ -83,30 +129,29 @@ export function mount(main, query) {
     result.replaceChildren();
   }
 
-  async function showRun(run) {
+  /** Shows a run; `scroll` brings the result into view (after Run, below a long form). */
+  async function showRun(run, scroll = false) {
     clearResult();
+    const scenarioName = run.scenario;
     const maxPoints = Number(maxPointsSel.value);
     const [series, scenario] = await Promise.all([
       loadSeries(run, maxPoints),
       run.scenario_spec ?? api.scenario(run.scenario),
     ]);
     if (!alive) return;
-    const head = html(`<div class="run-head"><h3></h3>
-      <p class="links"><a class="csv">Download CSV</a> · <a class="compare">Compare with others</a> · <a class="json" target="_blank">JSON</a></p></div>`);
-    const scenarioName = run.scenario;
-    head.querySelector('h3').textContent = `Run ${run.id}: ${run.controller} on ${scenarioName}`;
-    head.querySelector('.csv').href = `/api/runs/${encodeURIComponent(run.id)}.csv`;
-    head.querySelector('.csv').setAttribute('download', `run-${run.id}.csv`);
-    head.querySelector('.json').href = `/api/runs/${encodeURIComponent(run.id)}`;
-    head.querySelector('.compare').href = `#/runs?select=${encodeURIComponent(run.id)}`;
-    result.appendChild(head);
+    result.appendChild(runHead(run, scenario));
+    if (scroll) result.scrollIntoView({ block: 'start' });
+    const diverged = Boolean(run.metrics?.diverged);
     const tables = html('<div class="tables"></div>');
-    tables.appendChild(scrollable(itaeTable([{ label: run.controller, controller: run.controller, itae: runItae(run), runId: run.id }], scenarioName)));
+    const rows = [{ label: run.controller, controller: run.controller, itae: runItae(run), runId: run.id, diverged, metrics: run.metrics }];
+    tables.appendChild(scrollable(itaeTable(rows, scenarioName)));
     if (run.metrics) tables.appendChild(scrollable(metricsTable(run.metrics)));
     result.appendChild(tables);
+    const gap = paperGapNote(rows, scenarioName, run.gap_note);
+    if (gap) tables.after(gap);
     const figures = html('<div class="figures"></div>');
     result.appendChild(figures);
-    const view = renderFigures(figures, [{ run, series, label: run.controller }], scenario);
+    const view = renderFigures(figures, [{ run, series, label: run.controller }], scenario, { maxPoints });
     plots = view.plots;
     await view.drawn;
     if (alive) markDrawn();
@@ -152,7 +197,7 @@ export function mount(main, query) {
         const run = await api.post('/api/runs', body);
         history.replaceState(null, '', `#/run?run=${encodeURIComponent(run.id)}`);
         note.textContent = `Stored as run ${run.id}.`;
-        await showRun(run);
+        await showRun(run, true);
       } catch (e) {
         const shown = params.showServerError(e.field, e.message) || overrides.showServerError(e.field, e.message);
         if (!shown && e.field === 'scenario') scenarioSel.focus();

@@ -22,6 +22,7 @@ const TEMPLATE = `
       <option value="-itae_sum">ITAE sum, worst first</option>
     </select></label>
     <label>Per page <select name="limit" id="runs-limit"><option>10</option><option selected>25</option><option>50</option><option>100</option></select></label>
+    <label>Parameter columns <input name="cols" id="runs-cols" type="text" autocomplete="off" placeholder="e.g. omega_11, kp_1"></label>
     <button type="submit">Apply</button>
   </form>
   <div class="runs-actions">
@@ -31,11 +32,7 @@ const TEMPLATE = `
   </div>
   <div class="table-wrap"><table class="runs">
     <caption class="sr-only">Stored runs</caption>
-    <thead><tr>
-      <th scope="col"><span class="sr-only">Select</span></th><th scope="col">Run</th><th scope="col">Created</th>
-      <th scope="col">Scenario</th><th scope="col">Controller</th><th scope="col">Tags</th>
-      <th scope="col">ITAE x</th><th scope="col">ITAE y</th><th scope="col">ITAE ψ</th><th scope="col">ITAE sum</th>
-      <th scope="col">Actions</th></tr></thead>
+    <thead><tr></tr></thead>
     <tbody></tbody>
   </table></div>
   <nav class="pager" aria-label="Pages of runs">
@@ -44,6 +41,26 @@ const TEMPLATE = `
     <button type="button" id="runs-next" disabled>Next →</button>
   </nav>
 </section>`;
+
+// Columns: [key, heading, server sort key or null]. Parameter columns are added after "sat".
+const COLUMNS = [
+  ['select', '<span class="sr-only">Select</span>', null], ['id', 'Run', 'id'], ['created', 'Created', 'created'],
+  ['scenario', 'Scenario', null], ['controller', 'Controller', null], ['label', 'Label', null], ['tags', 'Tags', null],
+  ['itae_x', 'ITAE x', 'itae_x'], ['itae_y', 'ITAE y', 'itae_y'], ['itae_psi', 'ITAE ψ', 'itae_psi'], ['itae_sum', 'ITAE sum', 'itae_sum'],
+  ['effort', 'Effort ∫|τ| dt', null], ['sat', 'Saturated', null],
+];
+
+/** Sum over the axes of the control energy (the effort the objective can weigh). */
+function effort(run) {
+  const e = run.metrics?.control_energy;
+  return Array.isArray(e) ? e[0] + e[1] + e[2] : undefined;
+}
+
+/** The largest fraction of time any axis spent saturated. */
+function saturation(run) {
+  const f = run.metrics?.saturated_fraction;
+  return Array.isArray(f) ? Math.max(...f) : undefined;
+}
 
 function itaeSum(run) {
   const s = run.metrics?.itae_sum ?? run.itae_sum;
@@ -89,11 +106,63 @@ export function mount(main, query) {
     page.querySelector('.selection-note').textContent = n ? `${n} selected: ${[...selected].join(', ')}` : '';
   }
 
+  function paramColumns() {
+    return form.cols.value.split(',').map((c) => c.trim()).filter(Boolean);
+  }
+
+  /** Header cells; those the server can sort by are buttons (click again to reverse). */
+  function header() {
+    const sort = form.sort.value;
+    const tr = page.querySelector('table.runs thead tr');
+    tr.replaceChildren();
+    for (const [key, heading, sortKey] of COLUMNS) {
+      const th = document.createElement('th');
+      th.scope = 'col';
+      th.dataset.col = key;
+      if (sortKey) {
+        const b = document.createElement('button');
+        b.type = 'button';
+        b.className = 'sort';
+        b.innerHTML = heading;
+        const dir = sort === sortKey ? 'ascending' : sort === `-${sortKey}` ? 'descending' : null;
+        if (dir) { th.setAttribute('aria-sort', dir); b.append(dir === 'ascending' ? ' ▲' : ' ▼'); }
+        b.addEventListener('click', () => {
+          setSort(sort === sortKey ? `-${sortKey}` : sortKey);
+          apply();
+        });
+        th.appendChild(b);
+      } else {
+        th.innerHTML = heading;
+      }
+      tr.appendChild(th);
+    }
+    for (const name of paramColumns()) {
+      const th = document.createElement('th');
+      th.scope = 'col';
+      th.dataset.col = `param:${name}`;
+      th.textContent = name;
+      tr.appendChild(th);
+    }
+    tr.insertAdjacentHTML('beforeend', '<th scope="col">Actions</th>');
+  }
+
+  /** Sort keys from a header are offered in the select too (it holds the common ones). */
+  function setSort(value) {
+    if (![...form.sort.options].some((o) => o.value === value)) {
+      const o = document.createElement('option');
+      o.value = value;
+      o.textContent = value.startsWith('-') ? `${value.slice(1)}, descending` : `${value}, ascending`;
+      form.sort.appendChild(o);
+    }
+    form.sort.value = value;
+  }
+
   function row(run) {
     const tr = html(`<tr>
       <td><input type="checkbox" class="select"></td><td class="id"><a></a></td><td class="created"></td>
-      <td class="scenario"></td><td class="controller"></td><td class="tags"></td>
+      <td class="scenario"></td><td class="controller"></td><td class="label"></td><td class="tags"></td>
       <td class="num"></td><td class="num"></td><td class="num"></td><td class="num sum"></td>
+      <td class="num effort"></td><td class="num sat"></td>
       <td class="row-actions">
         <button type="button" data-act="tag">Tag</button>
         <a data-act="csv">CSV</a>
@@ -113,10 +182,25 @@ export function mount(main, query) {
     tr.querySelector('.created').textContent = formatTime(run.created_at);
     tr.querySelector('.scenario').textContent = run.scenario;
     tr.querySelector('.controller').textContent = run.controller;
+    tr.querySelector('.label').textContent = run.label || '';
     tr.querySelector('.tags').textContent = (run.tags || []).join(', ');
+    if (run.metrics?.diverged) tr.classList.add('diverged');
     const itae = runItae(run) || [];
     const cells = tr.querySelectorAll('td.num');
-    [itae[0], itae[1], itae[2], itaeSum(run)].forEach((v, i) => { cells[i].textContent = fmt(v); });
+    [itae[0], itae[1], itae[2], itaeSum(run)].forEach((v, i) => { cells[i].textContent = fmt(v); cells[i].dataset.value = String(v); });
+    const e = effort(run);
+    tr.querySelector('.effort').textContent = fmt(e);
+    const sat = saturation(run);
+    tr.querySelector('.sat').textContent = sat === undefined ? '–' : `${fmt(100 * sat)} %`;
+    const actions = tr.querySelector('.row-actions');
+    for (const name of paramColumns()) {
+      const td = document.createElement('td');
+      td.className = 'num param';
+      td.dataset.param = name;
+      const v = run.params?.[name];
+      td.textContent = v === undefined ? '–' : fmt(v);
+      actions.before(td);
+    }
     const csv = tr.querySelector('[data-act=csv]');
     csv.href = `/api/runs/${encodeURIComponent(run.id)}.csv`;
     csv.setAttribute('download', `run-${run.id}.csv`);
@@ -131,6 +215,27 @@ export function mount(main, query) {
       } catch (e) { showError(e, `delete run ${run.id}`); }
     });
     return tr;
+  }
+
+  /** Filters, sort and columns in the address, so a view can be reloaded or shared. */
+  function saveToUrl() {
+    const q = new URLSearchParams();
+    for (const [k, v] of [['scenario', form.scenario.value], ['controller', form.controller.value], ['tag', form.tag.value.trim()],
+      ['from', form.created_after.value], ['to', form.created_before.value], ['sort', form.sort.value === '-created' ? '' : form.sort.value],
+      ['limit', form.limit.value === '25' ? '' : form.limit.value], ['cols', paramColumns().join(',')],
+      ['select', [...selected].join(',')]]) {
+      if (v) q.set(k, v);
+    }
+    const s = q.toString();
+    history.replaceState(null, '', `#/runs${s ? `?${s}` : ''}`);
+  }
+
+  function apply() {
+    cursors.length = 1;
+    pageIndex = 0;
+    saveToUrl();
+    header();
+    load();
   }
 
   function editTags(tr, run) {
@@ -160,7 +265,7 @@ export function mount(main, query) {
       shown = api.items(answer);
       nextCursor = answer.next_cursor || null;
       tbody.replaceChildren(...shown.map(row));
-      if (!shown.length) tbody.innerHTML = '<tr><td colspan="11" class="empty">No runs match.</td></tr>';
+      if (!shown.length) tbody.innerHTML = `<tr><td colspan="${COLUMNS.length + paramColumns().length + 1}" class="empty">No runs match.</td></tr>`;
       page.querySelector('#runs-prev').disabled = pageIndex === 0;
       page.querySelector('#runs-next').disabled = !nextCursor;
       page.querySelector('.page-no').textContent = `page ${pageIndex + 1}`;
@@ -169,9 +274,7 @@ export function mount(main, query) {
 
   form.addEventListener('submit', (ev) => {
     ev.preventDefault();
-    cursors.length = 1;
-    pageIndex = 0;
-    load();
+    apply();
   });
   page.querySelector('#runs-next').addEventListener('click', () => {
     cursors[pageIndex + 1] = nextCursor;
@@ -181,12 +284,14 @@ export function mount(main, query) {
   page.querySelector('#runs-prev').addEventListener('click', () => { pageIndex = Math.max(0, pageIndex - 1); load(); });
   page.querySelector('#runs-compare').addEventListener('click', () => { location.hash = `#/compare?runs=${[...selected].join(',')}`; });
   page.querySelector('#runs-export').addEventListener('click', () => {
-    const header = ['id', 'created_at', 'scenario', 'controller', 'tags', 'itae_x', 'itae_y', 'itae_psi', 'itae_sum'];
+    const cols = paramColumns();
+    const head = ['id', 'created_at', 'scenario', 'controller', 'label', 'tags', 'itae_x', 'itae_y', 'itae_psi', 'itae_sum', 'effort', 'saturated_fraction_max', ...cols];
     const rows = shown.map((r) => {
       const v = runItae(r) || [];
-      return [r.id, r.created_at, r.scenario, r.controller, (r.tags || []).join(' '), v[0], v[1], v[2], itaeSum(r)];
+      return [r.id, r.created_at, r.scenario, r.controller, r.label, (r.tags || []).join(' '), v[0], v[1], v[2], itaeSum(r), effort(r), saturation(r),
+        ...cols.map((c) => r.params?.[c])];
     });
-    downloadBlob(new Blob([toCsv(header, rows)], { type: 'text/csv' }), 'runs.csv');
+    downloadBlob(new Blob([toCsv(head, rows)], { type: 'text/csv' }), 'runs.csv');
   });
 
   (async () => {
@@ -195,7 +300,14 @@ export function mount(main, query) {
       fillSelect(form.scenario, [{ value: '', label: 'any' }, ...scenarios.map((s) => ({ value: s.name }))], query.get('scenario') || '');
       fillSelect(form.controller, [{ value: '', label: 'any' }, ...controllers.map((c) => ({ value: c.name }))], query.get('controller') || '');
     } catch (e) { showError(e, 'catalog'); }
+    form.tag.value = query.get('tag') || '';
+    form.created_after.value = query.get('from') || '';
+    form.created_before.value = query.get('to') || '';
+    if (query.get('sort')) setSort(query.get('sort'));
+    if (query.get('limit')) form.limit.value = query.get('limit');
+    form.cols.value = query.get('cols') || '';
     updateSelection();
+    header();
     await load();
   })();
   return null;
