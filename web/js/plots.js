@@ -328,7 +328,7 @@ function marksPlugin(marks) {
           const x1 = Math.min(u.bbox.left + u.bbox.width, u.valToPos(m.to, 'x', true));
           if (!(x1 > x0)) continue;
           ctx.save();
-          ctx.fillStyle = 'rgba(255, 191, 71, 0.16)';
+          ctx.fillStyle = '#fff3d6';  // opaque: the PNG copy and the pixel test see the same colour
           ctx.fillRect(x0, top, x1 - x0, height);
           ctx.fillStyle = '#7a5a00';
           ctx.font = `${11 * devicePixelRatio}px sans-serif`;
@@ -361,6 +361,7 @@ export class TimePlot extends PlotCard {
     })));
     this.u = new uPlot(this.options(1, false), [t, ...this.lines.map((l) => l.values)], this.body);
     this.card.querySelector('.plot-readout').remove();
+    this.card.dataset.points = String(t.length);
   }
 
   lineSpecs() { return this.lines; }
