@@ -396,11 +396,11 @@ test('zoom: drag-zoom paints within 100 ms, and the window is refetched at full 
     }
     return out;
   });
-  await page.waitForFunction(() => document.querySelector('[data-plot=track-x]').dataset.zoomed, null, { timeout: 10000 });
   figures.drag_zoom_input_to_paint = { ...summary(times), max_ms: Math.round(Math.max(...times)), target_ms: 100, load_average: os.loadavg() };
   const f = figures.drag_zoom_input_to_paint;
   console.log(`# figure: drag-zoom input -> next frame: median ${f.median_ms} ms, max ${f.max_ms} ms (${f.runs_ms.join(', ')})`);
   assert.ok(f.max_ms <= f.target_ms, `drag-zoom to paint at most ${f.max_ms} ms <= 100 ms`);
+  await page.waitForFunction(() => document.querySelector('[data-plot=track-x]').dataset.zoomed, null, { timeout: 10000 });
 
   // Zoom to a ~2 s window: the plot refetches that window (t_from/t_to) and shows its real samples.
   await page.click('[data-plot=track-x] [data-act=reset]');

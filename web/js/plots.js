@@ -302,6 +302,7 @@ class PlotCard {
   }
 
   destroy() {
+    this.destroyed = true;
     clearTimeout(this.zoomTimer);
     this.resizer.disconnect();
     this.u?.destroy();
@@ -309,10 +310,37 @@ class PlotCard {
   }
 }
 
-/** Axis options at scale k (k = 2 for the exported PNG). */
-function axisOpts(label, k, labelSize, size, values) {
+/**
+ * Ticks of a log axis over [min, max]: 1-2-5 per decade when it spans
+ * decades, else about five ticks evenly spaced in log, at two significant
+ * digits. (uPlot's own log splits assume a range snapped to powers of ten and
+ * loop without end on a range such as [74.9, 156.2].)
+ */
+export function logTicks(min, max) {
+  if (!(min > 0) || !(max > min)) return [];
+  const out = [];
+  if (max / min >= 10) {
+    for (let e = Math.floor(Math.log10(min)); e <= Math.ceil(Math.log10(max)) && out.length < 60; e++) {
+      for (const m of max / min > 1e4 ? [1] : [1, 2, 5]) {
+        const v = m * 10 ** e;
+        if (v >= min && v <= max) out.push(v);
+      }
+    }
+    return out;
+  }
+  const a = Math.log10(min); const b = Math.log10(max);
+  for (let i = 0; i <= 4; i++) {
+    const v = Number((10 ** (a + ((b - a) * (i + 0.5)) / 5)).toPrecision(2));
+    if (v >= min && v <= max && !out.includes(v)) out.push(v);
+  }
+  return out;
+}
+
+/** Axis options at scale k (k = 2 for the exported PNG); `log` gives it logTicks. */
+function axisOpts(label, k, labelSize, size, values, log = false) {
   const a = { label, labelSize: labelSize * k, size: size * k, font: `${12 * k}px sans-serif`, labelFont: `bold ${12 * k}px sans-serif`, gap: 5 * k, ticks: { size: 10 * k } };
   if (values) a.values = values;
+  if (log) a.splits = (u, i, min, max) => logTicks(min, max);
   return a;
 }
 
@@ -389,7 +417,7 @@ export class TimePlot extends PlotCard {
       scales: { x: { time: false }, ...(this.logY ? { y: { distr: 3 } } : {}) },
       axes: [
         axisOpts(this.xLabel, k, 16, 36),
-        axisOpts(this.yLabel, k, 18, 62, (u, ticks) => ticks.map(fmt)),
+        axisOpts(this.yLabel, k, 18, 62, (u, ticks) => ticks.map(fmt), this.logY),
       ],
       series: [
         { label: this.xLabel, value: (u, v) => fmt(v) },
@@ -471,8 +499,8 @@ export class XYPlot extends PlotCard {
         y: { auto: false, range: (u, lo, hi) => (still ? [lo, hi] : this.home.y), ...(this.logY ? { distr: 3 } : {}) },
       },
       axes: [
-        axisOpts(this.xLabel, k, 16, 36, (u, ticks) => ticks.map(fmt)),
-        axisOpts(this.yLabel, k, 18, 62, (u, ticks) => ticks.map(fmt)),
+        axisOpts(this.xLabel, k, 16, 36, (u, ticks) => ticks.map(fmt), this.logX),
+        axisOpts(this.yLabel, k, 18, 62, (u, ticks) => ticks.map(fmt), this.logY),
       ],
       series: [
         {},

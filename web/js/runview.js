@@ -90,7 +90,7 @@ function timePlot(grid, { build, seriesList, zoom, ...rest }) {
     const mine = ++generation;
     try {
       const fresh = build(await zoom(win));
-      if (mine !== generation || !plot.u) return;
+      if (mine !== generation || plot.destroyed) return;
       const aligned = align(fresh.map((l) => l.channel));
       plot.update(aligned.base, aligned.values, { keepScale: true });
       plot.card.dataset.zoomed = win ? `${win.min}:${win.max}` : '';

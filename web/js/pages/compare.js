@@ -74,7 +74,6 @@ export function mount(main, query) {
       links.append(a);
     });
     result.appendChild(head);
-    if (scroll) result.scrollIntoView({ block: 'start' });
     const rows = runs.map((r) => ({ label: label(r), controller: r.controller, itae: runItae(r), runId: r.id, diverged: Boolean(r.metrics?.diverged), metrics: r.metrics }));
     const tables = html('<div class="tables"></div>');
     tables.appendChild(scrollable(itaeTable(rows, sameScenario ? names[0] : 'mixed scenarios')));
@@ -87,6 +86,7 @@ export function mount(main, query) {
     const entries = runs.map((run, i) => ({ run, series: series[i], label: label(run) }));
     const view = renderFigures(figures, entries, scenario);
     plots = view.plots;
+    if (scroll) result.scrollIntoView({ block: 'start' });
     await view.drawn;
     if (alive) markDrawn('compare-drawn');
   }

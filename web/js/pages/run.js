@@ -140,7 +140,6 @@ export function mount(main, query) {
     ]);
     if (!alive) return;
     result.appendChild(runHead(run, scenario));
-    if (scroll) result.scrollIntoView({ block: 'start' });
     const diverged = Boolean(run.metrics?.diverged);
     const tables = html('<div class="tables"></div>');
     const rows = [{ label: run.controller, controller: run.controller, itae: runItae(run), runId: run.id, diverged, metrics: run.metrics }];
@@ -153,6 +152,8 @@ export function mount(main, query) {
     result.appendChild(figures);
     const view = renderFigures(figures, [{ run, series, label: run.controller }], scenario, { maxPoints });
     plots = view.plots;
+    // After Run, below a long form: the result into view once it has its height.
+    if (scroll) result.scrollIntoView({ block: 'start' });
     await view.drawn;
     if (alive) markDrawn();
   }
