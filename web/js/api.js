@@ -19,8 +19,14 @@ export class ApiError extends Error {
   }
 }
 
-export function token() { return localStorage.getItem(TOKEN_KEY) || ''; }
+// Read once: localStorage is synchronous storage, slow to ask on every request.
+let tokenValue = null;
+export function token() {
+  tokenValue ??= localStorage.getItem(TOKEN_KEY) || '';
+  return tokenValue;
+}
 export function setToken(value) {
+  tokenValue = value || '';
   if (value) localStorage.setItem(TOKEN_KEY, value);
   else localStorage.removeItem(TOKEN_KEY);
 }
@@ -95,7 +101,12 @@ export async function scenario(name) {
 
 export const getRun = (id) => get(`/api/runs/${encodeURIComponent(id)}`);
 
-const toArray = (a) => Float64Array.from(a, (v) => (v === null ? NaN : v));
+/** A JSON number array as Float64Array, null -> NaN (a plain loop: no callback per value). */
+function toArray(a) {
+  const out = new Float64Array(a.length);
+  for (let i = 0; i < a.length; i++) { const v = a[i]; out[i] = v === null ? NaN : v; }
+  return out;
+}
 
 /**
  * A run's series as {channel: {t, v}} (Float64Arrays; null values become NaN).

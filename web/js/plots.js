@@ -13,9 +13,22 @@ const REFERENCE_COLOR = '#222';
 const LIMIT_COLOR = '#8a8a8a';
 const SYNC_KEY = 'vesseltune-time';
 
-/** Width available for a plot inside `el` (at least 280 px for narrow windows). */
+// Widths measured in this task, by grid: the plots of one grid share their
+// column width (the grids use auto-fill, so the first card already has its
+// final width), and reading it once per grid instead of once per plot avoids
+// a forced layout after every plot's DOM writes.
+let widthCache = new Map();
+
+/** Width available for a plot card `el` (at least 280 px for narrow windows). */
 function widthOf(el) {
-  return Math.max(280, Math.floor(el.clientWidth || 600) - 4);
+  const key = el.parentElement;
+  if (key && widthCache.has(key)) return widthCache.get(key);
+  const w = Math.max(280, Math.floor(el.clientWidth || 600) - 4);
+  if (key) {
+    if (!widthCache.size) queueMicrotask(() => { widthCache = new Map(); });
+    widthCache.set(key, w);
+  }
+  return w;
 }
 
 function fmt(v) {
@@ -223,7 +236,7 @@ class PlotCard {
 
   fit() {
     if (!this.u) return;
-    const w = widthOf(this.card);
+    const w = Math.max(280, Math.floor(this.card.clientWidth || 600) - 4);
     if (Math.abs(w - this.u.width) > 2) this.u.setSize({ width: w, height: this.height(w) });
   }
 

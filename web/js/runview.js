@@ -14,7 +14,7 @@ const BASE = ['x', 'y', 'psi', 'x_d', 'y_d', 'psi_d', 'tau1', 'tau2', 'tau3', 't
 const ESTIMATES = ['d1', 'd2', 'd3', 'd_hat1', 'd_hat2', 'd_hat3', 'xi1', 'xi2', 'xi3', 'xi_hat1', 'xi_hat2', 'xi_hat3'];
 
 /** Points per channel the dashboard asks for by default (server-side min/max decimation). */
-export const DEFAULT_MAX_POINTS = 2000;
+export const DEFAULT_MAX_POINTS = 1000;
 
 function hasEstimator(run) { return run.controller === 'tlc'; }
 
