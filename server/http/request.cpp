@@ -1,6 +1,8 @@
 #include "server/http/request.h"
 
 #include <charconv>
+#include <cmath>
+#include <cstdlib>
 
 #include "server/http/errors.h"
 
@@ -61,6 +63,17 @@ long QueryInteger(const httplib::Request& req, const std::string& name, long fal
     throw ApiError(ErrorCode::kBadRequest,
                    "must be an integer in [" + std::to_string(lo) + ", " + std::to_string(hi) + "], got '" + text + "'",
                    name);
+  }
+  return v;
+}
+
+std::optional<double> QueryNumber(const httplib::Request& req, const std::string& name) {
+  if (!req.has_param(name.c_str())) return std::nullopt;
+  const std::string text = req.get_param_value(name.c_str());
+  char* end = nullptr;
+  const double v = text.empty() ? 0.0 : std::strtod(text.c_str(), &end);
+  if (text.empty() || end != text.c_str() + text.size() || !std::isfinite(v)) {
+    throw ApiError(ErrorCode::kBadRequest, "must be a finite number, got '" + text + "'", name);
   }
   return v;
 }

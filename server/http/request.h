@@ -4,6 +4,7 @@
 /// path ids and query values (400 naming the parameter).
 #include <cstdint>
 #include <map>
+#include <optional>
 #include <string>
 
 #include "server/http/http_lib.h"
@@ -28,6 +29,8 @@ std::map<std::string, std::string> QueryParams(const httplib::Request& req);
 
 /// An integer query value in [lo, hi], or `fallback` when absent; ApiError(kBadRequest, name).
 long QueryInteger(const httplib::Request& req, const std::string& name, long fallback, long lo, long hi);
+/// A finite decimal query parameter, or nullopt when absent; else 400 naming it.
+std::optional<double> QueryNumber(const httplib::Request& req, const std::string& name);
 
 /// Fails with ApiError(kBadRequest) naming the first parameter not in `allowed`.
 void RequireKnownParams(const httplib::Request& req, std::initializer_list<const char*> allowed);

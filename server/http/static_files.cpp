@@ -1,6 +1,8 @@
 #include "server/http/static_files.h"
 
 #include <climits>
+#include <cstdint>
+#include <cstdio>
 #include <cstdlib>
 #include <fstream>
 #include <map>
@@ -48,6 +50,18 @@ std::string Extension(const std::string& filename) {
   return ext;
 }
 
+/// "\"<FNV-1a 64 of the bytes>-<size>\"": changes whenever the content does.
+std::string ContentEtag(const std::string& body) {
+  uint64_t h = 1469598103934665603ull;
+  for (unsigned char c : body) {
+    h ^= c;
+    h *= 1099511628211ull;
+  }
+  char buf[48];
+  std::snprintf(buf, sizeof buf, "\"%016llx-%zu\"", static_cast<unsigned long long>(h), body.size());
+  return buf;
+}
+
 }  // namespace
 
 std::string ContentTypeFor(const std::string& filename) {
@@ -62,6 +76,7 @@ std::string ContentTypeFor(const std::string& filename) {
       {"yaml", "application/yaml"},
       {"yml", "application/yaml"},
       {"txt", "text/plain; charset=utf-8"},
+      {"md", "text/plain; charset=utf-8"},
       {"csv", "text/csv; charset=utf-8"},
       {"svg", "image/svg+xml"},
       {"png", "image/png"},
@@ -125,7 +140,23 @@ std::optional<StaticFile> StaticFiles::Find(const std::string& path) const {
   file.body = body.str();
   file.content_type = ContentTypeFor(*real);
   file.cache_control = IsHashedAssetName(*real) ? "public, max-age=31536000, immutable" : "no-cache";
+  file.etag = ContentEtag(file.body);
   return file;
+}
+
+bool EtagMatches(const std::string& if_none_match, const std::string& etag) {
+  size_t at = 0;
+  while (at < if_none_match.size()) {
+    size_t end = if_none_match.find(',', at);
+    if (end == std::string::npos) end = if_none_match.size();
+    std::string tag = if_none_match.substr(at, end - at);
+    tag.erase(0, tag.find_first_not_of(" \t"));
+    tag.erase(tag.find_last_not_of(" \t") + 1);
+    if (tag.rfind("W/", 0) == 0) tag.erase(0, 2);  // weak comparison, as RFC 9110 asks for If-None-Match
+    if (tag == "*" || tag == etag) return true;
+    at = end + 1;
+  }
+  return false;
 }
 
 }  // namespace vt

@@ -6,7 +6,9 @@
 ///   pointing out are refused alike (404, the same as a missing file);
 /// - Content-Type from the extension, and `nosniff`;
 /// - Cache-Control: a year and immutable for content-hashed names
-///   ("app.3f2a9c1b.js", "index-BqH3k2lf.js"), `no-cache` (revalidate) otherwise.
+///   ("app.3f2a9c1b.js", "index-BqH3k2lf.js"), `no-cache` (revalidate) otherwise;
+/// - a strong ETag from the content (64-bit FNV-1a and the size), so a
+///   revalidation with If-None-Match is answered 304 without the body.
 /// Files are read whole per request: the dashboard's assets are small.
 #include <optional>
 #include <string>
@@ -17,7 +19,11 @@ struct StaticFile {
   std::string body;
   std::string content_type;
   std::string cache_control;
+  std::string etag;  ///< quoted, e.g. "\"9f2c41d07a3be511-2048\""
 };
+
+/// True when an If-None-Match header value (a list of tags, or *) matches `etag`.
+bool EtagMatches(const std::string& if_none_match, const std::string& etag);
 
 class StaticFiles {
  public:

@@ -3,6 +3,7 @@
 // (decimated for plots), CSV, retag, delete.
 #include <charconv>
 #include <cmath>
+#include <limits>
 #include <sstream>
 
 #include "db/errors.h"
@@ -91,12 +92,20 @@ void HandleGetRun(ApiContext& ctx, const Request& req, Response& res) {
 }
 
 void HandleGetRunSeries(ApiContext& ctx, const Request& req, Response& res) {
-  RequireKnownParams(req, {"channels", "max_points"});
+  RequireKnownParams(req, {"channels", "max_points", "t_from", "t_to"});
   const int64_t id = PathId(req, "run");
   const std::vector<std::string> channels = ChannelList(req);
   // Without max_points every sample is returned (nothing is decimated).
   const long max_points = QueryInteger(req, "max_points", 100'000'000, 2, 100'000'000);
-  const auto series = ctx.db.Get().GetSeriesDecimated(id, channels, static_cast<size_t>(max_points));
+  // t_from/t_to: only the samples in that window, decimated within it (a zoomed plot).
+  std::optional<db::TimeWindow> window;
+  const std::optional<double> from = QueryNumber(req, "t_from"), to = QueryNumber(req, "t_to");
+  if (from || to) {
+    window = db::TimeWindow{from.value_or(-std::numeric_limits<double>::infinity()),
+                            to.value_or(std::numeric_limits<double>::infinity())};
+    if (window->t_to < window->t_from) throw ApiError(ErrorCode::kBadRequest, "must be >= t_from", "t_to");
+  }
+  const auto series = ctx.db.Get().GetSeriesDecimated(id, channels, static_cast<size_t>(max_points), window);
   if (!series) throw ApiError(ErrorCode::kNotFound, "no run " + std::to_string(id));
 
   std::string out = "{\"run_id\":" + std::to_string(id) + ",\"source_samples\":" +

@@ -41,7 +41,12 @@ void HandleStatic(ApiContext& ctx, const Request& req, Response& res) {
   auto file = ctx.web->Find(req.path);
   if (!file) throw ApiError(ErrorCode::kNotFound, "no file " + req.path);
   res.set_header("Cache-Control", file->cache_control);
+  res.set_header("ETag", file->etag);
   res.set_header("X-Content-Type-Options", "nosniff");
+  if (EtagMatches(req.get_header_value("If-None-Match"), file->etag)) {
+    res.status = 304;  // the browser's copy is current: no body
+    return;
+  }
   res.set_content(std::move(file->body), file->content_type);
 }
 
