@@ -416,6 +416,12 @@ test('zoom: drag-zoom paints within 100 ms, and the window is refetched at full 
   assert.ok(hi - lo < 3, `a window of ${(hi - lo).toFixed(2)} s`);
   assert.ok(after >= real - 2 && after <= real + 2, `the ${(hi - lo).toFixed(2)} s window shows its ${real} real samples (${after} points; ${before} before)`);
   await shot('run-zoomed-2s');
+  // The window's bad input is a 400 naming the parameter.
+  for (const [q, field] of [['t_from=5&t_to=1', 't_to'], ['t_from=abc', 't_from'], ['t_to=1e999', 't_to']]) {
+    const bad = await api('GET', `/api/runs/${fullRun.id}/series?channels=x&${q}`);
+    assert.equal(bad.status, 400, `${q}: ${bad.text}`);
+    assert.equal(bad.json.error.field, field);
+  }
   await page.focus('[data-plot=track-x] .plot-body');
   await page.keyboard.press('0');
   await page.waitForFunction(() => !document.querySelector('[data-plot=track-x]').dataset.zoomed);
