@@ -545,7 +545,7 @@ test('Tuning page: the default spec; a 12-evaluation job with live progress, bas
   assert.match(await page.textContent('.contour figcaption'), new RegExp(`${names[0]} and ${names[1]}`));
   // Brushing the objective axis filters the lines and the table alike.
   const box = await page.$eval('.parallel canvas', (c) => { const r = c.getBoundingClientRect(); return { x: r.right - 48, top: r.top, h: r.height }; });
-  await page.mouse.move(box.x, box.top + box.h - 30);
+  await page.mouse.move(box.x, box.top + box.h - 2);  // below the axis' foot: the brush starts at the lowest objective
   await page.mouse.down();
   await page.mouse.move(box.x, box.top + box.h * 0.6, { steps: 4 });
   await page.mouse.up();
