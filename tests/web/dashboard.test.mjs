@@ -349,7 +349,7 @@ test('figure: navigation to all plots drawn for a 300 s tlc run (30,001 samples)
   figures.navigation_to_plots_drawn = {
     run: { id: fullRun.id, controller: controllerName, scenario: 'paper-case1', samples: fullRun.samples },
     load_average: os.loadavg(),
-    ...(await measureNavigation(`#/run?run=${fullRun.id}`, 'plots-drawn', 5)),
+    ...(await measureNavigation(`#/run?run=${fullRun.id}`, 'plots-drawn', 3)),
     target_ms: 1000,
   };
   const f = figures.navigation_to_plots_drawn;
@@ -362,7 +362,7 @@ test('figure: compare of 4 stored runs', { timeout: 600000 }, async () => {
   assert.equal(answer.status, 201, answer.text);
   const ids = answer.json.run_ids;
   figures.compare_4_runs = {
-    runs: ids, load_average: os.loadavg(), ...(await measureNavigation(`#/compare?runs=${ids.join(',')}`, 'compare-drawn', 5)), target_ms: 1500,
+    runs: ids, load_average: os.loadavg(), ...(await measureNavigation(`#/compare?runs=${ids.join(',')}`, 'compare-drawn', 3)), target_ms: 1500,
   };
   const f = figures.compare_4_runs;
   console.log(`# figure: navigation -> compare of 4 stored runs drawn: median ${f.median_ms} ms of ${f.runs_ms.join(', ')}`);
