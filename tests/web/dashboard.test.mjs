@@ -388,8 +388,8 @@ test('zoom: drag-zoom paints within 100 ms, and the window is refetched at full 
       const x0 = r.left + r.width * (0.3 + 0.02 * i);
       const ev = (type, x, target) => target.dispatchEvent(new MouseEvent(type, { clientX: x, clientY: y, bubbles: true, button: 0, buttons: type === 'mouseup' ? 0 : 1 }));
       ev('mousedown', x0, over);
-      ev('mousemove', x0 + r.width * 0.1, document);
-      ev('mousemove', x0 + r.width * 0.2, document);
+      ev('mousemove', x0 + r.width * 0.1, over);
+      ev('mousemove', x0 + r.width * 0.2, over);
       const t0 = performance.now();
       ev('mouseup', x0 + r.width * 0.2, document);
       await new Promise((res) => requestAnimationFrame(res));
