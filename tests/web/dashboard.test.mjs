@@ -374,29 +374,30 @@ test('zoom: drag-zoom paints within 100 ms, and the window is refetched at full 
   await page.goto(`${origin}/#/run?run=${fullRun.id}`);
   await waitDrawn();
   const before = Number(await page.getAttribute('[data-plot=track-x]', 'data-points') || 0);
-  // Drag-zoom from input to the next frame: mousedown, mousemove, mouseup on the plot
-  // area dispatched in the page, timed from mouseup to the next animation frame.
-  const times = await page.evaluate(async () => {
-    const over = document.querySelector('[data-plot=track-x] .u-over');
-    const reset = document.querySelector('[data-plot=track-x] [data-act=reset]');
-    const r = over.getBoundingClientRect();
-    const out = [];
-    for (let i = 0; i < 7; i++) {
-      reset.click();
-      await new Promise((res) => setTimeout(res, 200));
-      const y = r.top + r.height / 2;
-      const x0 = r.left + r.width * (0.3 + 0.02 * i);
-      const ev = (type, x, target) => target.dispatchEvent(new MouseEvent(type, { clientX: x, clientY: y, bubbles: true, button: 0, buttons: type === 'mouseup' ? 0 : 1 }));
-      ev('mousedown', x0, over);
-      ev('mousemove', x0 + r.width * 0.1, over);
-      ev('mousemove', x0 + r.width * 0.2, over);
+  // Drag-zoom from input to the next frame: a real drag with Playwright's mouse over the plot area,
+  // timed in the page from the mouseup event to the next animation frame.
+  await page.$eval('[data-plot=track-x]', (el) => el.scrollIntoView({ block: 'center' }));
+  await page.evaluate(() => {
+    window.__zoomTimes = [];
+    document.addEventListener('mouseup', (e) => {
+      if (!e.target.closest?.('[data-plot=track-x] .u-over')) return;  // only the drags, not the Reset clicks
       const t0 = performance.now();
-      ev('mouseup', x0 + r.width * 0.2, document);
-      await new Promise((res) => requestAnimationFrame(res));
-      out.push(performance.now() - t0);
-    }
-    return out;
+      requestAnimationFrame(() => window.__zoomTimes.push(performance.now() - t0));
+    }, true);
   });
+  const over = await page.$eval('[data-plot=track-x] .u-over', (o) => { const r = o.getBoundingClientRect(); return { left: r.left, top: r.top, width: r.width, height: r.height }; });
+  for (let i = 0; i < 7; i++) {
+    await page.click('[data-plot=track-x] [data-act=reset]');
+    await page.waitForTimeout(200);
+    const y = over.top + over.height / 2;
+    const x0 = over.left + over.width * (0.3 + 0.02 * i);
+    await page.mouse.move(x0, y);
+    await page.mouse.down();
+    await page.mouse.move(x0 + over.width * 0.2, y, { steps: 5 });
+    await page.mouse.up();
+  }
+  await page.waitForFunction(() => window.__zoomTimes.length >= 7);
+  const times = await page.evaluate(() => window.__zoomTimes.slice(0, 7));
   figures.drag_zoom_input_to_paint = { ...summary(times), max_ms: Math.round(Math.max(...times)), target_ms: 100, load_average: os.loadavg() };
   const f = figures.drag_zoom_input_to_paint;
   console.log(`# figure: drag-zoom input -> next frame: median ${f.median_ms} ms, max ${f.max_ms} ms (${f.runs_ms.join(', ')})`);
@@ -406,11 +407,20 @@ test('zoom: drag-zoom paints within 100 ms, and the window is refetched at full 
   // Zoom to a ~2 s window: the plot refetches that window (t_from/t_to) and shows its real samples.
   await page.click('[data-plot=track-x] [data-act=reset]');
   await page.focus('[data-plot=track-x] .plot-body');
+  await page.waitForFunction(() => !document.querySelector('[data-plot=track-x]').dataset.zoomed);
+  const windowAnswer = page.waitForResponse((r) => {
+    const u = new URL(r.url());
+    return u.pathname === `/api/runs/${fullRun.id}/series` && Number(u.searchParams.get('t_to')) - Number(u.searchParams.get('t_from')) < 3;
+  });
   for (let i = 0; i < 23; i++) await page.keyboard.press('+');
-  const windowAnswer = page.waitForResponse((r) => r.url().includes(`/api/runs/${fullRun.id}/series`) && r.url().includes('t_from='));
   const resp = await windowAnswer;
   assert.equal(resp.status(), 200, await resp.text());
-  await page.waitForFunction(() => document.querySelector('[data-plot=track-x]').dataset.zoomed);
+  await page.waitForFunction(() => {
+    const z = document.querySelector('[data-plot=track-x]').dataset.zoomed;
+    if (!z) return false;
+    const [a, b] = z.split(':').map(Number);
+    return b - a < 3;
+  });
   const [lo, hi] = (await page.getAttribute('[data-plot=track-x]', 'data-zoomed')).split(':').map(Number);
   const after = Number(await page.getAttribute('[data-plot=track-x]', 'data-points'));
   const real = Math.floor(hi / 0.01) - Math.ceil(lo / 0.01) + 1;
@@ -544,18 +554,38 @@ test('Tuning page: the default spec; a 12-evaluation job with live progress, bas
   await page.selectOption('#contour-y', names[1]);
   assert.equal(await page.getAttribute('.contour', 'data-points'), '12');
   assert.match(await page.textContent('.contour figcaption'), new RegExp(`${names[0]} and ${names[1]}`));
-  // Brushing the objective axis filters the lines and the table alike.
-  const box = await page.$eval('.parallel canvas', (c) => { const r = c.getBoundingClientRect(); return { x: r.right - 48, top: r.top, h: r.height }; });
-  await page.mouse.move(box.x, box.top + box.h - 2);  // below the axis' foot: the brush starts at the lowest objective
+  // Brushing a parameter's axis filters the lines and the table alike: the lower half of the
+  // first parameter's values, a range computed here from the API's evaluations.
+  const p0 = names[0];
+  const p0Log = (await page.getAttribute(`[data-plot="slice-${p0}"]`, 'data-log')) === '1';
+  const f0 = (v) => (p0Log ? Math.log10(v) : v);
+  const v0 = evals.map((e) => f0(e.params[p0]));
+  const lo0 = Math.min(...v0); const hi0 = Math.max(...v0);
+  const norm = v0.map((v) => (v - lo0) / (hi0 - lo0));
+  const sortedNorm = [...norm].sort((a, b) => a - b);
+  // The cut sits in the widest gap between the 3rd and 10th lowest values: well clear of every line at pixel precision.
+  let gap = 2;
+  for (let k = 3; k < 9; k++) if (sortedNorm[k + 1] - sortedNorm[k] > sortedNorm[gap + 1] - sortedNorm[gap]) gap = k;
+  const cut = (sortedNorm[gap] + sortedNorm[gap + 1]) / 2;
+  const expectedIdx = evals.filter((_, k) => norm[k] <= cut).map((e) => e.index).sort((a, b) => a - b);
+  assert.ok(expectedIdx.length > 0 && expectedIdx.length < 12, `precondition: ${p0} values spread (${expectedIdx.length} below the cut)`);
+  await page.$eval('.parallel canvas', (c) => c.scrollIntoView({ block: 'center' }));
+  // The canvas' layout constants: axes 48 px from the sides, 28 px above and below the axes.
+  const box = await page.$eval('.parallel canvas', (c) => { const r = c.getBoundingClientRect(); return { x: r.left + 48, top: r.top, h: r.height }; });
+  const yOf = (t) => box.top + 28 + (1 - t) * (box.h - 56);
+  await page.mouse.move(box.x, box.top + box.h - 2);  // below the axis' foot: the brush starts at the lowest value
   await page.mouse.down();
-  await page.mouse.move(box.x, box.top + box.h * 0.6, { steps: 4 });
+  await page.mouse.move(box.x, yOf(cut), { steps: 6 });
   await page.mouse.up();
   const selected = Number(await page.getAttribute('.parallel', 'data-selected'));
-  assert.ok(selected > 0 && selected < 12, `the brush keeps some evaluations (${selected} of 12)`);
+  assert.equal(selected, expectedIdx.length, `the brush keeps the evaluations whose ${p0} lies in the range (${selected} of 12)`);
   assert.equal(Number(await page.getAttribute('.eval-table', 'data-shown')), selected, 'the table shows the brushed evaluations');
+  const shownIdx = (await page.$$eval('.eval-table tbody tr', (trs) => trs.map((tr) => Number(tr.dataset.index)))).sort((a, b) => a - b);
+  assert.deepEqual(shownIdx, expectedIdx, `the table's rows are the evaluations with ${p0} in the brushed range`);
   await shot('tuning-analysis-brushed');
   await page.mouse.click(box.x, box.top + box.h / 2);  // a click on the axis clears its brush
   assert.equal(await page.getAttribute('.parallel', 'data-selected'), '12');
+  assert.equal(Number(await page.getAttribute('.eval-table', 'data-shown')), 12, 'the table shows every evaluation again');
   // The table: sort by objective, filter, CSV, best vs defaults.
   await page.click('.eval-table th[data-col=objective] button');
   const firstObjective = Number(await page.getAttribute('.eval-table tbody tr:first-child td:nth-child(2)', 'data-value'));
@@ -675,7 +705,17 @@ test('Compare page: two controllers overlaid, both in the legend', async () => {
     await page.goto(`${origin}/#/compare?runs=${other.json.run_ids.join(',')}`);
     await waitDrawn('compare-drawn');
     assert.ok(await countColouredPixels('[data-plot=trajectory] canvas', orange) > 300, 'pid is orange in another comparison too');
+    // pid's line is drawn over backstepping's where they overlap: hide it via its legend entry first.
+    const legendRow = (label) => page.locator('[data-plot=trajectory] .u-legend .u-series').filter({ has: page.locator('.u-label', { hasText: label }) });
+    const marker = await legendRow('backstepping · paper-case1').locator('.u-marker').evaluate((m) => getComputedStyle(m).borderColor);
+    assert.equal(marker, 'rgb(44, 160, 44)', 'backstepping\'s legend swatch is green');
+    await legendRow('pid · paper-case1').locator('th').click();
+    await page.waitForTimeout(300);
+    assert.ok(await countColouredPixels('[data-plot=trajectory] canvas', orange) < 20, 'pid\'s line is hidden');
     assert.ok(await countColouredPixels('[data-plot=trajectory] canvas', [0x2c, 0xa0, 0x2c]) > 300, 'backstepping is green');
+    await legendRow('pid · paper-case1').locator('th').click();
+    await page.waitForTimeout(300);
+    assert.ok(await countColouredPixels('[data-plot=trajectory] canvas', orange) > 300, 'pid\'s line is shown again');
     assert.equal(await page.$eval('#compare-scenario', (s) => s.value), 'paper-case1', 'the form shows the stored runs\' scenario');
     assert.deepEqual(await page.$$eval('.controller-checks input:checked', (xs) => xs.map((x) => x.value).sort()), ['backstepping', 'pid']);
     assert.ok(await page.isVisible('.gap-note'), 'the gap note is beside Table 3');
