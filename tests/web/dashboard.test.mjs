@@ -699,11 +699,13 @@ test('Compare page: two controllers overlaid, both in the legend', async () => {
   }
   // One colour per controller: pid is orange here and in a comparison without tlc.
   const orange = [0xff, 0x7f, 0x0e];
+  let shown = pick;  // the controllers of the comparison on screen
   if (pick.includes('pid')) {
     assert.ok(await countColouredPixels('[data-plot=trajectory] canvas', orange) > 300, 'pid is orange');
     const other = await api('POST', '/api/compare', { scenario: 'paper-case1', controllers: ['backstepping', 'pid'] });
     await page.goto(`${origin}/#/compare?runs=${other.json.run_ids.join(',')}`);
     await waitDrawn('compare-drawn');
+    shown = ['backstepping', 'pid'];
     assert.ok(await countColouredPixels('[data-plot=trajectory] canvas', orange) > 300, 'pid is orange in another comparison too');
     // pid's line is drawn over backstepping's where they overlap: hide it via its legend entry first.
     const legendRow = (label) => page.locator('[data-plot=trajectory] .u-legend .u-series').filter({ has: page.locator('.u-label', { hasText: label }) });
@@ -729,7 +731,7 @@ test('Compare page: two controllers overlaid, both in the legend', async () => {
   await page.keyboard.press('Enter');
   assert.equal(await entry.getAttribute('aria-pressed'), 'true');
   const rows = await page.$$eval('table.itae tbody tr', (trs) => trs.map((tr) => tr.dataset.controller));
-  assert.deepEqual(rows.sort(), [...pick].sort());
+  assert.deepEqual(rows.sort(), [...shown].sort(), 'one ITAE row per controller on screen');
   await shot('compare');
 });
 
