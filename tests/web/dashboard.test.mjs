@@ -206,6 +206,8 @@ test('Run page: a run on paper-case1 draws the trajectory and an ITAE table equa
     const f = stored.json.metrics.itae_vs_filtered;
     assert.ok(gap.includes('itae_vs_filtered') && gap.includes(String(Number(f[0].toPrecision(5)))), `the gap note gives itae_vs_filtered (${gap})`);
   }
+  assert.ok(gap.includes('against η_d (eq. 65)'), `the note names the convention our column uses (${gap})`);
+  assert.ok(gap.includes('reproduce --variant'), `the note names the best-fitting convention and its command (${gap})`);
   const doc = await page.getAttribute('.gap-note a', 'href');
   const docAnswer = await fetch(new URL(doc, `${origin}/`));
   assert.equal(docAnswer.status, 200, `the note links to the reproduction notes (${doc})`);

@@ -112,6 +112,8 @@ export function paperGapNote(rows, scenarioName, serverNote) {
   } else if (!serverNote) {
     text += 'The paper does not say which reference its tables use; the filtered reference η_d* (itae_vs_filtered, in each run\'s metrics) explains most of the gap. ';
   }
+  // The convention that fits the paper best, measured by `vesseltune reproduce --variant`.
+  text += 'The paper\'s tables are matched best by an ITAE against η_d* with the heading starting on the reference (vesseltune reproduce --variant list). ';
   p.textContent = text;
   const a = document.createElement('a');
   a.href = 'vendor/docs/reproduction.md';
