@@ -488,9 +488,11 @@ class TuningRun final : public GenerationEvaluator {
 
 TuningProblem ResolveTuningProblem(const TuningSpec& spec) {
   ValidateTuningSpec(spec);
-  // Start point and bounds from the defaults derived for the first scenario's vessel and reference.
+  // Start point and bounds from the defaults derived for the first scenario's vessel and reference
+  // (an ensemble's base when the spec has ensembles only).
   const ControllerInfo& info = FindController(spec.controller);
-  return TuningProblem{BuildSearchSpace(spec, info.schema_for(GainContextFor(spec.scenarios.front()))),
+  const Scenario& first = spec.scenarios.empty() ? spec.ensembles.front().base : spec.scenarios.front();
+  return TuningProblem{BuildSearchSpace(spec, info.schema_for(GainContextFor(first))),
                        spec.algorithm,
                        spec.local_refine,
                        spec.max_evals,

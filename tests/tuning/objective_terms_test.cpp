@@ -121,9 +121,12 @@ TEST(ObjectiveTerms, RobustTuningOverThreeSeedsOfAUserScenario) {
   ASSERT_TRUE(r.best.has_value());
   EXPECT_LE(r.best->objective, r.baseline.objective);
   EXPECT_FALSE(r.best->diverged);
-  // The baseline is the derived default for this vessel's (model) surge mass, not CyberShip II's.
+  // The baseline is the derived default for this vessel's (model) surge mass, not CyberShip II's:
+  // kp = m (2 xi w1 w2 + w2^2) with both bandwidths divided by the Froude time scale
+  // sqrt(L / 1.255 m), so kp scales by (m11 / 25.8) / (L / 1.255).
   const ParamValues defaults = ResolveParams({"pid", {}, {}}, spec.scenarios[0]);
-  EXPECT_GT(defaults.Get("kp_1"), ParamValues::Resolve(FindController("pid").schema, {}).Get("kp_1") * 1.5);
+  const double study_kp = ParamValues::Resolve(FindController("pid").schema, {}).Get("kp_1");
+  EXPECT_NEAR(defaults.Get("kp_1") / study_kp, (model.m11 / 25.8) / (base.vessel.length / 1.255), 1e-9);
 }
 
 }  // namespace

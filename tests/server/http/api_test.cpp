@@ -8,6 +8,7 @@
 #include <thread>
 
 #include "db/database.h"
+#include "engine/scenario.h"
 #include "test_server.h"
 
 namespace vt::testing {
@@ -72,7 +73,7 @@ TEST(Api, BrowsersGetGzipNotQuality11Brotli) {
   auto only_br = client->Get("/api/scenarios", {{"Accept-Encoding", "br"}});
   ASSERT_TRUE(only_br);
   EXPECT_EQ(only_br->get_header_value("Content-Encoding"), "");
-  EXPECT_EQ(ParseJson(only_br->body)["items"].size(), 3u);
+  EXPECT_EQ(ParseJson(only_br->body)["items"].size(), ScenarioNames().size());
 }
 
 TEST(Api, ScenariosListAndOne) {
