@@ -206,7 +206,7 @@ test('Run page: a run on paper-case1 draws the trajectory and an ITAE table equa
     const f = stored.json.metrics.itae_vs_filtered;
     assert.ok(gap.includes('itae_vs_filtered') && gap.includes(String(Number(f[0].toPrecision(5)))), `the gap note gives itae_vs_filtered (${gap})`);
   }
-  assert.ok(gap.includes('against η_d (eq. 65)'), `the note names the convention our column uses (${gap})`);
+  assert.ok(gap.includes('against the true reference η_d (eq. 65)'), `the note names the convention our column uses (${gap})`);
   assert.ok(gap.includes('reproduce --variant'), `the note names the best-fitting convention and its command (${gap})`);
   const doc = await page.getAttribute('.gap-note a', 'href');
   const docAnswer = await fetch(new URL(doc, `${origin}/`));
@@ -456,6 +456,34 @@ async function startTuning(maxEvals, algorithm) {
   return (await response.json()).id;
 }
 
+/**
+ * Samples the job view every 40 ms until `done(state)` or `ms` pass: the points
+ * plotted, the bar's values, and while running the elapsed texts, stages and ETA.
+ */
+async function watchJob(ms, done) {
+  const seen = { points: new Set(), elapsed: new Set(), stages: new Set(), eta: false, bar: new Set(), status: '' };
+  const until = Date.now() + ms;
+  while (Date.now() < until) {
+    const st = await page.evaluate(() => {
+      const s = document.querySelector('.job-status');
+      return { status: s.dataset.status, elapsed: s.dataset.elapsed, stage: s.dataset.stage, text: s.textContent,
+        points: Number(document.querySelector('[data-plot=tuning-progress]')?.dataset.points || 0),
+        bar: document.querySelector('.job-progress progress').value, barText: document.querySelector('.progress-text').textContent };
+    });
+    seen.status = st.status;
+    seen.points.add(st.points);
+    seen.bar.add(st.bar);
+    if (st.status === 'running') {
+      seen.elapsed.add(st.elapsed);
+      if (st.stage) seen.stages.add(st.stage);
+      if (st.text.includes('ETA')) seen.eta = true;
+    }
+    if (done(st)) break;
+    await page.waitForTimeout(40);
+  }
+  return seen;
+}
+
 /** Spearman's rho computed here, independently of the page's code. */
 function spearmanRho(x, y) {
   const rank = (v) => {
@@ -486,36 +514,12 @@ test('Tuning page: the default spec; a 12-evaluation job with live progress, bas
   const spec = (await api('GET', `/api/tunings/${id}`)).json.spec;
   assert.deepEqual(spec.parameters.map((p) => p.name), defaults.parameters.map((p) => p.name ?? p), 'the form sent the default spec');
   assert.equal(spec.algorithm, defaults.algorithm);
-  // While it runs: bar, evaluations/budget, elapsed ticking, stage, ETA.
-  const seen = { points: new Set(), elapsed: new Set(), stages: new Set(), eta: false, bar: new Set() };
-  const until = Date.now() + 240000;
-  let status = '';
-  while (Date.now() < until) {
-    const st = await page.evaluate(() => {
-      const s = document.querySelector('.job-status');
-      return { status: s.dataset.status, elapsed: s.dataset.elapsed, stage: s.dataset.stage, text: s.textContent,
-        points: Number(document.querySelector('[data-plot=tuning-progress]')?.dataset.points || 0),
-        bar: document.querySelector('.job-progress progress').value, barText: document.querySelector('.progress-text').textContent };
-    });
-    status = st.status;
-    seen.points.add(st.points);
-    seen.bar.add(st.bar);
-    if (st.status === 'running') {
-      seen.elapsed.add(st.elapsed);
-      if (st.stage) seen.stages.add(st.stage);
-      if (st.text.includes('ETA')) seen.eta = true;
-    }
-    if (status === 'done' && st.points === 12 && st.barText === '12 / 12 evaluations') break;
-    await page.waitForTimeout(40);
-  }
-  assert.equal(status, 'done', 'the job finished');
+  // Until it ends (its live progress is checked on the long job of the next-but-one test:
+  // 12 evaluations can end before the page's first repaint on an idle machine).
+  const seen = await watchJob(240000, (st) => st.status === 'done' && st.points === 12 && st.barText === '12 / 12 evaluations');
+  assert.equal(seen.status, 'done', 'the job finished');
   const counts = [...seen.points].filter((n) => n > 0).sort((a, b) => a - b);
   assert.equal(counts.at(-1), 12, 'all 12 evaluations are plotted');
-  assert.ok(counts.length >= 2, `the chart grew while the job ran (${counts.join(', ')})`);
-  assert.ok(seen.bar.size >= 2, `the progress bar moved (${[...seen.bar].join(', ')})`);
-  assert.ok(seen.elapsed.size >= 2, `elapsed time updated while running (${[...seen.elapsed].join(', ')})`);
-  assert.ok(seen.stages.size >= 1, 'the stage is shown while running');
-  assert.ok(seen.eta, 'the ETA is shown while running');
   const job = (await api('GET', `/api/tunings/${id}`)).json;
   assert.match(await page.textContent('.job-status'), new RegExp(`stopped: ${job.result.stop_reason}`), 'the stop reason at the end');
   // Baseline beside best, as the API has them; this spec improves on its baseline.
@@ -671,6 +675,15 @@ test('Tuning page: a job started elsewhere appears in the list without a reload;
   assert.equal(await page.textContent(`.jobs-table tr[data-job="${id}"] td:nth-child(3)`), 'from-a-script');
   await page.click(`.jobs-table tr[data-job="${id}"] a`);
   await page.waitForFunction(() => Number(document.querySelector('[data-plot=tuning-progress]')?.dataset.points || 0) >= 1, null, { timeout: 60000 });
+  // While it runs (5,000 evaluations: seconds at least): bar, evaluations/budget, elapsed ticking, stage, ETA.
+  const seen = await watchJob(3500, (st) => st.status !== 'running');
+  assert.equal(seen.status, 'running', 'the long job is still running when watched');
+  const counts = [...seen.points].filter((n) => n > 0);
+  assert.ok(counts.length >= 2, `the chart grew while the job ran (${counts.join(', ')})`);
+  assert.ok(seen.bar.size >= 2, `the progress bar moved (${[...seen.bar].join(', ')})`);
+  assert.ok(seen.elapsed.size >= 2, `elapsed time updated while running (${[...seen.elapsed].join(', ')})`);
+  assert.ok(seen.stages.size >= 1, 'the stage is shown while running');
+  assert.ok(seen.eta, 'the ETA is shown while running');
   await page.click('#tune-cancel');
   await page.waitForSelector('.job-status[data-status=cancelled]', { timeout: 60000 });
   const job = (await api('GET', `/api/tunings/${id}`)).json;
