@@ -521,6 +521,9 @@ test('Tuning page: the default spec; a 12-evaluation job with live progress, bas
   const counts = [...seen.points].filter((n) => n > 0).sort((a, b) => a - b);
   assert.equal(counts.at(-1), 12, 'all 12 evaluations are plotted');
   const job = (await api('GET', `/api/tunings/${id}`)).json;
+  // The final status line is drawn from the job's last fetch, which may land after the last event.
+  await page.waitForFunction((r) => document.querySelector('.job-status').textContent.includes(`stopped: ${r}`),
+    job.result.stop_reason, { timeout: 10000 }).catch(() => {});
   assert.match(await page.textContent('.job-status'), new RegExp(`stopped: ${job.result.stop_reason}`), 'the stop reason at the end');
   // Baseline beside best, as the API has them; this spec improves on its baseline.
   const verdict = await page.$eval('.verdict', (v) => ({ ...v.dataset, text: v.textContent }));
