@@ -7,7 +7,7 @@
 
 namespace vt {
 
-/// Every recorded channel (SPEC section 5). Vector quantities are per axis 1..3.
+/// Every recorded channel (the plots and metrics read these). Vector quantities are per axis 1..3.
 enum Channel : int {
   kT,
   kX, kY, kPsi,              // eta

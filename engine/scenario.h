@@ -2,7 +2,7 @@
 /// A scenario bundles everything but the controller: vessel, reference,
 /// disturbance, theta, initial state, actuator limits, horizon T and step h.
 /// `paper-case1` and `paper-case2` are the paper's study with the stand-ins
-/// of shared/paper/STUDY.md; `calm` is the same without any uncertainty; the
+/// for its missing Tables 1 and 2 (docs/reproduction.md); `calm` is the same without any uncertainty; the
 /// others put the other vessels on the other references (docs/scenarios.md).
 /// Every field is plain data, so that ensembles can perturb copies.
 #include <optional>

@@ -1,5 +1,5 @@
 #pragma once
-/// Runs one scenario with one controller (SPEC section 5). Per sample k, with
+/// Runs one scenario with one controller (fixed-step RK4, zero-order hold, docs/model.md). Per sample k, with
 /// t_k = k h:
 ///   1. reference eta_d(t_k) and the measurement (eta_k, nu_k)
 ///   2. tau_o = controller.Output(...)         (states at k)

@@ -1,5 +1,5 @@
 #pragma once
-/// The auto-tuner: a thin wrapper over NLopt 2.7.1 (issue 7).
+/// The auto-tuner: a thin wrapper over NLopt 2.7.1 (docs/tuning.md).
 ///
 /// Stages. A pagmo algorithm (pagmo_stage.h) runs alone for the whole budget
 /// (stage "pagmo"; local_refine applies to NLopt's global algorithms). A local algorithm runs alone from the defaults. A global one

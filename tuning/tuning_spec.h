@@ -1,5 +1,5 @@
 #pragma once
-/// What a tuning job is asked to do (issue 7): the controller, the scenarios,
+/// What a tuning job is asked to do (docs/tuning.md): the controller, the scenarios,
 /// the searched parameters with their ranges, fixed values, the objective,
 /// constraints, the NLopt algorithm and the budget. Plain data: the JSON form
 /// lives in server/tuning_json.h, validation in ValidateTuningSpec.

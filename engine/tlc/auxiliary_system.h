@@ -6,7 +6,7 @@
 ///   u_s = K_s zeta,    dtau = tau - tau_o (applied minus commanded)
 /// (42) prints E_Omega2,i in S; the proof, eq. (53), uses E2,i: the code uses E2.
 /// As printed, zeta(0) = 0 can never leave the ball. BallMode::kLeave (the
-/// default, SPEC section 3) uses zeta_dot = -K_zeta zeta + dtau inside it, so
+/// default, docs/model.md) uses zeta_dot = -K_zeta zeta + dtau inside it, so
 /// saturation moves zeta out and zeta decays back in when it ends;
 /// BallMode::kFrozen keeps the text.
 /// The S / ||zeta||^2 term is stiff at the ball's edge; it is integrated

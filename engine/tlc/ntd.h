@@ -4,7 +4,7 @@
 ///   eta_d*(k+1)   = eta_d*(k) + h1 deta_d*(k)
 ///   deta_d*(k+1)  = deta_d*(k) + h1 fh
 /// The text prints "h1 eta_d*(k)" in the position update; the derivative state
-/// is meant (SPEC section 3, docs/model.md). The acceleration |fh| <= r1, so
+/// is meant (docs/model.md). The acceleration |fh| <= r1, so
 /// from rest the derivative cannot peak beyond about sqrt(r1 |jump|), unlike
 /// SOLD (17) whose derivative peaks at |jump| / (e T_m).
 ///

@@ -34,7 +34,7 @@ class ReferenceFilter {
 
   ReferenceFilter() = default;
   explicit ReferenceFilter(const Params& p) : p_(p), ntd_(p.ntd), sold_(p.sold) {}
-  /// Initial state eta_d*(0) = eta_d(0), deta_d*(0) = 0 (shared/paper/STUDY.md).
+  /// Initial state eta_d*(0) = eta_d(0), deta_d*(0) = 0 (the study's set-up, docs/reproduction.md).
   void Reset(const ReferenceSample& ref0, double h);
   Output Current(const ReferenceSample& ref) const;
   void Step(const ReferenceSample& ref);

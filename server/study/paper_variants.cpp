@@ -7,7 +7,7 @@
 namespace vt {
 namespace {
 
-// The paper's reference starts at (0, 0, 0): STUDY.md starts the vessel 0.5 m
+// The paper's reference starts at (0, 0, 0): the study's set-up starts the vessel 0.5 m
 // off in x and y and 30 deg off in heading; "heading on the reference" keeps
 // the offset in position only.
 const Vec3 kHeadingOnReference{0.5, 0.5, 0.0};

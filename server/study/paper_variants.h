@@ -52,7 +52,7 @@ struct PaperVariant {
   std::string Convention() const;
 };
 
-/// Every variant, `faithful` (the STUDY.md set-up, eq. (65) as printed) first.
+/// Every variant, `faithful` (the study's stand-in set-up, eq. (65) as printed) first.
 const std::vector<PaperVariant> &PaperVariants();
 /// The variant whose tlc ITAE fits the paper's Tables 3 and 4 best (the tests
 /// pin it).
