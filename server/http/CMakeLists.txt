@@ -29,5 +29,12 @@ target_link_libraries(vesseltune_http PUBLIC PkgConfig::HTTPLIB)
 # generation whenever the file changes).
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/docs/openapi.yaml)
 file(READ ${CMAKE_SOURCE_DIR}/docs/openapi.yaml VESSELTUNE_OPENAPI_YAML)
+# The API version is info.version, the only line indented by exactly two spaces
+# that starts with "version:" (paths and components nest deeper).
+file(STRINGS ${CMAKE_SOURCE_DIR}/docs/openapi.yaml VESSELTUNE_API_VERSION_LINE REGEX "^  version: " LIMIT_COUNT 1)
+string(REGEX REPLACE "^  version: \"?([^\"]+)\"?$" "\\1" VESSELTUNE_API_VERSION "${VESSELTUNE_API_VERSION_LINE}")
+if(NOT VESSELTUNE_API_VERSION MATCHES "^[0-9]+\\.[0-9]+\\.[0-9]+$")
+  message(FATAL_ERROR "docs/openapi.yaml: info.version must be MAJOR.MINOR.PATCH, got '${VESSELTUNE_API_VERSION}'")
+endif()
 configure_file(openapi_embed.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/openapi_embed.cpp @ONLY)
 target_sources(vesseltune_http PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/openapi_embed.cpp)

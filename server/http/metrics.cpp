@@ -65,16 +65,16 @@ std::string ServerMetrics::RenderPrometheus() const {
       << "vesseltune_runs_stored " << stored << "\n";
   out << "# HELP vesseltune_jobs Tuning jobs by state.\n# TYPE vesseltune_jobs gauge\n";
   for (const auto& [state, count] : jobs) out << "vesseltune_jobs{state=\"" << EscapeLabel(state) << "\"} " << count << "\n";
-  out << "# HELP vesseltune_simulations_total Simulations run by the API.\n"
+  out << "# HELP vesseltune_simulations_total Simulations run by the API (runs and comparisons).\n"
          "# TYPE vesseltune_simulations_total counter\n"
       << "vesseltune_simulations_total " << simulations_ << "\n"
       << "# HELP vesseltune_simulation_steps_total Plant steps simulated by the API.\n"
          "# TYPE vesseltune_simulation_steps_total counter\n"
       << "vesseltune_simulation_steps_total " << simulation_steps_ << "\n"
-      << "# HELP vesseltune_simulation_seconds_total Wall time spent in those simulations.\n"
+      << "# HELP vesseltune_simulation_seconds_total Wall-clock seconds the API spent simulating.\n"
          "# TYPE vesseltune_simulation_seconds_total counter\n"
       << "vesseltune_simulation_seconds_total " << simulation_seconds_ << "\n"
-      << "# HELP vesseltune_simulation_steps_per_second Steps per second of simulation wall time so far.\n"
+      << "# HELP vesseltune_simulation_steps_per_second Plant steps per wall-clock second over every simulation so far.\n"
          "# TYPE vesseltune_simulation_steps_per_second gauge\n"
       << "vesseltune_simulation_steps_per_second "
       << (simulation_seconds_ > 0 ? static_cast<double>(simulation_steps_) / simulation_seconds_ : 0.0) << "\n";

@@ -5,4 +5,7 @@ namespace vt {
 
 const char* OpenApiYaml();
 
+/// info.version of that description: what GET /api/health reports as api_version.
+const char* ApiVersion();
+
 }  // namespace vt

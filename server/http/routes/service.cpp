@@ -35,7 +35,7 @@ void HandleHealth(ApiContext& ctx, const Request&, Response& res) {
   // quick_check would read the whole file on every container health probe.
   // "db" says what a client can act on, never the file's path: ok, read-only,
   // full (under 1 MiB left beside it) or unavailable (the details are logged).
-  json body = {{"status", "ok"}, {"version", EngineVersion()}, {"db", DatabaseDiskState(ctx.options.db_path)}};
+  json body = {{"status", "ok"}, {"version", EngineVersion()}, {"api_version", ApiVersion()}, {"db", DatabaseDiskState(ctx.options.db_path)}};
   try {
     body["schema_version"] = ctx.db.Get().schema_version();
   } catch (const std::exception& e) {
