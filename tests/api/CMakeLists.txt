@@ -15,3 +15,17 @@ add_test(NAME api.openapi_lint COMMAND ${NODE_EXECUTABLE} ${API_DIR}/lint.mjs ${
 add_test(NAME api.responses_validated
          COMMAND ${NODE_EXECUTABLE} ${API_DIR}/responses.test.mjs $<TARGET_FILE:vesseltune> ${OPENAPI})
 set_tests_properties(api.responses_validated PROPERTIES TIMEOUT 600)
+
+add_test(NAME api.docs_curl
+         COMMAND ${Python3_EXECUTABLE} ${API_DIR}/docs_curl_test.py $<TARGET_FILE:vesseltune> ${CMAKE_SOURCE_DIR}/docs/api.md)
+set_tests_properties(api.docs_curl PROPERTIES TIMEOUT 600)
+
+add_test(NAME api.python_client
+         COMMAND ${Python3_EXECUTABLE} ${API_DIR}/python_client_test.py $<TARGET_FILE:vesseltune> ${CMAKE_SOURCE_DIR})
+set_tests_properties(api.python_client PROPERTIES TIMEOUT 600)
+
+add_test(NAME api.metrics_promtool
+         COMMAND ${Python3_EXECUTABLE} ${API_DIR}/metrics_promtool_test.py $<TARGET_FILE:vesseltune>)
+set_tests_properties(api.metrics_promtool PROPERTIES TIMEOUT 300)
+
+add_test(NAME api.contract_snapshot COMMAND ${Python3_EXECUTABLE} ${API_DIR}/contract_snapshot_test.py ${CMAKE_SOURCE_DIR})
