@@ -29,3 +29,6 @@ add_test(NAME api.metrics_promtool
 set_tests_properties(api.metrics_promtool PROPERTIES TIMEOUT 300)
 
 add_test(NAME api.contract_snapshot COMMAND ${Python3_EXECUTABLE} ${API_DIR}/contract_snapshot_test.py ${CMAKE_SOURCE_DIR})
+
+add_test(NAME api.dashboard_types COMMAND ${NODE_EXECUTABLE} ${API_DIR}/dashboard_types_test.mjs ${CMAKE_SOURCE_DIR})
+set_tests_properties(api.dashboard_types PROPERTIES TIMEOUT 300)

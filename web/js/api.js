@@ -1,6 +1,37 @@
 // The HTTP API of `vesseltune serve` (docs/openapi.yaml), same origin only.
 // Every failure becomes an ApiError carrying the server's error body
 // {"error":{"code","message","field"}} so pages can show it beside a field.
+//
+// One function per operation, typed by the model generated from the schema
+// (api-schema.d.ts, openapi-typescript): `tsc` (ctest -R api.dashboard_types)
+// checks every page's use of an answer against it, so a renamed or removed
+// field breaks the build, not the page. Pages call these, never a raw path.
+
+/** @typedef {import('./api-schema').components['schemas']} Schemas */
+/** @typedef {import('./api-schema').operations} Operations */
+/** @typedef {Schemas['Health']} Health */
+/** @typedef {Schemas['Scenario']} Scenario */
+/** @typedef {Schemas['Controller']} Controller */
+/** @typedef {Schemas['ParamSpec']} ParamSpec */
+/** @typedef {Schemas['Run']} Run */
+/** @typedef {Schemas['RunRequest']} RunRequest */
+/** @typedef {Schemas['Series']} Series */
+/** @typedef {Schemas['CompareRequest']} CompareRequest */
+/** @typedef {Schemas['Comparison']} Comparison */
+/** @typedef {Schemas['TuningRequest']} TuningRequest */
+/** @typedef {Schemas['TuningSpec']} TuningSpec */
+/** @typedef {Schemas['Job']} Job */
+/** @typedef {Schemas['Evaluation']} Evaluation */
+/** @typedef {Schemas['TuningEvaluation']} TuningEvaluation */
+/** @typedef {Schemas['CancelAnswer']} CancelAnswer */
+/** @typedef {Schemas['StateEvent']} StateEvent */
+/** @typedef {Schemas['BaselineEvent']} BaselineEvent */
+/** @typedef {Schemas['StageEvent']} StageEvent */
+/** @typedef {Schemas['EvaluationEvent']} EvaluationEvent */
+/** @typedef {Schemas['Progress']} Progress */
+/** @typedef {NonNullable<Operations['listRuns']['parameters']['query']>} RunQuery */
+/** @typedef {NonNullable<Operations['listTunings']['parameters']['query']>} TuningQuery */
+/** @template T @typedef {{items: T[], next_cursor: string | null}} Page */
 
 const TOKEN_KEY = 'vesseltune.token';
 
@@ -42,7 +73,8 @@ async function errorFrom(response) {
   return new ApiError(response.status, 'http_error', response.statusText || 'request failed');
 }
 
-export async function request(method, path, body) {
+/** @param {string} method @param {string} path @param {unknown} [body] @returns {Promise<any>} */
+async function request(method, path, body) {
   const headers = { Accept: 'application/json' };
   if (body !== undefined) headers['Content-Type'] = 'application/json';
   if (method !== 'GET' && token()) headers.Authorization = `Bearer ${token()}`;
@@ -58,12 +90,11 @@ export async function request(method, path, body) {
   return type.includes('json') ? response.json() : response.text();
 }
 
-export const get = (path) => request('GET', path);
-export const post = (path, body) => request('POST', path, body);
-export const del = (path) => request('DELETE', path);
-export const patch = (path, body) => request('PATCH', path, body);
+const get = (path) => request('GET', path);
+const post = (path, body) => request('POST', path, body);
+const enc = (v) => encodeURIComponent(String(v));
 
-/** Builds "path?a=1&b=2" leaving out empty values. */
+/** Builds "path?a=1&b=2" leaving out empty values. @param {string} path @param {Record<string, unknown>} query */
 export function withQuery(path, query) {
   const q = new URLSearchParams();
   for (const [k, v] of Object.entries(query)) {
@@ -73,7 +104,7 @@ export function withQuery(path, query) {
   return s ? `${path}?${s}` : path;
 }
 
-/** The list of a listing response ({"items": [...], "next_cursor": ...}). */
+/** The list of a listing response ({"items": [...], "next_cursor": ...}). @template T @param {{items: T[]}} listing */
 export function items(listing) {
   return listing.items;
 }
@@ -83,23 +114,69 @@ let scenariosCache = null;
 let controllersCache = null;
 const schemaCache = new Map();
 
+/** @returns {Promise<Health>} */
+export const health = () => get('/api/health');
+
+/** @returns {Promise<Scenario[]>} */
 export async function scenarios() {
   scenariosCache ??= get('/api/scenarios').then((r) => items(r));
   return scenariosCache;
 }
+/** @returns {Promise<Controller[]>} */
 export async function controllers() {
   controllersCache ??= get('/api/controllers').then((r) => items(r));
   return controllersCache;
 }
+/** @param {string} name @returns {Promise<Controller>} */
 export async function controller(name) {
-  if (!schemaCache.has(name)) schemaCache.set(name, get(`/api/controllers/${encodeURIComponent(name)}`));
+  if (!schemaCache.has(name)) schemaCache.set(name, get(`/api/controllers/${enc(name)}`));
   return schemaCache.get(name);
 }
+/** @param {string} name @returns {Promise<Scenario>} */
 export async function scenario(name) {
-  return get(`/api/scenarios/${encodeURIComponent(name)}`);
+  return get(`/api/scenarios/${enc(name)}`);
 }
 
-export const getRun = (id) => get(`/api/runs/${encodeURIComponent(id)}`);
+/** @param {number | string} id @returns {Promise<Run>} */
+export const getRun = (id) => get(`/api/runs/${enc(id)}`);
+/** @param {RunQuery} query @returns {Promise<Page<Run>>} */
+export const listRuns = (query) => get(withQuery('/api/runs', query));
+/** @param {RunRequest} body @returns {Promise<Run>} */
+export const createRun = (body) => post('/api/runs', body);
+/** @param {number} id @param {string[]} tags @returns {Promise<Run>} */
+export const setRunTags = (id, tags) => request('PATCH', `/api/runs/${enc(id)}`, { tags });
+/** @param {number} id @returns {Promise<null>} */
+export const deleteRun = (id) => request('DELETE', `/api/runs/${enc(id)}`);
+
+/** @param {CompareRequest} body @returns {Promise<Comparison>} */
+export const compare = (body) => post('/api/compare', body);
+/** @param {number | string} id @returns {Promise<Comparison>} */
+export const getComparison = (id) => get(`/api/comparisons/${enc(id)}`);
+
+/** @param {TuningQuery} query @returns {Promise<Page<Job>>} */
+export const listTunings = (query) => get(withQuery('/api/tunings', query));
+/** @param {number | string} id @returns {Promise<Job>} */
+export const getTuning = (id) => get(`/api/tunings/${enc(id)}`);
+/** @param {number | string} id @param {{limit?: number, cursor?: string}} query @returns {Promise<Page<Evaluation>>} */
+export const listEvaluations = (id, query) => get(withQuery(`/api/tunings/${enc(id)}/evaluations`, query));
+/** @param {TuningRequest} body @returns {Promise<Job>} */
+export const createTuning = (body) => post('/api/tunings', body);
+/** @param {number | string} id @returns {Promise<CancelAnswer>} */
+export const cancelTuning = (id) => post(`/api/tunings/${enc(id)}/cancel`);
+/** @param {number | string} id @returns {Promise<Job>} */
+export const resumeTuning = (id) => post(`/api/tunings/${enc(id)}/resume`);
+/** The job's event stream (Server-Sent Events). @param {number | string} id */
+export const tuningEvents = (id) => new EventSource(`/api/tunings/${enc(id)}/events`);
+
+// The data of each event of that stream, by event name (schemas StateEvent, ...).
+/** @param {MessageEvent} ev @returns {StateEvent} */
+export const stateEvent = (ev) => JSON.parse(ev.data);
+/** @param {MessageEvent} ev @returns {BaselineEvent} */
+export const baselineEvent = (ev) => JSON.parse(ev.data);
+/** @param {MessageEvent} ev @returns {StageEvent} */
+export const stageEvent = (ev) => JSON.parse(ev.data);
+/** @param {MessageEvent} ev @returns {EvaluationEvent} */
+export const evaluationEvent = (ev) => JSON.parse(ev.data);
 
 /** A JSON number array as Float64Array, null -> NaN (a plain loop: no callback per value). */
 function toArray(a) {
@@ -113,13 +190,19 @@ function toArray(a) {
  * Each channel has its own time stamps: the server's min/max decimation keeps
  * different samples per channel. maxPoints 0 = every sample; `window`
  * {min, max} (seconds) limits the answer to the samples inside it.
+ * @param {number | string} id @param {string[]} channels @param {number} [maxPoints]
+ * @param {{min: number, max: number}} [window]
+ * @returns {Promise<Record<string, {t: Float64Array, v: Float64Array}>>}
  */
 export async function series(id, channels, maxPoints, window) {
+  /** @type {Record<string, unknown>} */
   const query = { channels: channels.join(',') };
   if (maxPoints) query.max_points = maxPoints;
   // A zoomed plot asks for its visible window only (decimated within it).
   if (window) { query.t_from = window.min; query.t_to = window.max; }
-  const r = await get(withQuery(`/api/runs/${encodeURIComponent(id)}/series`, query));
+  /** @type {Series} */
+  const r = await get(withQuery(`/api/runs/${enc(id)}/series`, query));
+  /** @type {Record<string, {t: Float64Array, v: Float64Array}>} */
   const out = {};
   for (const c of r.channels) out[c.name] = { t: toArray(c.t), v: toArray(c.values) };
   return out;

@@ -7,7 +7,11 @@ import { groupByBlock, isSwitch } from './blocks.js';
 
 let uid = 0;
 
-/** A labelled number input with unit, tooltip, its one-line doc (`showDoc`) and an error slot. */
+/**
+ * A labelled number input with unit, tooltip, its one-line doc (`showDoc`) and an error slot.
+ * @param {{name: string, label?: string, value?: number | string, min?: number, max?: number, unit?: string,
+ *   doc?: string, step?: number | string, placeholder?: string, required?: boolean, showDoc?: boolean}} field
+ */
 export function numberField({ name, label, value, min, max, unit, doc, step = 'any', placeholder, required = true, showDoc = false }) {
   const id = `f${++uid}-${name.replace(/[^a-zA-Z0-9_-]/g, '_')}`;
   const wrap = document.createElement('div');
@@ -103,8 +107,9 @@ export class FieldSet {
     return field;
   }
 
-  /** {values: {name: number}, ok}; marks every invalid field. */
+  /** {values: {name: number}, ok}; marks every invalid field. @param {string[]} [names] */
   read(names) {
+    /** @type {Record<string, number>} */
     const values = {};
     let ok = true;
     for (const [key, f] of this.fields) {
@@ -147,11 +152,13 @@ export class FieldSet {
  * Fields for every parameter of a controller schema inside `container`, one
  * fieldset per block of the controller (blocks.js), switches as checkboxes,
  * each with its unit and its one-line doc visible.
+ * @param {HTMLElement} container @param {import('./api.js').Controller} schema
+ * @param {Record<string, number>} [values]
  */
 export function schemaFields(container, schema, values = {}) {
   const set = new FieldSet();
   container.replaceChildren();
-  for (const [block, params] of groupByBlock(schema.name, schema.params || schema.parameters || [])) {
+  for (const [block, params] of groupByBlock(schema.name, schema.params)) {
     const group = document.createElement('fieldset');
     group.className = 'param-block';
     group.dataset.block = block;

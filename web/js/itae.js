@@ -96,20 +96,19 @@ export function itaeTable(rows, scenarioName) {
 
 /**
  * The line that explains the gap to the paper's Table 3/4 beside our numbers:
- * the server's note when it sends one (`gap_note`), else the measured reason,
- * our ITAE against the filtered reference eta_d* (itae_vs_filtered) beside the
+ * the measured reason, our ITAE against the filtered reference eta_d* (itae_vs_filtered) beside the
  * ITAE against eta_d, for the tlc rows.
  * rows: [{controller, itae, metrics}]. null when the scenario is not the paper's.
  */
-export function paperGapNote(rows, scenarioName, serverNote) {
+export function paperGapNote(rows, scenarioName) {
   if (!PAPER_ITAE[scenarioName]) return null;
   const p = document.createElement('p');
   p.className = 'gap-note';
   const tlc = rows.find((r) => r.controller === 'tlc' && r.metrics?.itae_vs_filtered);
-  let text = serverNote || 'Our ITAE is measured against the true reference η_d (eq. 65). ';
-  if (!serverNote && tlc) {
+  let text = 'Our ITAE is measured against the true reference η_d (eq. 65). ';
+  if (tlc) {
     text += `Most of the gap to the paper is the NTD filter's lag on the ramping reference: against the filtered reference η_d* the same tlc run has ITAE ${tlc.metrics.itae_vs_filtered.map(fmt).join(' / ')} (itae_vs_filtered) instead of ${tlc.itae.map(fmt).join(' / ')}. `;
-  } else if (!serverNote) {
+  } else {
     text += 'The paper does not say which reference its tables use; the filtered reference η_d* (itae_vs_filtered, in each run\'s metrics) explains most of the gap. ';
   }
   // The convention that fits the paper best, measured by `vesseltune reproduce --variant`.
@@ -123,6 +122,7 @@ export function paperGapNote(rows, scenarioName, serverNote) {
   return p;
 }
 
+/** @type {Array<[string, string, (v: number) => string]>} */
 const EFFORT_ROWS = [
   ['control_energy', 'control energy ∫|τ| dt', (v) => fmt(v)],
   ['saturated_fraction', 'time saturated', (v) => `${fmt(100 * v)} %`],

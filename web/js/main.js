@@ -56,7 +56,7 @@ function route() {
 async function health() {
   const pill = document.getElementById('status-health');
   try {
-    const h = await api.get('/api/health');
+    const h = await api.health();
     pill.textContent = `server: ${h.status}`;
     pill.className = `pill ${h.status === 'ok' ? 'ok' : 'bad'}`;
     document.getElementById('status-version').textContent = `version ${h.version}`;

@@ -195,6 +195,12 @@ function homeRanges(seriesList, equal, logX = false, logY = false) {
  */
 class PlotCard {
   constructor(parent, title, id) {
+    /** @type {any} the uPlot instance, made by the subclass */
+    this.u = null;
+    /** @type {any} */
+    this.zoomTimer = undefined;
+    /** @type {string | undefined} a file name stem the page sets */
+    this.stem = undefined;
     this.title = title;
     this.card = document.createElement('figure');
     this.card.className = 'plot';
@@ -220,6 +226,13 @@ class PlotCard {
     this.resizer = new ResizeObserver(() => this.fit());
     this.resizer.observe(this.card);
   }
+
+  // What each kind of plot provides (TimePlot, XYPlot).
+  /** @returns {void} */ resetZoom() {}
+  /** @param {number} w @returns {number} */ height(w) { return w; }
+  /** @returns {string} */ csv() { return ''; }
+  /** @returns {any[]} */ lineSpecs() { return []; }
+  /** @param {number} k scale @param {boolean} still @returns {any} */ options(k, still) { return {}; }
 
   slug() { return this.title.toLowerCase().replace(/[^a-z0-9]+/g, '-').replace(/^-|-$/g, ''); }
 
@@ -388,6 +401,11 @@ function marksPlugin(marks) {
  * (debounced) after the visible time window changed, `null` after a reset.
  */
 export class TimePlot extends PlotCard {
+  /**
+   * @param {HTMLElement} parent
+   * @param {{id?: string, title?: string, xLabel?: string, yLabel?: string, t: ArrayLike<number>, lines: any[],
+   *   limits?: any[], marks?: any[], logY?: boolean, onZoom?: (win: {min: number, max: number}) => any}} spec
+   */
   constructor(parent, { id, title, xLabel = 't (s)', yLabel, t, lines, limits = [], marks = [], logY = false, onZoom }) {
     super(parent, title, id);
     this.t = t;

@@ -21,6 +21,7 @@ export function showError(err, context) {
 export function clearErrors() { document.getElementById('errors').replaceChildren(); }
 
 /** Element from an HTML string (the string holds no user data). */
+/** @param {string} markup @returns {any} the element (pages set its dataset, value, ...) */
 export function html(markup) {
   const t = document.createElement('template');
   t.innerHTML = markup.trim();
@@ -48,9 +49,9 @@ export function formatTime(value) {
   return Number.isNaN(d.getTime()) ? String(value) : d.toLocaleString();
 }
 
-/** ITAE [x, y, psi] of a run (eq. 65, against eta_d). */
+/** ITAE [x, y, psi] of a run (eq. 65, against eta_d). @param {import('./api.js').Run} run */
 export function runItae(run) {
-  return run.metrics?.itae ?? run.itae ?? null;
+  return run.itae;
 }
 
 /** `table` inside a horizontally scrolling box, so wide tables never widen the page. */

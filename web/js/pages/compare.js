@@ -29,7 +29,6 @@ export function mount(main, query) {
   const note = page.querySelector('.form-note');
   let plots = [];
   let alive = true;
-  let compareNote = null;
 
   function clear() {
     for (const p of plots) p.destroy();
@@ -79,7 +78,7 @@ export function mount(main, query) {
     tables.appendChild(scrollable(itaeTable(rows, sameScenario ? names[0] : 'mixed scenarios')));
     tables.appendChild(scrollable(effortTable(rows)));
     result.appendChild(tables);
-    const gap = sameScenario && paperGapNote(rows, names[0], compareNote);
+    const gap = sameScenario && paperGapNote(rows, names[0]);
     if (gap) result.appendChild(gap);
     const figures = html('<div class="figures"></div>');
     result.appendChild(figures);
@@ -99,10 +98,8 @@ export function mount(main, query) {
     note.textContent = '';
     await busy(page.querySelector('#compare-submit'), 'Comparing…', async () => {
       try {
-        const answer = await api.post('/api/compare', { scenario: scenarioSel.value, controllers });
+        const answer = await api.compare({ scenario: scenarioSel.value, controllers });
         const ids = answer.run_ids;
-        // The measurement convention the server states for this comparison, when it sends one.
-        compareNote = answer.gap_note ?? answer.measurement?.note ?? null;
         history.replaceState(null, '', `#/compare?runs=${ids.join(',')}`);
         await showRuns(ids, true);
       } catch (e) { showError(e, 'compare'); }

@@ -146,7 +146,7 @@ export function mount(main, query) {
     tables.appendChild(scrollable(itaeTable(rows, scenarioName)));
     if (run.metrics) tables.appendChild(scrollable(metricsTable(run.metrics)));
     result.appendChild(tables);
-    const gap = paperGapNote(rows, scenarioName, run.gap_note);
+    const gap = paperGapNote(rows, scenarioName);
     if (gap) tables.after(gap);
     const figures = html('<div class="figures"></div>');
     result.appendChild(figures);
@@ -185,7 +185,9 @@ export function mount(main, query) {
       return;
     }
     note.textContent = '';
+    /** @type {import('../api.js').RunRequest} */
     const body = { scenario: scenarioSel.value, controller: controllerSel.value, params: p.values };
+    /** @type {import('../api.js').Schemas['ScenarioInput']} */
     const ov = {};
     if (o.values.T !== undefined) ov.T = o.values.T;
     if (o.values.h !== undefined) ov.h = o.values.h;
@@ -195,7 +197,7 @@ export function mount(main, query) {
     if (tags.length) body.tags = tags;
     await busy(page.querySelector('#run-submit'), 'Running…', async () => {
       try {
-        const run = await api.post('/api/runs', body);
+        const run = await api.createRun(body);
         history.replaceState(null, '', `#/run?run=${encodeURIComponent(run.id)}`);
         note.textContent = `Stored as run ${run.id}.`;
         await showRun(run, true);

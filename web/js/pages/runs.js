@@ -57,16 +57,14 @@ function effort(run) {
 }
 
 /** The largest fraction of time any axis spent saturated. */
+/** @param {import('../api.js').Run} run */
 function saturation(run) {
-  const f = run.metrics?.saturated_fraction;
-  return Array.isArray(f) ? Math.max(...f) : undefined;
+  return Math.max(...run.metrics.saturated_fraction);
 }
 
+/** @param {import('../api.js').Run} run */
 function itaeSum(run) {
-  const s = run.metrics?.itae_sum ?? run.itae_sum;
-  if (s !== undefined) return s;
-  const v = runItae(run);
-  return v ? v[0] + v[1] + v[2] : undefined;
+  return run.itae_sum;
 }
 
 /** A date input's day as an ISO instant (start of that day, or of the next day for "to"). */
@@ -208,7 +206,7 @@ export function mount(main, query) {
     tr.querySelector('[data-act=delete]').addEventListener('click', async () => {
       if (!confirm(`Delete run ${run.id} and its series?`)) return;
       try {
-        await api.del(`/api/runs/${encodeURIComponent(run.id)}`);
+        await api.deleteRun(run.id);
         selected.delete(String(run.id));
         updateSelection();
         await load();
@@ -251,8 +249,8 @@ export function mount(main, query) {
       ev.preventDefault();
       const tags = input.value.split(',').map((s) => s.trim()).filter(Boolean);
       try {
-        const updated = await api.patch(`/api/runs/${encodeURIComponent(run.id)}`, { tags });
-        run.tags = updated?.tags ?? tags;
+        const updated = await api.setRunTags(run.id, tags);
+        run.tags = updated.tags;
         cell.textContent = run.tags.join(', ');
       } catch (e) { showError(e, `tag run ${run.id}`); }
     });
@@ -261,7 +259,7 @@ export function mount(main, query) {
   async function load() {
     clearErrors();
     try {
-      const answer = await api.get(api.withQuery('/api/runs', { ...filters(), cursor: cursors[pageIndex] }));
+      const answer = await api.listRuns({ ...filters(), cursor: cursors[pageIndex] });
       shown = api.items(answer);
       nextCursor = answer.next_cursor || null;
       tbody.replaceChildren(...shown.map(row));

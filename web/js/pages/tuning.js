@@ -77,16 +77,20 @@ const TEMPLATE = `
   </details>
 </section>`;
 
-/** An evaluation from the evaluations listing or an SSE event, in one shape. */
+/**
+ * An evaluation from the evaluations listing (the tuner's record under
+ * `metrics`) or an `evaluation` event (the record itself), in one shape.
+ * @param {api.Evaluation | api.EvaluationEvent} e
+ */
 function evaluationOf(e) {
-  const m = e.metrics && typeof e.metrics === 'object' && !Array.isArray(e.metrics) && 'stage' in e.metrics ? e.metrics : e;
+  const record = 'progress' in e ? e : e.metrics;
   return {
     index: e.index,
     objective: e.objective,
-    params: e.params ?? {},
-    stage: m.stage ?? '',
-    feasible: m.feasible ?? true,
-    diverged: m.diverged ?? false,
+    params: e.params,
+    stage: record.stage,
+    feasible: record.feasible,
+    diverged: record.diverged,
   };
 }
 
@@ -96,8 +100,9 @@ export function baselineOf(job) {
   return Number.isFinite(b) ? b : undefined;
 }
 
+/** @param {api.TuningSpec | undefined} spec */
 function scenarioNames(spec) {
-  return (spec?.scenarios || []).map((s) => (typeof s === 'string' ? s : s.name ?? s.base ?? 'custom'));
+  return (spec?.scenarios || []).map((s) => (typeof s === 'string' ? s : s.name));
 }
 
 function duration(seconds) {
@@ -144,6 +149,7 @@ export function mount(main, query) {
   let paramRows = [];
   let schema = null;           // the job's (or the form's) controller schema
   let source = null;
+  /** @type {Omit<Partial<api.Job>, 'id'> & {id: number | string, fetchedAt?: number}} the shown job, as far as known */
   let job = null;
   let evaluations = [];
   let alive = true;
@@ -152,7 +158,8 @@ export function mount(main, query) {
   let clock = 0;
   let views = {};              // analysis views of the shown job
   let stage = '';
-  let progress = null;         // the last progress {done, budget, elapsed_seconds, eta_seconds, stage}
+  /** @type {api.Progress | null} the last progress of the event stream */
+  let progress = null;
   let progressAt = 0;          // performance.now() when it came
 
   // ---------- form ----------
@@ -480,6 +487,7 @@ export function mount(main, query) {
     if (FINAL.has(st)) { source?.close(); source = null; }
   }
 
+  /** @param {api.Evaluation | api.EvaluationEvent} data */
   function addEvaluation(data) {
     const e = evaluationOf(data);
     if (e.index !== undefined && evaluations.some((x) => x.index === e.index)) return;
@@ -491,7 +499,7 @@ export function mount(main, query) {
   async function backfill(id) {
     let cursor = '';
     for (let guard = 0; guard < 1000; guard++) {
-      const answer = await api.get(api.withQuery(`/api/tunings/${encodeURIComponent(id)}/evaluations`, { cursor, limit: 500 }));
+      const answer = await api.listEvaluations(id, { cursor, limit: 500 });
       for (const e of api.items(answer)) addEvaluation(e);
       cursor = answer.next_cursor || '';
       if (!cursor) break;
@@ -499,7 +507,7 @@ export function mount(main, query) {
   }
 
   async function refreshJob(id) {
-    showJob(await api.get(`/api/tunings/${encodeURIComponent(id)}`));
+    showJob(await api.getTuning(id));
   }
 
   async function follow(id) {
@@ -518,26 +526,27 @@ export function mount(main, query) {
       scheduleRender();
     } catch (e) { showError(e, `job ${id}`); return; }
     if (!alive || FINAL.has(job.status)) { loadJobs(); return; }
-    source = new EventSource(`/api/tunings/${encodeURIComponent(id)}/events`);
+    source = api.tuningEvents(id);
     source.addEventListener('evaluation', (ev) => {
-      const data = JSON.parse(ev.data);
+      const data = api.evaluationEvent(ev);
       addEvaluation(data);
-      if (data.progress) { progress = data.progress; progressAt = performance.now(); }
+      progress = data.progress;
+      progressAt = performance.now();
       const own = bestOf(evaluations);
-      showJob({ status: job.status === 'queued' ? 'running' : job.status, best: own && { ...job.best, objective: own.objective, params: own.params }, evaluations: data.progress?.done ?? evaluations.length });
+      showJob({ status: job.status === 'queued' ? 'running' : job.status, best: own && { ...job.best, objective: own.objective, params: own.params }, evaluations: data.progress.done });
     });
     source.addEventListener('baseline', (ev) => {
-      const data = JSON.parse(ev.data);
-      showJob({ result: { ...job.result, baseline: { objective: data.objective } } });
+      const data = api.baselineEvent(ev);
+      showJob({ result: { ...job.result, baseline: { ...job.result?.baseline, objective: data.objective } } });
       scheduleRender();
     });
     source.addEventListener('stage', (ev) => {
-      stage = JSON.parse(ev.data).stage ?? '';
+      stage = api.stageEvent(ev).stage;
       renderStatus();
     });
     source.addEventListener('state', async (ev) => {
-      const data = JSON.parse(ev.data);
-      const status = data.state ?? data.status;
+      const data = api.stateEvent(ev);
+      const status = data.state;
       showJob({ status, ...(data.error ? { error: data.error } : {}) });
       if (FINAL.has(status)) {
         try { await refreshJob(id); await backfill(id); scheduleRender(); } catch (e) { showError(e); }
@@ -557,7 +566,7 @@ export function mount(main, query) {
     const first = job.spec?.scenarios?.[0] ?? 'paper-case1';
     const work = async () => {
       try {
-        const run = await api.post('/api/runs', {
+        const run = await api.createRun({
           scenario: first, controller: job.spec?.controller, params: { ...(job.spec?.fixed || {}), ...params },
           tags: [`tuning-${job.id}`], label: `tuning ${job.id} ${what}`,
         });
@@ -570,7 +579,7 @@ export function mount(main, query) {
   // ---------- jobs list ----------
   async function loadJobs() {
     try {
-      const jobs = api.items(await api.get(api.withQuery('/api/tunings', { limit: 20 })));
+      const jobs = api.items(await api.listTunings({ limit: 20 }));
       if (!alive) return;
       const tbody = page.querySelector('.jobs-table tbody');
       tbody.replaceChildren(...jobs.map((j) => {
@@ -582,10 +591,10 @@ export function mount(main, query) {
         const cells = tr.querySelectorAll('td');
         cells[1].textContent = formatTime(j.created_at);
         cells[2].textContent = j.label || '';
-        cells[3].textContent = j.spec?.controller ?? '';
+        cells[3].textContent = j.spec.controller;
         cells[4].textContent = scenarioNames(j.spec).join(', ');
         cells[5].textContent = j.status;
-        cells[6].textContent = `${j.evaluations} / ${j.spec?.max_evals ?? '?'}`;
+        cells[6].textContent = `${j.evaluations} / ${j.spec.max_evals}`;
         const base = baselineOf(j);
         const best = j.best?.objective;
         cells[7].textContent = fmt(base);
@@ -610,7 +619,7 @@ export function mount(main, query) {
     if (!s) { note.textContent = 'Fix the marked fields first.'; return; }
     await busy(page.querySelector('#tune-start'), 'Starting…', async () => {
       try {
-        const answer = await api.post('/api/tunings', s);
+        const answer = await api.createTuning(s);
         history.replaceState(null, '', `#/tuning?job=${encodeURIComponent(answer.id)}`);
         newJob.open = false;
         follow(answer.id);
@@ -621,10 +630,10 @@ export function mount(main, query) {
   });
 
   page.querySelector('#tune-cancel').addEventListener('click', async () => {
-    try { showJob(await api.post(`/api/tunings/${encodeURIComponent(job.id)}/cancel`, {}) || {}); } catch (e) { showError(e, 'cancel'); }
+    try { showJob(await api.cancelTuning(job.id)); } catch (e) { showError(e, 'cancel'); }
   });
   page.querySelector('#tune-resume').addEventListener('click', async () => {
-    try { await api.post(`/api/tunings/${encodeURIComponent(job.id)}/resume`, {}); await follow(job.id); } catch (e) { showError(e, 'resume'); }
+    try { await api.resumeTuning(job.id); await follow(job.id); } catch (e) { showError(e, 'resume'); }
   });
   page.querySelector('#tune-apply').addEventListener('click', async (ev) => {
     const params = job.best?.params ?? bestOf(evaluations)?.params;
