@@ -1174,7 +1174,11 @@ components:
         index: {type: integer}
         params: {$ref: "#/components/schemas/ParamValues"}
         objective: {type: number, nullable: true}
-        metrics: {$ref: "#/components/schemas/TuningEvaluation"}
+        metrics:
+          description: the tuner's whole record of the evaluation; null when none was stored
+          anyOf:
+            - {$ref: "#/components/schemas/TuningEvaluation"}
+            - {type: object, nullable: true, enum: [null]}
         run_id: {type: integer, nullable: true}
         created_at: {type: string, format: date-time}
     CancelAnswer:

@@ -337,7 +337,7 @@ class Evaluation(TypedDict, total=False):
     index: int
     params: "ParamValues"
     objective: Optional[float]
-    metrics: "TuningEvaluation"
+    metrics: Any
     run_id: Optional[int]
     created_at: str
 

@@ -32,3 +32,8 @@ add_test(NAME api.contract_snapshot COMMAND ${Python3_EXECUTABLE} ${API_DIR}/con
 
 add_test(NAME api.dashboard_types COMMAND ${NODE_EXECUTABLE} ${API_DIR}/dashboard_types_test.mjs ${CMAKE_SOURCE_DIR})
 set_tests_properties(api.dashboard_types PROPERTIES TIMEOUT 300)
+
+# Every answer the C++ API tests receive (server_tests, run again with recording on).
+add_test(NAME api.server_tests_validated
+         COMMAND ${NODE_EXECUTABLE} ${API_DIR}/server_tests_validated.mjs $<TARGET_FILE:server_tests> ${OPENAPI})
+set_tests_properties(api.server_tests_validated PROPERTIES TIMEOUT 600)

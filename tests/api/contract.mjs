@@ -6,6 +6,7 @@
 // data fails its event's schema. Used by responses.test.mjs and by
 // validate_cli.mjs (JSON lines on stdin, for harnesses in other languages).
 import { readFileSync } from 'node:fs';
+import zlib from 'node:zlib';
 import Ajv from 'ajv';
 import addFormats from 'ajv-formats';
 import YAML from 'yaml';
@@ -60,6 +61,7 @@ export class Contract {
       .sort((a, b) => literal(b.pattern) - literal(a.pattern));
     this.compiled = new WeakMap();
     this.validated = 0;
+    this.outside = 0;
     this.events = 0;
     this.statuses = new Map();  // "GET /api/runs 200" -> count, for the coverage line
   }
@@ -95,6 +97,24 @@ export class Contract {
     if (!op || !op.requestBody) return [`${method} ${path}: no documented request body`];
     const schema = this.resolve(op.requestBody).content['application/json'].schema;
     return this.schemaErrors(schema, body, `${method} ${path} request`);
+  }
+
+  /**
+   * check() for an answer recorded as JSON (tests/server/http/test_server.cpp,
+   * validate_cli.mjs): a compressed body comes as body_base64 and is inflated
+   * first; the dashboard's static files are left out (the document covers
+   * /api and /metrics) and counted in `outside`.
+   */
+  checkRecorded(answer) {
+    const bare = answer.path.split('?')[0];
+    if (!bare.startsWith('/api') && bare !== '/metrics') { this.outside++; return []; }
+    if (answer.body_base64 !== undefined) {
+      const encoding = answer.headers['content-encoding'];
+      const inflate = { gzip: zlib.gunzipSync, deflate: zlib.inflateSync, br: zlib.brotliDecompressSync }[encoding];
+      if (!inflate) return [`${answer.method} ${answer.path}: Content-Encoding '${encoding}' is not one a client can read`];
+      answer = { ...answer, body: inflate(Buffer.from(answer.body_base64, 'base64')).toString('utf8') };
+    }
+    return this.check(answer);
   }
 
   /**

@@ -805,7 +805,8 @@ export interface components {
             index: number;
             params: components["schemas"]["ParamValues"];
             objective: number | null;
-            metrics: components["schemas"]["TuningEvaluation"];
+            /** @description the tuner's whole record of the evaluation; null when none was stored */
+            metrics: components["schemas"]["TuningEvaluation"] | (never | null);
             run_id: number | null;
             /** Format: date-time */
             created_at: string;

@@ -9,6 +9,7 @@
 
 #include "db/database.h"
 #include "engine/scenario.h"
+#include "server/codec/tuning_json.h"
 #include "test_server.h"
 
 namespace vt::testing {
@@ -313,9 +314,7 @@ TEST(Api, WritesNeedTheTokenReadsDoNot) {
 TEST(Api, TuningsAreListedAndReadFromTheDatabase) {
   TestServer server;
   db::Database database(server.db_path());
-  db::NewJob job;
-  job.label = "nightly";
-  job.spec_json = R"({"controller":"pid","max_evals":3})";
+  db::NewJob job = StoredJob("nightly");
   const int64_t id = database.CreateJob(job);
   ASSERT_TRUE(database.SetJobStatus(id, db::JobStatus::kRunning));
   for (int i = 0; i < 3; ++i) {
@@ -323,6 +322,11 @@ TEST(Api, TuningsAreListedAndReadFromTheDatabase) {
     e.index = i;
     e.params_json = R"({"kp_1":)" + std::to_string(10 + i) + "}";
     e.objective = 5.0 - i;
+    EvaluationRecord record;  // the tuner's record, as the server stores it beside each evaluation
+    record.index = i;
+    record.params = {{"kp_1", 10.0 + i}};
+    record.objective = e.objective;
+    e.metrics_json = EvaluationToJson(record).dump();
     database.AppendEvaluation(id, e);
   }
   auto client = server.Client();
@@ -351,8 +355,8 @@ TEST(Api, TuningsAreListedAndReadFromTheDatabase) {
 TEST(Api, CancelAndResumeFollowTheJobState) {
   TestServer server;
   db::Database database(server.db_path());
-  const int64_t queued = database.CreateJob({});
-  const int64_t interrupted = database.CreateJob({});
+  const int64_t queued = database.CreateJob(StoredJob());
+  const int64_t interrupted = database.CreateJob(StoredJob());
   ASSERT_TRUE(database.SetJobStatus(interrupted, db::JobStatus::kInterrupted));
   auto client = server.Client();
   const std::string q = "/api/tunings/" + std::to_string(queued);

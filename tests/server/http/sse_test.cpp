@@ -47,7 +47,7 @@ std::vector<ParsedEvent> ParseSse(const std::string& text, int* comments = nullp
 /// A job of `evaluations` steps, one "evaluation" event each, `step` apart.
 std::shared_ptr<Job> SubmitTestJob(TestServer& server, int evaluations, std::chrono::milliseconds step) {
   db::Database database(server.db_path());
-  const int64_t id = database.CreateJob({});
+  const int64_t id = database.CreateJob(StoredJob());
   return server.context().jobs.Submit(id, "test", [evaluations, step](Job& job) {
     for (int i = 0; i < evaluations && !job.ShouldStop(); ++i) {
       std::this_thread::sleep_for(step);
@@ -155,7 +155,7 @@ TEST(Sse, StreamsBeyondTheCapAre503AndAStoredJobIsOneEvent) {
 
   // A job this process is not running: its stored state, then the end.
   db::Database database(server.db_path());
-  const int64_t stored = database.CreateJob({});
+  const int64_t stored = database.CreateJob(StoredJob());
   ASSERT_TRUE(database.SetJobStatus(stored, db::JobStatus::kInterrupted));
   auto r = server.Client()->Get(("/api/tunings/" + std::to_string(stored) + "/events").c_str());
   ASSERT_TRUE(r);

@@ -1,10 +1,14 @@
 #include "test_server.h"
 
+#include "server/codec/tuning_json.h"
+
 #include <arpa/inet.h>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <fstream>
+#include <mutex>
 #include <netinet/in.h>
 #include <signal.h>
 #include <stdexcept>
@@ -13,6 +17,44 @@
 #include <unistd.h>
 
 namespace vt::testing {
+namespace {
+
+std::string Base64(const std::string& bytes) {
+  static const char* abc = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+  std::string out;
+  for (size_t i = 0; i < bytes.size(); i += 3) {
+    const size_t n = std::min<size_t>(3, bytes.size() - i);
+    uint32_t v = 0;
+    for (size_t k = 0; k < 3; ++k) v = (v << 8) | (k < n ? static_cast<unsigned char>(bytes[i + k]) : 0u);
+    for (size_t k = 0; k < 4; ++k) out += k <= n ? abc[(v >> (18 - 6 * k)) & 63] : '=';
+  }
+  return out;
+}
+
+/// Every answer the API tests get, one JSON line each, appended to the file
+/// $VESSELTUNE_RECORD_RESPONSES names (unset: nothing is kept); the contract
+/// test (tests/api/server_tests_validated.mjs) validates them against
+/// docs/openapi.yaml.
+void Record(const std::string& method, const std::string& target, int status,
+            const std::vector<std::pair<std::string, std::string>>& headers, const std::string& body) {
+  static const char* path = std::getenv("VESSELTUNE_RECORD_RESPONSES");
+  if (path == nullptr || *path == '\0') return;
+  static std::mutex mutex;
+  json h = json::object();
+  for (const auto& [name, value] : headers) {
+    std::string lower = name;
+    for (char& c : lower) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    h[lower] = value;
+  }
+  // A compressed body is kept as base64 (the validator inflates it): its bytes are not text.
+  json line = {{"method", method}, {"path", target}, {"status", status}, {"headers", h}, {"body", body}};
+  if (h.contains("content-encoding")) line["body_base64"] = Base64(body), line["body"] = "";
+  std::lock_guard<std::mutex> lock(mutex);
+  std::ofstream out(path, std::ios::app);
+  out << line.dump(-1, ' ', false, json::error_handler_t::replace) << "\n";
+}
+
+}  // namespace
 
 TempDir::TempDir() {
   std::string pattern = (std::filesystem::temp_directory_path() / "vesseltune-server-XXXXXX").string();
@@ -51,6 +93,9 @@ std::unique_ptr<httplib::Client> TestServer::Client(const std::string& token) co
   client->set_read_timeout(60);
   client->set_write_timeout(60);
   if (!token.empty()) client->set_bearer_token_auth(token.c_str());
+  client->set_logger([](const httplib::Request& req, const httplib::Response& res) {
+    Record(req.method, req.path, res.status, {res.headers.begin(), res.headers.end()}, res.body);
+  });
   return client;
 }
 
@@ -83,6 +128,23 @@ RawResponse SendRaw(int port, const std::string& request) {
   if (data.rfind("HTTP/1.1 ", 0) != 0 || head_end == std::string::npos) return out;
   out.status = std::atoi(data.c_str() + 9);
   out.headers = data.substr(0, head_end);
+  {
+    std::vector<std::pair<std::string, std::string>> headers;
+    size_t at = out.headers.find("\r\n");
+    while (at != std::string::npos && at < out.headers.size()) {
+      const size_t next = out.headers.find("\r\n", at + 2);
+      const std::string line = out.headers.substr(at + 2, next == std::string::npos ? std::string::npos : next - at - 2);
+      const size_t colon = line.find(':');
+      const size_t value = line.find_first_not_of(' ', colon + 1);
+      if (colon != std::string::npos) headers.emplace_back(line.substr(0, colon), value == std::string::npos ? "" : line.substr(value));
+      at = next;
+    }
+    const std::string first = request.substr(0, request.find("\r\n"));
+    const size_t sp1 = first.find(' '), sp2 = first.find(' ', sp1 + 1);
+    const std::string method = first.substr(0, sp1);
+    const std::string target = sp1 == std::string::npos ? "" : first.substr(sp1 + 1, sp2 - sp1 - 1);
+    Record(method, target, out.status, headers, data.substr(head_end + 4));
+  }
   for (char& c : out.headers) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
   out.body = data.substr(head_end + 4);
   return out;
@@ -133,5 +195,15 @@ int ChildServer::SignalAndWait(int sig, double* ms) {
 }
 
 json ParseJson(const std::string& text) { return json::parse(text); }
+
+db::NewJob StoredJob(const std::string& label) {
+  db::NewJob job;
+  job.label = label;
+  job.spec_json =
+      TuningSpecToJson(TuningSpecFromJson({{"controller", "pid"}, {"scenarios", {"paper-case1"}}, {"max_evals", 3}}))
+          .dump();
+  job.status = db::JobStatus::kQueued;
+  return job;
+}
 
 }  // namespace vt::testing

@@ -7,6 +7,7 @@
 #include <string>
 #include <thread>
 
+#include "db/database.h"
 #include "server/http/http_lib.h"
 #include "server/http/routes/routes.h"
 #include "server/http/server.h"
@@ -75,5 +76,9 @@ class ChildServer {
 };
 
 json ParseJson(const std::string& text);
+
+/// A queued job row as the server creates it (its spec with every field filled
+/// in), for tests that put jobs straight into the database.
+db::NewJob StoredJob(const std::string& label = "");
 
 }  // namespace vt::testing
