@@ -238,7 +238,7 @@ paths:
           description: The run
           content:
             application/json:
-              schema: {$ref: "#/components/schemas/Run"}
+              schema: {$ref: "#/components/schemas/RunDetail"}
         "400": {$ref: "#/components/responses/BadRequest"}
         "403": {$ref: "#/components/responses/Forbidden"}
         "404": {$ref: "#/components/responses/NotFound"}
@@ -886,7 +886,7 @@ components:
         wall_ms: {type: number}
         samples: {type: integer}
         channels: {type: integer}
-        scenario_spec: {$ref: "#/components/schemas/Scenario"}
+        scenario_spec: {description: "the scenario as it ran (GET /api/runs/{id} only)", allOf: [{$ref: "#/components/schemas/Scenario"}]}
         links:
           type: object
           additionalProperties: false
@@ -895,6 +895,14 @@ components:
             self: {type: string}
             series: {type: string}
             csv: {type: string}
+    RunDetail:
+      description: A run as GET /api/runs/{id} answers it, always with scenario_spec
+      allOf:
+        - {$ref: "#/components/schemas/Run"}
+        - type: object
+          required: [scenario_spec]
+          properties:
+            scenario_spec: {$ref: "#/components/schemas/Scenario"}
     Metrics:
       type: object
       additionalProperties: false

@@ -191,6 +191,7 @@ class Run(TypedDict, total=False):
     channels: int
     scenario_spec: "Scenario"
     links: Dict[str, Any]
+RunDetail = Union["Run", Dict[str, Any]]
 
 
 class Metrics(TypedDict, total=False):
@@ -481,7 +482,7 @@ class Client:
         """POST /api/runs: Simulate one scenario with one controller and store the run"""
         return self._call("POST", f"/api/runs", body, {})
 
-    def get_run(self, id: int) -> Run:
+    def get_run(self, id: int) -> RunDetail:
         """GET /api/runs/{id}: One run, with the scenario as it ran (scenario_spec)"""
         return self._call("GET", f"/api/runs/{id}", None, {})
 

@@ -590,12 +590,17 @@ export interface components {
             wall_ms: number;
             samples: number;
             channels: number;
+            /** @description the scenario as it ran (GET /api/runs/{id} only) */
             scenario_spec?: components["schemas"]["Scenario"];
             links: {
                 self: string;
                 series: string;
                 csv: string;
             };
+        };
+        /** @description A run as GET /api/runs/{id} answers it, always with scenario_spec */
+        RunDetail: components["schemas"]["Run"] & {
+            scenario_spec: components["schemas"]["Scenario"];
         };
         Metrics: {
             itae: components["schemas"]["NullableAxis3"];
@@ -1269,7 +1274,7 @@ export interface operations {
                     [name: string]: unknown;
                 };
                 content: {
-                    "application/json": components["schemas"]["Run"];
+                    "application/json": components["schemas"]["RunDetail"];
                 };
             };
             400: components["responses"]["BadRequest"];

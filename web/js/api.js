@@ -14,6 +14,7 @@
 /** @typedef {Schemas['Controller']} Controller */
 /** @typedef {Schemas['ParamSpec']} ParamSpec */
 /** @typedef {Schemas['Run']} Run */
+/** @typedef {Schemas['RunDetail']} RunDetail */
 /** @typedef {Schemas['RunRequest']} RunRequest */
 /** @typedef {Schemas['Series']} Series */
 /** @typedef {Schemas['CompareRequest']} CompareRequest */
@@ -137,7 +138,7 @@ export async function scenario(name) {
   return get(`/api/scenarios/${enc(name)}`);
 }
 
-/** @param {number | string} id @returns {Promise<Run>} */
+/** @param {number | string} id @returns {Promise<RunDetail>} */
 export const getRun = (id) => get(`/api/runs/${enc(id)}`);
 /** @param {RunQuery} query @returns {Promise<Page<Run>>} */
 export const listRuns = (query) => get(withQuery('/api/runs', query));

@@ -16,11 +16,13 @@ const ESTIMATES = ['d1', 'd2', 'd3', 'd_hat1', 'd_hat2', 'd_hat3', 'xi1', 'xi2',
 /** Points per channel the dashboard asks for by default (server-side min/max decimation). */
 export const DEFAULT_MAX_POINTS = 1000;
 
+/** @param {import('./api.js').Run} run */
 function hasEstimator(run) { return run.controller === 'tlc'; }
 
+/** @param {import('./api.js').Run} run */
 function channelsOf(run) { return hasEstimator(run) ? BASE.concat(ESTIMATES) : BASE; }
 
-/** Fetches what the figures of `run` need. maxPoints 0 = every sample; `window` {min, max} in s. */
+/** Fetches what the figures of `run` need. maxPoints 0 = every sample; `window` {min, max} in s. @param {import('./api.js').Run} run @param {number} [maxPoints] @param {{min: number, max: number}} [window] */
 export async function loadSeries(run, maxPoints = DEFAULT_MAX_POINTS, window) {
   return api.series(run.id, channelsOf(run), maxPoints, window);
 }

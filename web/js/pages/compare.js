@@ -36,7 +36,7 @@ export function mount(main, query) {
     result.replaceChildren();
   }
 
-  /** The stored runs' scenario and controllers shown in the form, so it says what is plotted. */
+  /** The stored runs' scenario and controllers shown in the form, so it says what is plotted. @param {import('../api.js').Run[]} runs */
   function reflectInForm(runs) {
     const names = new Set(runs.map((r) => r.scenario));
     if (names.size === 1 && [...scenarioSel.options].some((o) => o.value === runs[0].scenario)) scenarioSel.value = runs[0].scenario;
@@ -56,7 +56,7 @@ export function mount(main, query) {
       return dup ? `${base} #${r.id}` : base;
     };
     reflectInForm(runs);
-    const [scenario, ...series] = await Promise.all([runs[0].scenario_spec ?? api.scenario(names[0]), ...runs.map((r) => loadSeries(r))]);
+    const [scenario, ...series] = await Promise.all([runs[0].scenario_spec, ...runs.map((r) => loadSeries(r))]);
     if (!alive) return;
     const head = html('<div class="run-head"><h3></h3><p class="run-links"></p></div>');
     head.querySelector('h3').textContent = sameScenario

@@ -38,7 +38,7 @@ const TEMPLATE = `
   <div class="run-result"></div>
 </section>`;
 
-/** The run's identity: scenario, controller, tags, creation time, engine version, parameters, divergence. */
+/** The run's identity: scenario, controller, tags, creation time, engine version, parameters, divergence. @param {import('../api.js').Run} run @param {import('../api.js').Scenario} scenario */
 function runHead(run, scenario) {
   const head = html(`<div class="run-head"><h3></h3>
     <p class="diverged-flag" hidden></p>
@@ -129,14 +129,17 @@ export function mount(main, query) {
     result.replaceChildren();
   }
 
-  /** Shows a run; `scroll` brings the result into view (after Run, below a long form). */
+  /**
+   * Shows a run; `scroll` brings the result into view (after Run, below a long form).
+   * @param {import('../api.js').Run} run @param {boolean} [scroll]
+   */
   async function showRun(run, scroll = false) {
     clearResult();
     const scenarioName = run.scenario;
     const maxPoints = Number(maxPointsSel.value);
     const [series, scenario] = await Promise.all([
       loadSeries(run, maxPoints),
-      run.scenario_spec ?? api.scenario(run.scenario),
+      run.scenario_spec ?? api.scenario(run.scenario),  // POST /api/runs answers without it
     ]);
     if (!alive) return;
     result.appendChild(runHead(run, scenario));

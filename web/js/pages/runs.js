@@ -50,7 +50,7 @@ const COLUMNS = [
   ['effort', 'Effort ∫|τ| dt', null], ['sat', 'Saturated', null],
 ];
 
-/** Sum over the axes of the control energy (the effort the objective can weigh). */
+/** Sum over the axes of the control energy (the effort the objective can weigh). @param {import('../api.js').Run} run */
 function effort(run) {
   const e = run.metrics?.control_energy;
   return Array.isArray(e) ? e[0] + e[1] + e[2] : undefined;
@@ -155,6 +155,7 @@ export function mount(main, query) {
     form.sort.value = value;
   }
 
+  /** @param {import('../api.js').Run} run */
   function row(run) {
     const tr = html(`<tr>
       <td><input type="checkbox" class="select"></td><td class="id"><a></a></td><td class="created"></td>

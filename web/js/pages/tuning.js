@@ -78,6 +78,13 @@ const TEMPLATE = `
 </section>`;
 
 /**
+ * The job the page shows, as far as known: what GET /api/tunings/{id} and the
+ * event stream said, with "cancelling" (the cancel answer) until it ends.
+ * @typedef {Omit<Partial<api.Job>, 'id' | 'status'> & {id: number | string,
+ *   status?: api.Job['status'] | api.CancelAnswer['status'], fetchedAt?: number}} ShownJob
+ */
+
+/**
  * An evaluation from the evaluations listing (the tuner's record under
  * `metrics`) or an `evaluation` event (the record itself), in one shape.
  * @param {api.Evaluation | api.EvaluationEvent} e
@@ -94,7 +101,7 @@ function evaluationOf(e) {
   };
 }
 
-/** The baseline objective of a job (its result holds it from the start of the run). */
+/** The baseline objective of a job (its result holds it from the start of the run). @param {{result?: import('../api.js').Job['result']}} job */
 export function baselineOf(job) {
   const b = job?.result?.baseline?.objective;
   return Number.isFinite(b) ? b : undefined;
@@ -149,7 +156,7 @@ export function mount(main, query) {
   let paramRows = [];
   let schema = null;           // the job's (or the form's) controller schema
   let source = null;
-  /** @type {Omit<Partial<api.Job>, 'id'> & {id: number | string, fetchedAt?: number}} the shown job, as far as known */
+  /** @type {ShownJob} */
   let job = null;
   let evaluations = [];
   let alive = true;
@@ -163,6 +170,7 @@ export function mount(main, query) {
   let progressAt = 0;          // performance.now() when it came
 
   // ---------- form ----------
+  /** @param {import('../api.js').Controller} info @param {any} spec the form's default spec (web/tuning/*.json) */
   function paramTable(info, spec) {
     const tbody = page.querySelector('.param-table tbody');
     tbody.replaceChildren();
@@ -474,6 +482,7 @@ export function mount(main, query) {
     page.querySelector('#tune-apply-baseline').hidden = !worse;
   }
 
+  /** @param {Omit<ShownJob, 'id'>} j what is new about the job */
   function showJob(j) {
     job = { ...job, ...j };
     if (j.elapsed_s !== undefined) job.fetchedAt = performance.now();
