@@ -978,6 +978,18 @@ components:
               itae: {$ref: "#/components/schemas/NullableAxis3"}
               itae_sum: {type: number, nullable: true}
               itae_ratio_to_best: {$ref: "#/components/schemas/NullableAxis3"}
+              ratio_to_best:
+                type: object
+                description: "per compared metric its [x, y, psi] ratio to the best run's (1 is the best, null where not finite), and itae_sum's"
+                additionalProperties: false
+                required: [itae, iae, max_error_after_settle, control_energy, saturated_fraction, itae_sum]
+                properties:
+                  itae: {$ref: "#/components/schemas/NullableAxis3"}
+                  iae: {$ref: "#/components/schemas/NullableAxis3"}
+                  max_error_after_settle: {$ref: "#/components/schemas/NullableAxis3"}
+                  control_energy: {$ref: "#/components/schemas/NullableAxis3"}
+                  saturated_fraction: {$ref: "#/components/schemas/NullableAxis3"}
+                  itae_sum: {type: number, nullable: true}
               metrics: {$ref: "#/components/schemas/Metrics"}
               links:
                 type: object

@@ -656,6 +656,15 @@ export interface components {
                 itae: components["schemas"]["NullableAxis3"];
                 itae_sum: number | null;
                 itae_ratio_to_best: components["schemas"]["NullableAxis3"];
+                /** @description per compared metric its [x, y, psi] ratio to the best run's (1 is the best, null where not finite), and itae_sum's */
+                ratio_to_best?: {
+                    itae: components["schemas"]["NullableAxis3"];
+                    iae: components["schemas"]["NullableAxis3"];
+                    max_error_after_settle: components["schemas"]["NullableAxis3"];
+                    control_energy: components["schemas"]["NullableAxis3"];
+                    saturated_fraction: components["schemas"]["NullableAxis3"];
+                    itae_sum: number | null;
+                };
                 metrics: components["schemas"]["Metrics"];
                 links: {
                     run: string;
