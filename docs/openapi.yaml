@@ -3,8 +3,8 @@ info:
   title: vesseltune API
   version: "1.1.0"
   license:
-    name: Proprietary (the vesseltune project)
-    url: http://127.0.0.1:8080/api/openapi.yaml
+    name: No license granted (the repository has no LICENSE file)
+    url: https://choosealicense.com/no-permission/
   description: |
     Simulate, compare and auto-tune trajectory-tracking controllers for surface
     vessels. JSON in, JSON (or CSV, or Server-Sent Events) out. Script users: see
