@@ -233,6 +233,29 @@ async function tunings() {
   await waitForStatus(interrupted.id, ['cancelled']);
 }
 
+/** A server with one event stream allowed: the second stream is 503. */
+async function limits() {
+  const main = server;
+  server = await startServer(exe, ['--token', TOKEN, '--max-streams', '1']);
+  try {
+    const long = (await write('POST', '/api/tunings', 202, { controller: 'tlc', scenarios: ['paper-case1'], max_evals: 100000 })).json;
+    await waitForStatus(long.id, ['running']);
+    const first = request(server.port, 'GET', `/api/tunings/${long.id}/events`);
+    let refused = null;
+    for (let i = 0; i < 100 && (!refused || refused.status !== 503); i++) {
+      await new Promise((r) => setTimeout(r, 50));
+      refused = await request(server.port, 'GET', `/api/tunings/${long.id}/events`, { timeoutMs: 2000 }).catch(() => null);
+    }
+    if (refused) record('GET', `/api/tunings/${long.id}/events`, 503, refused);
+    else violations.push('a second event stream was never refused');
+    await write('POST', `/api/tunings/${long.id}/cancel`, 202);
+    record('GET', `/api/tunings/${long.id}/events`, 200, await first);
+  } finally {
+    await server.stop();
+    server = main;
+  }
+}
+
 async function main() {
   server = await startServer(exe, ['--token', TOKEN, '--body-limit', '1048576']);
   const folder = server.folder;
@@ -242,6 +265,7 @@ async function main() {
     await runs();
     await comparisons();
     await tunings();
+    await limits();
     await call('GET', '/metrics', 200);  // with every route's counters in it
   } finally {
     await server.stop(false);
