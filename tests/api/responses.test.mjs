@@ -6,7 +6,7 @@
 // Prints the number of validated responses and events; fails on any violation.
 // Usage: node responses.test.mjs PATH/TO/vesseltune PATH/TO/docs/openapi.yaml
 import { Contract } from './contract.mjs';
-import { rawRequest, request, startServer } from './serve.mjs';
+import { openStream, rawRequest, request, startServer } from './serve.mjs';
 
 const [exe, openapi] = process.argv.slice(2);
 const contract = new Contract(openapi);
@@ -240,16 +240,11 @@ async function limits() {
   try {
     const long = (await write('POST', '/api/tunings', 202, { controller: 'tlc', scenarios: ['paper-case1'], max_evals: 100000 })).json;
     await waitForStatus(long.id, ['running']);
-    const first = request(server.port, 'GET', `/api/tunings/${long.id}/events`);
-    let refused = null;
-    for (let i = 0; i < 100 && (!refused || refused.status !== 503); i++) {
-      await new Promise((r) => setTimeout(r, 50));
-      refused = await request(server.port, 'GET', `/api/tunings/${long.id}/events`, { timeoutMs: 2000 }).catch(() => null);
-    }
-    if (refused) record('GET', `/api/tunings/${long.id}/events`, 503, refused);
-    else violations.push('a second event stream was never refused');
+    const first = await openStream(server.port, `/api/tunings/${long.id}/events`);  // holds the one slot
+    if (first.status !== 200) violations.push(`the first event stream answered ${first.status}`);
+    await call('GET', `/api/tunings/${long.id}/events`, 503);
     await write('POST', `/api/tunings/${long.id}/cancel`, 202);
-    record('GET', `/api/tunings/${long.id}/events`, 200, await first);
+    record('GET', `/api/tunings/${long.id}/events`, 200, await first.done);
   } finally {
     await server.stop();
     server = main;

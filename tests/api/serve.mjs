@@ -81,3 +81,22 @@ export function rawRequest(port, bytes) {
     });
   });
 }
+
+/**
+ * A GET whose answer is followed as it streams: resolves once the status and
+ * headers are in, with `done`, a promise of the whole answer when it ends.
+ */
+export function openStream(port, pathAndQuery) {
+  return new Promise((resolve, reject) => {
+    const req = http.get({ host: '127.0.0.1', port, path: pathAndQuery, headers: { Connection: 'close' } }, (res) => {
+      let data = '';
+      res.setEncoding('utf8');
+      const done = new Promise((end) => {
+        res.on('data', (c) => { data += c; });
+        res.on('end', () => end({ status: res.statusCode, headers: res.headers, body: data }));
+      });
+      resolve({ status: res.statusCode, done });
+    });
+    req.on('error', reject);
+  });
+}
