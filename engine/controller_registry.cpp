@@ -6,6 +6,7 @@
 #include "controllers/open_loop.h"
 #include "controllers/pid.h"
 #include "tlc/tlc_controller.h"
+#include "tlc/tuning_rules.h"
 
 namespace vt {
 
@@ -13,19 +14,21 @@ const std::vector<ControllerInfo>& Controllers() {
   static const std::vector<ControllerInfo> table = {
       {"tlc", "The paper's robust adaptive TLC: NTD, kinematic/kinetic TLC, ESO, MLP NN, robust term, anti-saturation",
        TlcController::Schema(), [](const GainContext& c) { return TlcController::Schema(c); },
-       [](const ParamValues& p, const ControllerConfig&) { return std::make_unique<TlcController>(p); }},
+       [](const ParamValues& p, const ControllerConfig&) { return std::make_unique<TlcController>(p); },
+       tlc::TuningRules()},
       {"pid", "PID per body axis with clamping anti-windup", PidController::Schema(),
        [](const GainContext& c) { return PidController::Schema(c); },
-       [](const ParamValues& p, const ControllerConfig&) { return std::make_unique<PidController>(p); }},
+       [](const ParamValues& p, const ControllerConfig&) { return std::make_unique<PidController>(p); }, {}},
       {"open_loop", "Given tau(t): constant or a linearly interpolated table", OpenLoopController::Schema(),
        [](const GainContext&) { return OpenLoopController::Schema(); },
        [](const ParamValues& p, const ControllerConfig& c) {
          return std::make_unique<OpenLoopController>(p, c.tau_table);
-       }},
+       },
+       {}},
       {"backstepping", "Vector backstepping with integral action (paper ref. [46] kind)", BacksteppingController::Schema(),
-       [](const GainContext& c) { return BacksteppingController::Schema(c); }, [](const ParamValues& p, const ControllerConfig&) { return std::make_unique<BacksteppingController>(p); }},
+       [](const GainContext& c) { return BacksteppingController::Schema(c); }, [](const ParamValues& p, const ControllerConfig&) { return std::make_unique<BacksteppingController>(p); }, {}},
       {"adsmc", "Adaptive dynamic-surface sliding mode (paper ref. [47] kind)", AdsmcController::Schema(),
-       [](const GainContext& c) { return AdsmcController::Schema(c); }, [](const ParamValues& p, const ControllerConfig&) { return std::make_unique<AdsmcController>(p); }},
+       [](const GainContext& c) { return AdsmcController::Schema(c); }, [](const ParamValues& p, const ControllerConfig&) { return std::make_unique<AdsmcController>(p); }, {}},
   };
   return table;
 }

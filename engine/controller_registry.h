@@ -19,6 +19,8 @@ struct ControllerInfo {
   std::function<ParamSchema(const GainContext&)> schema_for;
   /// Builds a controller from validated values and the raw config (for tables).
   std::function<std::unique_ptr<Controller>(const ParamValues&, const ControllerConfig&)> make;
+  /// The rules over its parameters a tuning spec may name (tlc: kinetic_bandwidth_ratio).
+  std::vector<RatioRule> ratio_rules;
 };
 
 const std::vector<ControllerInfo>& Controllers();

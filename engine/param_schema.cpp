@@ -31,4 +31,6 @@ double ParamValues::Get(const std::string& name) const {
   return it->second;
 }
 
+std::string AxisParamName(const std::string& stem, int axis) { return stem + std::to_string(axis + 1); }
+
 }  // namespace vt

@@ -4,6 +4,7 @@
 /// search by default. Switches (ablation) are 0/1 parameters with tunable=false.
 #include <map>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace vt {
@@ -20,6 +21,16 @@ struct ParamSpec {
 };
 
 using ParamSchema = std::vector<ParamSpec>;
+
+/// A rule a controller names over its own parameters, which a tuning spec asks
+/// for by name ("kinetic_bandwidth_ratio>=3"): numerator / denominator of
+/// every pair at least (or at most) the bound the spec gives. The controller
+/// knows its rules; the tuner applies any of them without knowing the controller.
+struct RatioRule {
+  std::string name;
+  std::string summary;
+  std::vector<std::pair<std::string, std::string>> pairs;  ///< (numerator, denominator)
+};
 
 /// Parameter values after validation against a schema: every schema name is present.
 class ParamValues {
@@ -38,5 +49,10 @@ class ParamValues {
 };
 
 const ParamSpec* FindParam(const ParamSchema& schema, const std::string& name);
+
+/// The name of a per-axis parameter: the stem and the axis number, axis 0, 1,
+/// 2 (x / surge, y / sway, psi / yaw) ending in 1, 2, 3 ("kp_", 0 -> "kp_1").
+/// Every per-axis name of every controller is built here.
+std::string AxisParamName(const std::string& stem, int axis);
 
 }  // namespace vt

@@ -6,7 +6,6 @@
 
 #include "engine/config_error.h"
 #include "engine/controller_registry.h"
-#include "engine/tlc/tuning_rules.h"
 
 namespace vt {
 namespace {
@@ -81,7 +80,7 @@ double SearchSpace::Violation(const ParamMap& params) const {
 
 bool SearchSpace::Project(ParamMap& params) const {
   // Alternating projections: exact in one pass when each parameter is in one
-  // constraint (the tlc pairs); a few passes settle shared parameters.
+  // constraint (a rule's pairs); a few passes settle shared parameters.
   for (int pass = 0; pass < 20 && Violation(params) > kFeasibleTolerance; ++pass) {
     for (size_t i = 0; i < constraints_.size(); ++i) {
       const double deficit = ConstraintValue(i, params);
@@ -106,7 +105,7 @@ bool SearchSpace::Project(ParamMap& params) const {
 }
 
 std::vector<RatioConstraint> ParseConstraint(const std::string& text, const ParamSchema& schema,
-                                             const std::string& field) {
+                                             const std::vector<RatioRule>& rules, const std::string& field) {
   size_t op = text.find(">=");
   bool at_least = true;
   if (op == std::string::npos) {
@@ -114,7 +113,7 @@ std::vector<RatioConstraint> ParseConstraint(const std::string& text, const Para
     at_least = false;
   }
   if (op == std::string::npos)
-    throw ConfigError(field, "expected 'A/B>=r', 'A/B<=r' or 'kinetic_bandwidth_ratio>=r', got '" + text + "'");
+    throw ConfigError(field, "expected 'A/B>=r', 'A/B<=r' or 'RULE>=r' (a rule of the controller), got '" + text + "'");
   const std::string left = Trim(text.substr(0, op)), right = Trim(text.substr(op + 2));
   double bound = 0.0;
   try {
@@ -127,19 +126,21 @@ std::vector<RatioConstraint> ParseConstraint(const std::string& text, const Para
   if (!std::isfinite(bound) || bound <= 0.0) throw ConfigError(field, "the ratio bound must be a finite number > 0");
 
   std::vector<std::pair<std::string, std::string>> pairs;
-  if (left == "kinetic_bandwidth_ratio") {
-    // Paper section V.A: kinetic loop bandwidth omega_2j at least 3 x kinematic omega_1j.
-    for (const tlc::BandwidthPair& pair : tlc::kBandwidthPairs) {
-      if (FindParam(schema, pair.kinetic) != nullptr && FindParam(schema, pair.kinematic) != nullptr) {
-        pairs.emplace_back(pair.kinetic, pair.kinematic);
-      }
+  const auto rule = std::find_if(rules.begin(), rules.end(), [&](const RatioRule& r) { return r.name == left; });
+  if (rule != rules.end()) {
+    // A rule of the controller's: every pair the schema has (a schema for
+    // fewer axes has fewer pairs).
+    for (const auto& [num, den] : rule->pairs) {
+      if (FindParam(schema, num) != nullptr && FindParam(schema, den) != nullptr) pairs.emplace_back(num, den);
     }
-    if (pairs.empty())
-      throw ConfigError(field, "this controller has no kinetic/kinematic bandwidth pairs (omega_2j, omega_1j)");
+    if (pairs.empty()) throw ConfigError(field, "the rule '" + left + "' names no parameter of this schema");
   } else {
     const auto slash = left.find('/');
-    if (slash == std::string::npos)
-      throw ConfigError(field, "unknown rule '" + left + "' (a ratio 'A/B' or kinetic_bandwidth_ratio)");
+    if (slash == std::string::npos) {
+      std::string known;
+      for (const RatioRule& r : rules) known += " or " + r.name;
+      throw ConfigError(field, "unknown rule '" + left + "' (a ratio 'A/B'" + known + ")");
+    }
     pairs.emplace_back(Trim(left.substr(0, slash)), Trim(left.substr(slash + 1)));
   }
   std::vector<RatioConstraint> out;
@@ -153,7 +154,7 @@ std::vector<RatioConstraint> ParseConstraint(const std::string& text, const Para
   return out;
 }
 
-SearchSpace BuildSearchSpace(const TuningSpec& spec, const ParamSchema& schema) {
+SearchSpace BuildSearchSpace(const TuningSpec& spec, const ParamSchema& schema, const std::vector<RatioRule>& rules) {
   ParamMap base;
   for (const ParamSpec& p : schema) base[p.name] = p.default_value;
   for (const auto& [name, value] : spec.fixed) {
@@ -193,7 +194,7 @@ SearchSpace BuildSearchSpace(const TuningSpec& spec, const ParamSchema& schema) 
   std::vector<RatioConstraint> constraints;
   for (size_t i = 0; i < spec.constraints.size(); ++i) {
     const std::string f = "constraints[" + std::to_string(i) + "]";
-    for (RatioConstraint& c : ParseConstraint(spec.constraints[i], schema, f)) {
+    for (RatioConstraint& c : ParseConstraint(spec.constraints[i], schema, rules, f)) {
       for (const std::string& name : {c.numerator, c.denominator}) {
         const auto d = std::find_if(dims.begin(), dims.end(), [&](const SearchDimension& x) { return x.name == name; });
         const double low = d != dims.end() ? d->min : base[name];

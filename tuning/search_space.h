@@ -4,8 +4,10 @@
 /// 2.7.1 ignores force_stop when a lower bound equals its upper bound).
 ///   linear:  p = min + u (max - min)
 ///   log:     p = exp(log min + u (log max - log min))   (gains spanning decades)
-/// Ratio constraints p_a / p_b >= r (or <= r) are the paper's tuning rule of
-/// section V.A (kinetic bandwidth at least 3 x kinematic), written generically.
+/// Ratio constraints p_a / p_b >= r (or <= r): written out, or a rule a
+/// controller names in its registry entry (kinetic_bandwidth_ratio, the paper's
+/// tuning rule of section V.A), which the tuner applies without knowing the
+/// controller.
 #include <map>
 #include <string>
 #include <vector>
@@ -36,6 +38,7 @@ using ParamMap = std::map<std::string, double>;
 class SearchSpace {
  public:
   /// `base` holds every parameter of the schema (defaults, then fixed values).
+  SearchSpace() = default;
   SearchSpace(std::vector<SearchDimension> dims, ParamMap base, std::vector<RatioConstraint> constraints);
 
   size_t size() const { return dims_.size(); }
@@ -68,14 +71,16 @@ class SearchSpace {
   std::vector<RatioConstraint> constraints_;
 };
 
-/// Builds the space from a validated spec and the controller's schema; throws
-/// ConfigError naming "parameters[2].min", "fixed.omega_11", "constraints[0]"...
-SearchSpace BuildSearchSpace(const TuningSpec& spec, const ParamSchema& schema);
+/// Builds the space from a validated spec, the controller's schema and its
+/// named rules; throws ConfigError naming "parameters[2].min",
+/// "fixed.omega_11", "constraints[0]"...
+SearchSpace BuildSearchSpace(const TuningSpec& spec, const ParamSchema& schema,
+                             const std::vector<RatioRule>& rules = {});
 
-/// Parses one constraint: "A/B>=r", "A/B<=r" or a named rule
-/// ("kinetic_bandwidth_ratio>=r" = omega_2j / omega_1j >= r for each axis j
-/// whose pair exists in the schema).
+/// Parses one constraint: "A/B>=r", "A/B<=r" or one of the controller's rules
+/// by name ("kinetic_bandwidth_ratio>=r": one ratio per pair of the rule whose
+/// parameters the schema has).
 std::vector<RatioConstraint> ParseConstraint(const std::string& text, const ParamSchema& schema,
-                                             const std::string& field);
+                                             const std::vector<RatioRule>& rules, const std::string& field);
 
 }  // namespace vt

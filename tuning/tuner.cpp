@@ -486,22 +486,23 @@ class TuningRun final : public GenerationEvaluator {
 
 }  // namespace
 
-TuningProblem ResolveTuningProblem(const TuningSpec& spec) {
+ResolvedTuning ResolveTuning(TuningSpec spec) {
   ValidateTuningSpec(spec);
   // Start point and bounds from the defaults derived for the first scenario's vessel and reference
   // (an ensemble's base when the spec has ensembles only).
   const ControllerInfo& info = FindController(spec.controller);
   const Scenario& first = spec.scenarios.empty() ? spec.ensembles.front().base : spec.scenarios.front();
-  return TuningProblem{BuildSearchSpace(spec, info.schema_for(GainContextFor(first))),
-                       spec.algorithm,
-                       spec.local_refine,
-                       spec.max_evals,
-                       spec.max_seconds,
-                       spec.seed,
-                       spec.keep_runs,
-                       spec.fixed,
-                       spec.objectives.size(),
-                       spec.threads};
+  TuningProblem problem{BuildSearchSpace(spec, info.schema_for(GainContextFor(first)), info.ratio_rules),
+                        spec.algorithm,
+                        spec.local_refine,
+                        spec.max_evals,
+                        spec.max_seconds,
+                        spec.seed,
+                        spec.keep_runs,
+                        spec.fixed,
+                        spec.objectives.size(),
+                        spec.threads};
+  return ResolvedTuning{std::move(spec), std::move(problem)};
 }
 
 TuningResult Tune(const TuningProblem& problem, Objective& objective, const TuneControl& control) {
@@ -550,7 +551,12 @@ std::vector<EnsembleReport> ReportEnsembles(const TuningSpec& spec, const Tuning
 }  // namespace
 
 TuningResult RunTuning(const TuningSpec& spec, const TuneControl& control) {
-  const TuningProblem problem = ResolveTuningProblem(spec);
+  return RunTuning(ResolveTuning(spec), control);
+}
+
+TuningResult RunTuning(const ResolvedTuning& tuning, const TuneControl& control) {
+  const TuningSpec& spec = tuning.spec;
+  const TuningProblem& problem = tuning.problem;
   SimulationObjective objective(spec.controller, spec.scenarios, spec.objective, spec.threads, spec.objectives,
                                 spec.ensembles);
   TuningResult result = Tune(problem, objective, control);

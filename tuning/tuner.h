@@ -74,8 +74,17 @@ struct ParetoPoint {
   std::vector<double> objectives;
 };
 
-/// ValidateTuningSpec + BuildSearchSpace; throws ConfigError naming the field.
-TuningProblem ResolveTuningProblem(const TuningSpec& spec);
+/// A spec checked once and turned into its problem: what a tuning job carries
+/// from the request that made it to the thread that runs it, so nothing is
+/// validated or resolved twice. Made by ResolveTuning.
+struct ResolvedTuning {
+  TuningSpec spec;
+  TuningProblem problem;
+};
+
+/// ValidateTuningSpec + BuildSearchSpace (with the controller's named rules);
+/// throws ConfigError naming the field.
+ResolvedTuning ResolveTuning(TuningSpec spec);
 
 struct TuneControl {
   TuningSink* sink{nullptr};
@@ -105,8 +114,10 @@ struct TuningResult {
 /// evaluations already reported to the sink stay valid for a resume).
 TuningResult Tune(const TuningProblem& problem, Objective& objective, const TuneControl& control = {});
 
-/// Resolve + SimulationObjective on spec.threads threads + Tune, then the
-/// ensemble reports (the held-out ensembles simulated unless cancelled).
+/// SimulationObjective on spec.threads threads + Tune, then the ensemble
+/// reports (the held-out ensembles simulated unless cancelled).
+TuningResult RunTuning(const ResolvedTuning& tuning, const TuneControl& control = {});
+/// ResolveTuning + the above (the tests' and benchmarks' one call).
 TuningResult RunTuning(const TuningSpec& spec, const TuneControl& control = {});
 
 }  // namespace vt

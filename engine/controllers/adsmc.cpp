@@ -25,19 +25,18 @@ ParamSchema AdsmcController::Schema(const GainContext& ctx) {
   const double m[3] = {model.m11, model.m22, model.m33};
   ParamSchema s;
   for (int j = 0; j < 3; ++j) {
-    const std::string n = std::to_string(j + 1);
     const std::string a = axis[j];
     // First-order position loop at the kinematic bandwidth, velocity loop at the kinetic one.
-    s.push_back({"k1_" + n, b.w1[j], 1e-3, 50.0, "1/s", "position-error gain K1 (kinematic loop), " + a, true,
+    s.push_back({AxisParamName("k1_", j), b.w1[j], 1e-3, 50.0, "1/s", "position-error gain K1 (kinematic loop), " + a, true,
                  true});
-    s.push_back({"k2_" + n, b.w2[j], 1e-3, 100.0, "1/s", "sliding-surface gain K2 (kinetic loop), " + a, true,
+    s.push_back({AxisParamName("k2_", j), b.w2[j], 1e-3, 100.0, "1/s", "sliding-surface gain K2 (kinetic loop), " + a, true,
                  true});
     const double f = ctx.force_scale(j), k_max = Scaled(10.0, f);
-    s.push_back({"gamma_" + n, Scaled(100.0, f), 0.0, Scaled(1e4, f), std::string(unit_g[j]),
+    s.push_back({AxisParamName("gamma_", j), Scaled(100.0, f), 0.0, Scaled(1e4, f), std::string(unit_g[j]),
                  "adaptation rate of the switching gain, k_hat_dot = gamma |s|, " + a, true, false});
-    s.push_back({"k0_" + n, 0.0, 0.0, Scaled(100.0, f), unit_k[j], "initial switching gain k_hat(0), " + a, false, false});
-    s.push_back({"kmax_" + n, k_max, 0.0, Scaled(1e3, f), unit_k[j], "upper bound of the switching gain, " + a, true, false});
-    s.push_back({"phi_" + n, k_max * ctx.h / m[j], 1e-4, 10.0, unit_s[j], "boundary-layer width of sat(s / phi), " + a, true,
+    s.push_back({AxisParamName("k0_", j), 0.0, 0.0, Scaled(100.0, f), unit_k[j], "initial switching gain k_hat(0), " + a, false, false});
+    s.push_back({AxisParamName("kmax_", j), k_max, 0.0, Scaled(1e3, f), unit_k[j], "upper bound of the switching gain, " + a, true, false});
+    s.push_back({AxisParamName("phi_", j), k_max * ctx.h / m[j], 1e-4, 10.0, unit_s[j], "boundary-layer width of sat(s / phi), " + a, true,
                  true});
   }
   s.push_back({"t_f", 1.0 / b.k_pd, 1e-3, 10.0, "s",
@@ -47,13 +46,12 @@ ParamSchema AdsmcController::Schema(const GainContext& ctx) {
 
 AdsmcController::AdsmcController(const ParamValues& params) {
   for (int j = 0; j < 3; ++j) {
-    const std::string n = std::to_string(j + 1);
-    k1_(j) = params.Get("k1_" + n);
-    k2_(j) = params.Get("k2_" + n);
-    gamma_(j) = params.Get("gamma_" + n);
-    k0_(j) = params.Get("k0_" + n);
-    k_max_(j) = params.Get("kmax_" + n);
-    phi_(j) = params.Get("phi_" + n);
+    k1_(j) = params.Get(AxisParamName("k1_", j));
+    k2_(j) = params.Get(AxisParamName("k2_", j));
+    gamma_(j) = params.Get(AxisParamName("gamma_", j));
+    k0_(j) = params.Get(AxisParamName("k0_", j));
+    k_max_(j) = params.Get(AxisParamName("kmax_", j));
+    phi_(j) = params.Get(AxisParamName("phi_", j));
   }
   t_f_ = params.Get("t_f");
 }

@@ -22,15 +22,14 @@ ParamSchema BacksteppingController::Schema(const GainContext& ctx) {
   const char* axis[3] = {"x / surge", "y / sway", "psi / yaw"};
   ParamSchema s;
   for (int j = 0; j < 3; ++j) {
-    const std::string n = std::to_string(j + 1);
     const std::string a = axis[j];
     // Kinematic loop z0'' + K1 z0' + KI z0 = 0 gets tlc's s^2 + 2 xi1 w1 s + w1^2.
-    s.push_back({"k1_" + n, 2.0 * b.xi1[j] * b.w1[j], 1e-3, 50.0, "1/s",
+    s.push_back({AxisParamName("k1_", j), 2.0 * b.xi1[j] * b.w1[j], 1e-3, 50.0, "1/s",
                  "position-error gain K1 (kinematic loop), " + a, true, true});
-    s.push_back({"ki_" + n, b.w1[j] * b.w1[j], 0.0, 100.0, "1/s^2",
+    s.push_back({AxisParamName("ki_", j), b.w1[j] * b.w1[j], 0.0, 100.0, "1/s^2",
                  "integral gain KI on the body-frame position error, " + a, true, false});
     // Velocity-error loop z2' = -K2 z2 gets tlc's kinetic bandwidth w2.
-    s.push_back({"k2_" + n, b.w2[j], 1e-3, 100.0, "1/s", "velocity-error gain K2 (kinetic loop), " + a, true,
+    s.push_back({AxisParamName("k2_", j), b.w2[j], 1e-3, 100.0, "1/s", "velocity-error gain K2 (kinetic loop), " + a, true,
                  true});
   }
   s.push_back({"anti_windup", 1.0, 0.0, 1.0, "switch",
@@ -40,10 +39,9 @@ ParamSchema BacksteppingController::Schema(const GainContext& ctx) {
 
 BacksteppingController::BacksteppingController(const ParamValues& params) {
   for (int j = 0; j < 3; ++j) {
-    const std::string n = std::to_string(j + 1);
-    k1_(j) = params.Get("k1_" + n);
-    ki_(j) = params.Get("ki_" + n);
-    k2_(j) = params.Get("k2_" + n);
+    k1_(j) = params.Get(AxisParamName("k1_", j));
+    ki_(j) = params.Get(AxisParamName("ki_", j));
+    k2_(j) = params.Get(AxisParamName("k2_", j));
   }
   anti_windup_ = params.Flag("anti_windup");
 }

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "../tlc/param_names.h"
 #include "../tlc/tlc_controller.h"
 
 namespace vt {
@@ -43,11 +44,10 @@ const StudyBandwidths& TlcDefaultBandwidths() {
     const ParamValues tlc = ParamValues::Resolve(TlcController::Schema(), {});
     StudyBandwidths out{};
     for (int j = 0; j < 3; ++j) {
-      const std::string n = std::to_string(j + 1);
-      out.xi1[j] = tlc.Get("xi_1" + n);
-      out.w1[j] = tlc.Get("omega_1" + n);
-      out.xi2[j] = tlc.Get("xi_2" + n);
-      out.w2[j] = tlc.Get("omega_2" + n);
+      out.xi1[j] = tlc.Get(tlc::KinematicDamping(j));
+      out.w1[j] = tlc.Get(tlc::KinematicBandwidth(j));
+      out.xi2[j] = tlc.Get(tlc::KineticDamping(j));
+      out.w2[j] = tlc.Get(tlc::KineticBandwidth(j));
     }
     out.k_pd = tlc.Get("k_pd");
     return out;

@@ -39,23 +39,21 @@ ParamSchema PidController::Schema(const GainContext& ctx) {
   const char* unit_d[3] = {"N s/m", "N s/m", "N m s/rad"};
   ParamSchema s;
   for (int j = 0; j < 3; ++j) {
-    const std::string n = std::to_string(j + 1);
     const double w1 = b.w1[j], xi2 = b.xi2[j], w2 = b.w2[j];
     // Bounds grow with the mass: 1e4 for CyberShip II's masses or lighter.
     const double hi = Scaled(1e4, std::max(1.0, m[j] / m_study[j]));
-    s.push_back({"kp_" + n, Kp(m[j], w1, xi2, w2), 0.0, hi, unit_p[j], std::string("proportional gain, ") + axis[j], true, false});
-    s.push_back({"ki_" + n, Ki(m[j], w1, w2), 0.0, hi, unit_i[j], std::string("integral gain, ") + axis[j], true, false});
-    s.push_back({"kd_" + n, std::max(0.0, Kd(m[j], d[j], w1, xi2, w2)), 0.0, hi, unit_d[j], std::string("derivative gain, ") + axis[j], true, false});
+    s.push_back({AxisParamName("kp_", j), Kp(m[j], w1, xi2, w2), 0.0, hi, unit_p[j], std::string("proportional gain, ") + axis[j], true, false});
+    s.push_back({AxisParamName("ki_", j), Ki(m[j], w1, w2), 0.0, hi, unit_i[j], std::string("integral gain, ") + axis[j], true, false});
+    s.push_back({AxisParamName("kd_", j), std::max(0.0, Kd(m[j], d[j], w1, xi2, w2)), 0.0, hi, unit_d[j], std::string("derivative gain, ") + axis[j], true, false});
   }
   return s;
 }
 
 PidController::PidController(const ParamValues& params) {
   for (int j = 0; j < 3; ++j) {
-    const std::string n = std::to_string(j + 1);
-    kp_(j) = params.Get("kp_" + n);
-    ki_(j) = params.Get("ki_" + n);
-    kd_(j) = params.Get("kd_" + n);
+    kp_(j) = params.Get(AxisParamName("kp_", j));
+    ki_(j) = params.Get(AxisParamName("ki_", j));
+    kd_(j) = params.Get(AxisParamName("kd_", j));
   }
 }
 

@@ -6,6 +6,7 @@
 
 #include "../config_error.h"
 #include "lyapunov.h"
+#include "param_names.h"
 
 namespace vt {
 namespace {
@@ -65,22 +66,22 @@ ParamSchema TlcController::Schema(const GainContext& ctx) {
   ParamSchema s;
   for (int j = 0; j < 3; ++j) {
     const std::string n = std::to_string(j + 1), a = kAxisKinematic[j];
-    s.push_back(Gain("omega_1" + n, Scaled(kOmega1[j], f), 0.01, 10.0, "rad/s",
+    s.push_back(Gain(tlc::KinematicBandwidth(j), Scaled(kOmega1[j], f), 0.01, 10.0, "rad/s",
                      "kinematic loop bandwidth w_1" + n + " (" + a + "), eq. (24)", true));
   }
   for (int j = 0; j < 3; ++j) {
     const std::string n = std::to_string(j + 1), a = kAxisKinematic[j];
-    s.push_back(Gain("xi_1" + n, kXi1, 0.1, 3.0, "", "kinematic loop damping xi_1" + n + " (" + a + "), eq. (24)",
+    s.push_back(Gain(tlc::KinematicDamping(j), kXi1, 0.1, 3.0, "", "kinematic loop damping xi_1" + n + " (" + a + "), eq. (24)",
                      false));
   }
   for (int j = 0; j < 3; ++j) {
     const std::string n = std::to_string(j + 1), a = kAxisKinetic[j];
-    s.push_back(Gain("omega_2" + n, Scaled(kOmega2[j], f), 0.03, 50.0, "rad/s",
-                     "kinetic loop bandwidth w_2" + n + " (" + a + "), eq. (33); rule: >= 3 omega_1" + n, true));
+    s.push_back(Gain(tlc::KineticBandwidth(j), Scaled(kOmega2[j], f), 0.03, 50.0, "rad/s",
+                     "kinetic loop bandwidth w_2" + n + " (" + a + "), eq. (33); rule: >= 3 " + tlc::KinematicBandwidth(j), true));
   }
   for (int j = 0; j < 3; ++j) {
     const std::string n = std::to_string(j + 1), a = kAxisKinetic[j];
-    s.push_back(Gain("xi_2" + n, kXi2, 0.1, 3.0, "", "kinetic loop damping xi_2" + n + " (" + a + "), eq. (33)",
+    s.push_back(Gain(tlc::KineticDamping(j), kXi2, 0.1, 3.0, "", "kinetic loop damping xi_2" + n + " (" + a + "), eq. (33)",
                      false));
   }
   s.push_back(Switch("anti_windup", 1,
@@ -128,11 +129,10 @@ TlcController::TlcController(const ParamValues& p) {
   const tlc::DampingRule rule =
       FlagOf(p, "damping_rule") ? tlc::DampingRule::kStandard : tlc::DampingRule::kAsPrinted;
   for (int j = 0; j < 3; ++j) {
-    const std::string n = std::to_string(j + 1);
-    kinematic_params_.omega(j) = p.Get("omega_1" + n);
-    kinematic_params_.xi(j) = p.Get("xi_1" + n);
-    kinetic_params_.omega(j) = p.Get("omega_2" + n);
-    kinetic_params_.xi(j) = p.Get("xi_2" + n);
+    kinematic_params_.omega(j) = p.Get(tlc::KinematicBandwidth(j));
+    kinematic_params_.xi(j) = p.Get(tlc::KinematicDamping(j));
+    kinetic_params_.omega(j) = p.Get(tlc::KineticBandwidth(j));
+    kinetic_params_.xi(j) = p.Get(tlc::KineticDamping(j));
   }
   kinematic_params_.rule = rule;
   kinetic_params_.rule = rule;

@@ -1,16 +1,14 @@
 #include "tuning_rules.h"
 
-#include <algorithm>
-#include <limits>
+#include "param_names.h"
 
 namespace vt::tlc {
 
-double MinBandwidthRatio(const ParamValues& values) {
-  double ratio = std::numeric_limits<double>::infinity();
-  for (const BandwidthPair& p : kBandwidthPairs) ratio = std::min(ratio, values.Get(p.kinetic) / values.Get(p.kinematic));
-  return ratio;
+std::vector<RatioRule> TuningRules() {
+  RatioRule bandwidth{"kinetic_bandwidth_ratio", "kinetic loop bandwidth omega_2j over kinematic omega_1j, per axis",
+                      {}};
+  for (int j = 0; j < kAxes; ++j) bandwidth.pairs.emplace_back(KineticBandwidth(j), KinematicBandwidth(j));
+  return {bandwidth};
 }
-
-bool SatisfiesTuningRules(const ParamValues& values) { return MinBandwidthRatio(values) >= kMinBandwidthRatio; }
 
 }  // namespace vt::tlc

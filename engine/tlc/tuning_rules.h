@@ -1,30 +1,19 @@
 #pragma once
-/// The paper's tuning rule of section V.A (1) as data the tuner can use: the
-/// kinetic loop's bandwidth must be at least three times the kinematic loop's,
-/// per axis (singular-perturbation time-scale separation):
-///   omega_2j >= 3 omega_1j,  j = 1 (x / surge), 2 (y / sway), 3 (psi / yaw).
-/// A constraint for NLopt: c_j(x) = 3 omega_1j - omega_2j <= 0.
-#include <array>
+/// The paper's tuning rule of section V.A (1) as a rule the tuner can apply:
+/// the kinetic loop's bandwidth must be a multiple of the kinematic loop's,
+/// per axis (singular-perturbation time-scale separation; the paper asks for 3):
+///   omega_2j >= r omega_1j,  j = 1 (x / surge), 2 (y / sway), 3 (psi / yaw).
+/// tlc's registry entry carries it as "kinetic_bandwidth_ratio".
+#include <vector>
 
 #include "../param_schema.h"
 
 namespace vt::tlc {
 
-struct BandwidthPair {
-  const char* kinetic;    ///< numerator: omega_2j
-  const char* kinematic;  ///< denominator: omega_1j
-};
-
+/// The ratio the paper asks for.
 inline constexpr double kMinBandwidthRatio = 3.0;
-inline constexpr std::array<BandwidthPair, 3> kBandwidthPairs{{
-    {"omega_21", "omega_11"},
-    {"omega_22", "omega_12"},
-    {"omega_23", "omega_13"},
-}};
 
-/// min_j omega_2j / omega_1j for the given values.
-double MinBandwidthRatio(const ParamValues& values);
-/// MinBandwidthRatio(values) >= kMinBandwidthRatio.
-bool SatisfiesTuningRules(const ParamValues& values);
+/// tlc's named rules: kinetic_bandwidth_ratio = omega_2j / omega_1j per axis.
+std::vector<RatioRule> TuningRules();
 
 }  // namespace vt::tlc

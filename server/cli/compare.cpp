@@ -85,7 +85,7 @@ int RunCompare(int argc, char** argv) {
   const std::vector<StudyRun> runs = RunStudy(jobs, options);
   if (args.Has("csv-dir")) WriteRunRecords(args.Get("csv-dir"), runs, "--csv-dir");
   std::optional<StoredStudy> stored;
-  if (database) stored = StoreStudy(*database, runs, "compare");
+  if (database) stored = StoreComparison(*database, runs, "compare", {"compare"});
 
   bool diverged = false;
   for (const StudyRun& r : runs) diverged = diverged || r.result.metrics.diverged;

@@ -47,8 +47,9 @@ std::vector<OptionSpec> TuneOptions() {
   };
 }
 
-/// The spec from --spec or the flags, with the flag overrides applied.
-TuningSpec SpecFromArgs(const Args& args) {
+/// The spec from --spec or the flags, with the flag overrides applied, checked
+/// and resolved (errors name the flag or the field).
+ResolvedTuning SpecFromArgs(const Args& args) {
   json j;
   if (args.Has("spec")) {
     for (const char* flag : {"controller", "scenario"}) {
@@ -71,7 +72,7 @@ TuningSpec SpecFromArgs(const Args& args) {
   }
   if (args.Has("algorithm")) j["algorithm"] = args.Get("algorithm");
   try {
-    return TuningSpecFromJson(j);
+    return ResolvedTuningFromJson(j);
   } catch (const ConfigError& e) {
     for (const auto& [flag, key] : numeric) {
       if (e.field() == key && args.Has(flag)) throw ConfigError("--" + flag, e.message());
@@ -132,7 +133,7 @@ int RunTune(int argc, char** argv) {
       if (args.Has(flag)) throw ConfigError(std::string("--") + flag, "not with --server: the server stores the job");
     }
     const RemoteServer server{args.Get("server"), TokenFromArgs(args)};
-    const TuningSpec spec = SpecFromArgs(args);  // validated here first: errors name the flag or field
+    const TuningSpec spec = SpecFromArgs(args).spec;  // validated here first: errors name the flag or field
     const RemoteTuningOutcome outcome = RunRemoteTuning(server, TuningSpecToJson(spec), args.Get("label", "cli"));
     return ReportRemoteOutcome(outcome, args.Has("json"),
                                has_threshold ? std::optional<double>(threshold) : std::nullopt);
@@ -158,20 +159,20 @@ int RunTune(int argc, char** argv) {
     json stored = json::parse(job.spec_json);
     if (args.Has("threads")) stored["threads"] = args.GetNumber("threads", 1.0);  // results do not depend on it
     try {
-      run.spec = TuningSpecFromJson(stored);
+      run.tuning = ResolvedTuningFromJson(stored);
     } catch (...) {
       database->SetJobStatus(run.id, db::JobStatus::kInterrupted);
       throw;
     }
   } else {
-    run.spec = SpecFromArgs(args);
+    run.tuning = SpecFromArgs(args);
     if (database) {
-      run.id = CreateTuningJob(*database, run.spec, args.Get("label", "cli"));
+      run.id = CreateTuningJob(*database, run.tuning.spec, args.Get("label", "cli"));
       std::fprintf(stderr, "tune: job %lld\n", static_cast<long long>(run.id));
     }
   }
 
-  ProgressLines progress(run.id, run.spec.max_evals);
+  ProgressLines progress(run.id, run.tuning.spec.max_evals);
   run.observer = &progress;
   run.stop = &g_interrupted;  // Ctrl-C / SIGTERM: interrupted, resumable
   signal(SIGINT, OnSignal);
@@ -180,7 +181,7 @@ int RunTune(int argc, char** argv) {
   const TuningJobOutcome outcome = RunTuningJob(database.get(), run);
   if (outcome.status == db::JobStatus::kFailed) throw std::runtime_error(outcome.error);
   const TuningResult& result = outcome.result;
-  const TuningSpec& spec = run.spec;
+  const TuningSpec& spec = run.tuning.spec;
   const int64_t job_id = run.id;
   const json out = TuningResultToJson(result, database ? json(job_id) : json());
   if (result.status == TuningStatus::kCancelled) {

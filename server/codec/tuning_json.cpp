@@ -176,9 +176,10 @@ TuningSpec TuningSpecFromJson(const json& j) {
       throw ConfigError(key, "unknown field");
     }
   }
-  ResolveTuningProblem(spec);
   return spec;
 }
+
+ResolvedTuning ResolvedTuningFromJson(const json& j) { return ResolveTuning(TuningSpecFromJson(j)); }
 
 json TuningSpecToJson(const TuningSpec& spec) {
   json scenarios = json::array();

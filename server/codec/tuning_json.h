@@ -13,8 +13,12 @@
 
 namespace vt {
 
-/// Parses and validates (ResolveTuningProblem): a spec that parses will run.
+/// Parses the JSON (types, ranges, known fields); what the spec means as a
+/// whole (its controller, parameters, constraints) is checked once, by
+/// ResolveTuning, which its caller runs next.
 TuningSpec TuningSpecFromJson(const json& j);
+/// TuningSpecFromJson + ResolveTuning: a spec that parses here will run.
+ResolvedTuning ResolvedTuningFromJson(const json& j);
 /// The same shape back; built-in scenarios left unchanged are printed by name.
 json TuningSpecToJson(const TuningSpec& spec);
 

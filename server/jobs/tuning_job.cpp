@@ -33,14 +33,15 @@ class StoringSink final : public TuningSink {
   void OnBestRuns(const EvaluationRecord& best) override {
     if (!db_) return;
     ControllerConfig config;
-    config.name = run_.spec.controller;
+    const TuningSpec& spec = run_.tuning.spec;
+    config.name = spec.controller;
     config.params = best.params;
-    for (const auto& [name, value] : run_.spec.fixed) config.params[name] = value;
-    for (size_t i = 0; i < best.scenarios.size() && i < run_.spec.scenarios.size(); ++i) {
+    for (const auto& [name, value] : spec.fixed) config.params[name] = value;
+    for (size_t i = 0; i < best.scenarios.size() && i < spec.scenarios.size(); ++i) {
       SimResult result;
       result.record = best.scenarios[i].record;
       result.metrics = best.scenarios[i].metrics;
-      best_runs_.push_back(StoreSimulation(*db_, run_.spec.scenarios[i], config, result,
+      best_runs_.push_back(StoreSimulation(*db_, spec.scenarios[i], config, result,
                                            {"tuning", "tuning-job-" + std::to_string(run_.id)}, "tuning best"));
     }
   }
@@ -81,10 +82,10 @@ class EventObserver final : public TuningJobObserver {
   Job& job_;
 };
 
-void Submit(TuningJobs jobs, int64_t id, TuningSpec spec, bool resume) {
-  auto job = jobs.pool.Submit(id, "tuning", [jobs, id, spec = std::move(spec), resume](Job& j) {
+void Submit(TuningJobs jobs, int64_t id, ResolvedTuning tuning, bool resume) {
+  auto job = jobs.pool.Submit(id, "tuning", [jobs, id, tuning = std::move(tuning), resume](Job& j) {
     EventObserver observer(j);
-    TuningJobRun run{id, spec, resume, &j.stop_flag(), [&j] { return j.cancel_requested(); }, &observer};
+    TuningJobRun run{id, tuning, resume, &j.stop_flag(), [&j] { return j.cancel_requested(); }, &observer};
     RunTuningJob(&jobs.db.Get(), run);  // this worker thread's connection
   });
   if (!job) {
@@ -139,7 +140,7 @@ TuningJobOutcome RunTuningJob(db::Database* database, const TuningJobRun& run) {
   if (database) database->SetJobStatus(run.id, db::JobStatus::kRunning);  // records this process as the owner
 
   try {
-    out.result = RunTuning(run.spec, control);
+    out.result = RunTuning(run.tuning, control);
   } catch (const std::exception& e) {
     return finish(db::JobStatus::kFailed, e.what());
   }
@@ -152,11 +153,11 @@ TuningJobOutcome RunTuningJob(db::Database* database, const TuningJobRun& run) {
   return finish(stopped());
 }
 
-int64_t SubmitTuningJob(TuningJobs jobs, const TuningSpec& spec, const std::string& label) {
+int64_t SubmitTuningJob(TuningJobs jobs, const ResolvedTuning& tuning, const std::string& label) {
   db::Database& database = jobs.db.Get();
-  const int64_t id = CreateTuningJob(database, spec, label);
+  const int64_t id = CreateTuningJob(database, tuning.spec, label);
   try {
-    Submit(jobs, id, spec, false);
+    Submit(jobs, id, tuning, false);
   } catch (const JobError&) {
     database.DeleteJob(id);
     throw;
@@ -168,7 +169,7 @@ void ResumeTuningJob(TuningJobs jobs, int64_t job_id) {
   db::Database& database = jobs.db.Get();
   const db::JobRow job = ClaimTuningJobForResume(database, job_id);
   try {
-    Submit(jobs, job_id, TuningSpecFromJson(json::parse(job.spec_json)), true);
+    Submit(jobs, job_id, ResolvedTuningFromJson(json::parse(job.spec_json)), true);
   } catch (...) {
     database.SetJobStatus(job_id, db::JobStatus::kInterrupted);
     throw;

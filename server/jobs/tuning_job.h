@@ -39,7 +39,7 @@ class TuningJobObserver {
 
 struct TuningJobRun {
   int64_t id{0};
-  TuningSpec spec;
+  ResolvedTuning tuning;                         ///< checked once, by whoever made the job
   bool resume{false};                            ///< replay the stored evaluations first
   const std::atomic<bool>* stop{nullptr};        ///< polled between evaluations
   std::function<bool()> cancelled;               ///< true once stopped: the job ends cancelled, else interrupted
@@ -73,7 +73,7 @@ struct TuningJobs {
 
 /// Creates the job row and submits it to the pool; the job id. JobError
 /// kUnavailable when the pool's queue is full (nothing stays stored then).
-int64_t SubmitTuningJob(TuningJobs jobs, const TuningSpec& spec, const std::string& label);
+int64_t SubmitTuningJob(TuningJobs jobs, const ResolvedTuning& tuning, const std::string& label);
 /// Queues an interrupted job again (JobError kNotFound, kConflict unless
 /// interrupted, kUnavailable when the queue is full).
 void ResumeTuningJob(TuningJobs jobs, int64_t job_id);

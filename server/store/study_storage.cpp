@@ -5,21 +5,35 @@
 #include "db/sqlite.h"
 #include "server/codec/json_io.h"
 #include "server/store/run_storage.h"
+#include "server/study/comparison.h"
 
 namespace vt {
+namespace {
 
-StoredStudy StoreStudy(db::Database& database, const std::vector<StudyRun>& runs, const std::string& label) {
+StoredStudy StoreTogether(db::Database& database, const std::vector<StudyRun>& runs, const std::string& label,
+                          const std::vector<std::string>& tags, const json& spec) {
   StoredStudy out;
-  // The runs and their comparison are stored together or not at all.
+  // The simulations ran before: the write lock is held only for the writes.
   db::Transaction tx(database.connection());
-  json spec = json::array();
   for (const StudyRun& r : runs) {
-    out.run_ids.push_back(StoreSimulation(database, r.scenario, r.config, r.result, {label}, label));
-    spec.push_back({{"scenario", r.scenario.name}, {"controller", r.config.name}});
+    out.run_ids.push_back(StoreSimulation(database, r.scenario, r.config, r.result, tags, label));
   }
   out.comparison_id = database.InsertComparison(label, spec.dump(), out.run_ids);
   tx.Commit();
   return out;
+}
+
+}  // namespace
+
+StoredStudy StoreComparison(db::Database& database, const std::vector<StudyRun>& runs, const std::string& label,
+                            const std::vector<std::string>& tags) {
+  return StoreTogether(database, runs, label, tags, ComparisonSpecJson(runs));
+}
+
+StoredStudy StoreStudy(db::Database& database, const std::vector<StudyRun>& runs, const std::string& label) {
+  json spec = json::array();
+  for (const StudyRun& r : runs) spec.push_back({{"scenario", r.scenario.name}, {"controller", r.config.name}});
+  return StoreTogether(database, runs, label, {label}, spec);
 }
 
 void PrintStoredStudy(const StoredStudy& stored, const std::string& path) {

@@ -1,7 +1,8 @@
 #pragma once
-/// Stores what compare and reproduce ran: every run with its whole record (one
-/// transaction each, through StoreSimulation) and, for a set of runs, one
-/// comparison row naming them, so the dashboard can reopen it as it was.
+/// Stores what compare and reproduce ran: every run with its whole record and,
+/// for the set of runs, one comparison row naming them, so the dashboard can
+/// reopen it as it was. The runs and their comparison are one transaction: a
+/// failure halfway (the disk, a kill) leaves neither.
 #include <string>
 #include <vector>
 
@@ -15,6 +16,13 @@ struct StoredStudy {
   int64_t comparison_id{0};
 };
 
+/// A comparison of controllers on one scenario (`vesseltune compare --db`,
+/// POST /api/compare): its spec is ComparisonSpecJson(runs), every run tagged `tags`.
+StoredStudy StoreComparison(db::Database& database, const std::vector<StudyRun>& runs, const std::string& label,
+                            const std::vector<std::string>& tags);
+
+/// Runs on several scenarios (`vesseltune reproduce --db`): the spec lists
+/// [{"scenario", "controller"}...], every run tagged with the label.
 StoredStudy StoreStudy(db::Database& database, const std::vector<StudyRun>& runs, const std::string& label);
 
 /// "stored runs 1, 2, 3 (comparison 4) in PATH" on stdout.

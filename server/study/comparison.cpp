@@ -26,15 +26,21 @@ std::string Cell(double value, double ratio) {
   return buf;
 }
 
-std::vector<Axis3> Column(const std::vector<StudyRun>& runs, Axis3 Metrics::*field) {
-  std::vector<Axis3> out;
-  for (const StudyRun& r : runs) out.push_back(r.result.metrics.*field);
+std::vector<Metrics> MetricsOf(const std::vector<StudyRun>& runs) {
+  std::vector<Metrics> out;
+  for (const StudyRun& r : runs) out.push_back(r.result.metrics);
   return out;
 }
 
-std::vector<double> ItaeSums(const std::vector<StudyRun>& runs) {
+std::vector<Axis3> Column(const std::vector<Metrics>& metrics, Axis3 Metrics::*field) {
+  std::vector<Axis3> out;
+  for (const Metrics& m : metrics) out.push_back(m.*field);
+  return out;
+}
+
+std::vector<double> ItaeSums(const std::vector<Metrics>& metrics) {
   std::vector<double> out;
-  for (const StudyRun& r : runs) out.push_back(Sum(r.result.metrics.itae));
+  for (const Metrics& m : metrics) out.push_back(Sum(m.itae));
   return out;
 }
 
@@ -72,19 +78,24 @@ std::vector<Axis3> RatioToBest(const std::vector<Axis3>& values) {
   return out;
 }
 
-json ComparisonToJson(const std::vector<StudyRun>& runs) {
-  json order = json::array(), controllers = json::object();
-  std::vector<json> ratios(runs.size(), json::object());
+std::vector<json> RatiosToBestJson(const std::vector<Metrics>& metrics) {
+  std::vector<json> ratios(metrics.size(), json::object());
   for (const ComparedMetric& m : ComparedMetrics()) {
-    const std::vector<Axis3> r = RatioToBest(Column(runs, m.field));
-    for (size_t i = 0; i < runs.size(); ++i) {
+    const std::vector<Axis3> r = RatioToBest(Column(metrics, m.field));
+    for (size_t i = 0; i < metrics.size(); ++i) {
       ratios[i][m.key] = {RatioJson(r[i][0]), RatioJson(r[i][1]), RatioJson(r[i][2])};
     }
   }
-  const std::vector<double> sum_ratio = RatioToBest(ItaeSums(runs));
+  const std::vector<double> sum_ratio = RatioToBest(ItaeSums(metrics));
+  for (size_t i = 0; i < metrics.size(); ++i) ratios[i]["itae_sum"] = RatioJson(sum_ratio[i]);
+  return ratios;
+}
+
+json ComparisonToJson(const std::vector<StudyRun>& runs) {
+  json order = json::array(), controllers = json::object();
+  const std::vector<json> ratios = RatiosToBestJson(MetricsOf(runs));
   for (size_t i = 0; i < runs.size(); ++i) {
     const StudyRun& run = runs[i];
-    ratios[i]["itae_sum"] = RatioJson(sum_ratio[i]);
     json entry = SimulationSummaryToJson(run.scenario, run.config, run.result);
     entry["ratio_to_best"] = ratios[i];
     order.push_back(run.config.name);
@@ -95,6 +106,17 @@ json ComparisonToJson(const std::vector<StudyRun>& runs) {
           {"controllers", controllers}};
 }
 
+json ComparisonSpecJson(const std::vector<StudyRun>& runs) {
+  json names = json::array(), params = json::object();
+  for (const StudyRun& run : runs) {
+    names.push_back(run.config.name);
+    if (!run.config.params.empty()) params[run.config.name] = run.config.params;
+  }
+  return {{"scenario", runs.empty() ? std::string() : runs.front().scenario.name},
+          {"controllers", names},
+          {"params", params}};
+}
+
 std::string ComparisonTable(const std::vector<StudyRun>& runs) {
   std::string out;
   char line[256];
@@ -103,12 +125,13 @@ std::string ComparisonTable(const std::vector<StudyRun>& runs) {
                   with_sum ? "                 sum" : "");
     out += line;
   };
-  const std::vector<double> sums = ItaeSums(runs);
+  const std::vector<Metrics> metrics = MetricsOf(runs);
+  const std::vector<double> sums = ItaeSums(metrics);
   const std::vector<double> sum_ratio = RatioToBest(sums);
   for (const ComparedMetric& m : ComparedMetrics()) {
     const bool with_sum = m.field == &Metrics::itae;
     header(m.label, with_sum);
-    const std::vector<Axis3> values = Column(runs, m.field);
+    const std::vector<Axis3> values = Column(metrics, m.field);
     const std::vector<Axis3> ratio = RatioToBest(values);
     for (size_t i = 0; i < runs.size(); ++i) {
       std::snprintf(line, sizeof line, "  %-26s %s %s %s", runs[i].config.name.c_str(),

@@ -27,6 +27,15 @@ std::vector<double> RatioToBest(const std::vector<double>& values);
 
 double Sum(const Axis3& a);
 
+/// Per run, each compared metric's ratio to the best run's, plus the ITAE
+/// sum's: {key: [x, y, psi], ..., "itae_sum": r}; non-finite ratios are null.
+std::vector<json> RatiosToBestJson(const std::vector<Metrics>& metrics);
+
+/// What a stored comparison keeps as its spec: {"scenario": name,
+/// "controllers": [name...], "params": {name: {...}}} (only the controllers
+/// given parameters), the form POST /api/compare takes.
+json ComparisonSpecJson(const std::vector<StudyRun>& runs);
+
 /// {"scenario": name, "order": [controller...], "controllers": {name: {"params",
 /// "metrics", "ratio_to_best": {key: [x, y, psi], "itae_sum": r}}}}. Non-finite
 /// ratios are null.

@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <stdexcept>
 
+#include "engine/tlc/param_names.h"
 #include "server/study/comparison.h"
 
 namespace vt {
@@ -12,9 +13,9 @@ namespace {
 // Section V.A's rule kept: omega_2 = 4 omega_1 on every axis.
 std::map<std::string, double> Bandwidths(double omega1) {
   std::map<std::string, double> m;
-  for (const char *j : {"1", "2", "3"}) {
-    m[std::string("omega_1") + j] = omega1;
-    m[std::string("omega_2") + j] = 4.0 * omega1;
+  for (int j = 0; j < tlc::kAxes; ++j) {
+    m[tlc::KinematicBandwidth(j)] = omega1;
+    m[tlc::KineticBandwidth(j)] = 4.0 * omega1;
   }
   return m;
 }

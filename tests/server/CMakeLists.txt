@@ -1,8 +1,9 @@
-# The server's tests, one folder per layer of server/ (codec, study, jobs,
+# The server's tests, one folder per layer of server/ (codec, study, store, jobs,
 # http, cli), and the layering check on the real tree and on a planted
 # forbidden include.
 add_subdirectory(codec)
 add_subdirectory(study)
+add_subdirectory(store)
 add_subdirectory(http)
 add_subdirectory(cli)
 

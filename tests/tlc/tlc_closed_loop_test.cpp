@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <cstring>
+#include <limits>
 
 #include "engine/config_error.h"
 #include "engine/controller_registry.h"
@@ -157,16 +158,28 @@ TEST(TlcClosedLoop, TelemetryIsRecorded) {
   EXPECT_GT(omega_max, 0.0);
 }
 
+/// min over the pairs of tlc's kinetic_bandwidth_ratio rule (its registry entry) of omega_2j / omega_1j.
+double MinBandwidthRatio(const ParamValues& values) {
+  const std::vector<RatioRule>& rules = FindController("tlc").ratio_rules;
+  EXPECT_EQ(rules.size(), 1u);
+  EXPECT_EQ(rules.at(0).name, "kinetic_bandwidth_ratio");
+  EXPECT_EQ(rules.at(0).pairs.size(), 3u);
+  double ratio = std::numeric_limits<double>::infinity();
+  for (const auto& [kinetic, kinematic] : rules.at(0).pairs) {
+    EXPECT_EQ(kinetic.substr(0, 7), "omega_2");
+    EXPECT_EQ(kinematic.substr(0, 7), "omega_1");
+    ratio = std::min(ratio, values.Get(kinetic) / values.Get(kinematic));
+  }
+  return ratio;
+}
+
 TEST(TlcSchema, DefaultsObeyTheBandwidthRuleOfSectionVA) {
   const ParamValues defaults = ParamValues::Resolve(TlcController::Schema(), {});
-  EXPECT_TRUE(tlc::SatisfiesTuningRules(defaults));
-  EXPECT_DOUBLE_EQ(tlc::MinBandwidthRatio(defaults), 4.0);
-  for (const tlc::BandwidthPair& p : tlc::kBandwidthPairs) {
-    EXPECT_GE(defaults.Get(p.kinetic), tlc::kMinBandwidthRatio * defaults.Get(p.kinematic)) << p.kinetic;
-  }
+  EXPECT_GE(MinBandwidthRatio(defaults), tlc::kMinBandwidthRatio);
+  EXPECT_DOUBLE_EQ(MinBandwidthRatio(defaults), 4.0);
   const ParamValues slow = ParamValues::Resolve(TlcController::Schema(), {{"omega_22", 2.0}});
-  EXPECT_FALSE(tlc::SatisfiesTuningRules(slow));
-  EXPECT_DOUBLE_EQ(tlc::MinBandwidthRatio(slow), 2.0);
+  EXPECT_LT(MinBandwidthRatio(slow), tlc::kMinBandwidthRatio);
+  EXPECT_DOUBLE_EQ(MinBandwidthRatio(slow), 2.0);
 }
 
 TEST(TlcSchema, EveryParameterIsDocumentedWithBoundsAndLogScaleOnlyOnPositiveRanges) {

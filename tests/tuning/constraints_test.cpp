@@ -73,7 +73,7 @@ TEST(SearchSpace, FixedParametersAreLeftOutOfTheVector) {
 
 std::string FieldOf(const TuningSpec& spec) {
   try {
-    ResolveTuningProblem(spec);
+    ResolveTuning(spec);
   } catch (const ConfigError& e) {
     return e.field();
   }

@@ -1,18 +1,18 @@
 // Comparisons: several controllers on one scenario. Every controller's
 // configuration is validated before the first simulation, so a bad request
-// stores nothing; the runs and the comparison are stored in one transaction.
-#include <algorithm>
-#include <limits>
+// stores nothing; the controllers then run in parallel (the study runner) and
+// the runs and the comparison are stored in one transaction (the store).
 #include <set>
 
-#include "db/sqlite.h"
 #include "engine/config_error.h"
 #include "engine/controller_registry.h"
-#include "server/http/errors.h"
-#include "server/http/routes/routes.h"
-#include "server/http/request.h"
 #include "server/codec/run_request.h"
-#include "server/store/run_storage.h"
+#include "server/http/errors.h"
+#include "server/http/request.h"
+#include "server/http/routes/routes.h"
+#include "server/store/study_storage.h"
+#include "server/study/comparison.h"
+#include "server/study/study_runner.h"
 
 namespace vt {
 namespace {
@@ -20,28 +20,28 @@ namespace {
 constexpr size_t kMaxControllers = 8;
 
 /// The table of a comparison: per run its controller, status and metrics, and
-/// its ITAE per axis divided by the best of the compared runs (1 = best).
+/// its ratio to the best of the compared runs per metric (1 = best; the
+/// study's ratios, so the CLI's `compare` and the API agree).
 json ComparisonJson(db::Database& database, const db::ComparisonRow& row) {
-  json table = json::array();
-  std::array<double, 3> best;
-  best.fill(std::numeric_limits<double>::infinity());
   std::vector<db::RunRow> runs;
+  std::vector<Metrics> metrics;
   for (int64_t id : row.run_ids) {
     if (auto run = database.GetRun(id)) {
-      for (int a = 0; a < 3; ++a) best[a] = std::min(best[a], run->itae[a]);
+      metrics.push_back(MetricsFromJson(json::parse(run->metrics_json)));
       runs.push_back(std::move(*run));
     }
   }
-  json run_ids = json::array();
-  for (const db::RunRow& run : runs) {
-    json ratio = json::array();
-    for (int a = 0; a < 3; ++a) ratio.push_back(best[a] > 0 ? json(run.itae[a] / best[a]) : json());
+  const std::vector<json> ratios = RatiosToBestJson(metrics);
+  json table = json::array(), run_ids = json::array();
+  for (size_t i = 0; i < runs.size(); ++i) {
+    const db::RunRow& run = runs[i];
     table.push_back({{"run_id", run.id},
                      {"controller", run.controller},
                      {"status", run.status},
                      {"itae", run.itae},
                      {"itae_sum", run.itae_sum},
-                     {"itae_ratio_to_best", ratio},
+                     {"itae_ratio_to_best", ratios[i]["itae"]},
+                     {"ratio_to_best", ratios[i]},
                      {"metrics", json::parse(run.metrics_json, nullptr, false)},
                      {"links", {{"run", "/api/runs/" + std::to_string(run.id)}}}});
     run_ids.push_back(run.id);
@@ -56,13 +56,8 @@ json ComparisonJson(db::Database& database, const db::ComparisonRow& row) {
           {"links", {{"self", "/api/comparisons/" + std::to_string(row.id)}}}};
 }
 
-}  // namespace
-
-void HandleCompare(ApiContext& ctx, const Request& req, Response& res) {
-  const json body = ParseJsonObjectBody(req);
-  RequireKnownKeys(body, {"scenario", "controllers", "params", "overrides", "tags", "label", "record_every"});
-  const Scenario scenario = ScenarioFromRequest(body, ctx.options.max_steps);
-
+/// The controllers of the body, each validated (a field naming the entry that is wrong).
+std::vector<ControllerConfig> ControllersFromBody(const json& body) {
   if (!body.contains("controllers")) throw ConfigError("controllers", "is required (an array of controller names)");
   const json& names = body["controllers"];
   if (!names.is_array() || names.empty() || names.size() > kMaxControllers) {
@@ -97,30 +92,31 @@ void HandleCompare(ApiContext& ctx, const Request& req, Response& res) {
   for (const auto& [key, value] : params.items()) {
     if (!seen.count(key)) throw ConfigError("params." + key, "is not one of the compared controllers");
   }
+  return configs;
+}
+
+}  // namespace
+
+void HandleCompare(ApiContext& ctx, const Request& req, Response& res) {
+  const json body = ParseJsonObjectBody(req);
+  RequireKnownKeys(body, {"scenario", "controllers", "params", "overrides", "tags", "label", "record_every"});
+  const Scenario scenario = ScenarioFromRequest(body, ctx.options.max_steps);
+  std::vector<StudyJob> jobs;
+  for (ControllerConfig& c : ControllersFromBody(body)) jobs.push_back({scenario, std::move(c)});
   SimOptions sim;
   sim.record_every = RecordEveryFromJson(body.value("record_every", json()), "record_every");
   const std::vector<std::string> tags = TagsFromJson(body.value("tags", json()), "tags");
   const std::string label = LabelFromJson(body.value("label", json()), "label");
 
-  std::vector<SimResult> results;
-  for (const ControllerConfig& c : configs) {
-    auto controller = MakeController(c);
-    results.push_back(Simulate(scenario, *controller, sim));
-    ctx.metrics.CountSimulation(results.back().metrics.steps, results.back().metrics.wall_ms / 1e3);
-  }
-  // The runs and their comparison are stored together or not at all (the
-  // simulations ran before, so the write lock is held only for the writes).
+  // On this thread and at most one more per core (never more than the
+  // controllers): the request's own bounded parallel map, not the job pool,
+  // whose workers belong to tuning jobs that run for minutes.
+  const std::vector<StudyRun> runs = RunStudy(jobs, sim);
+  for (const StudyRun& r : runs) ctx.metrics.CountSimulation(r.result.metrics.steps, r.result.metrics.wall_ms / 1e3);
   db::Database& database = ctx.db.Get();
-  db::Transaction tx(database.connection());
-  std::vector<int64_t> run_ids;
-  for (size_t i = 0; i < configs.size(); ++i) {
-    run_ids.push_back(StoreSimulation(database, scenario, configs[i], results[i], tags, label));
-  }
-  json spec = {{"scenario", scenario.name}, {"controllers", names}, {"params", params}};
-  const int64_t id = database.InsertComparison(label, spec.dump(), run_ids);
-  tx.Commit();
-  res.set_header("Location", "/api/comparisons/" + std::to_string(id));
-  SendJson(res, ComparisonJson(database, *database.GetComparison(id)), 201);
+  const StoredStudy stored = StoreComparison(database, runs, label, tags);
+  res.set_header("Location", "/api/comparisons/" + std::to_string(stored.comparison_id));
+  SendJson(res, ComparisonJson(database, *database.GetComparison(stored.comparison_id)), 201);
 }
 
 void HandleGetComparison(ApiContext& ctx, const Request& req, Response& res) {

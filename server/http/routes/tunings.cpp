@@ -69,7 +69,9 @@ void HandleCreateTuning(ApiContext& ctx, const Request& req, Response& res) {
   // "label" belongs to the job (GET /api/tunings?label=nightly), the rest is the tuner's spec.
   const std::string label = LabelFromJson(body.value("label", json()), "label");
   body.erase("label");
-  const TuningSpec spec = TuningSpecFromJson(body);
+  // Checked and resolved here, once: the worker runs what was resolved.
+  const ResolvedTuning tuning = ResolvedTuningFromJson(body);
+  const TuningSpec& spec = tuning.spec;
   // Every evaluation simulates each scenario: each obeys the runs' step budget.
   for (size_t i = 0; i < spec.scenarios.size(); ++i) {
     const long steps = StepCount(spec.scenarios[i]);
@@ -79,7 +81,7 @@ void HandleCreateTuning(ApiContext& ctx, const Request& req, Response& res) {
                             std::to_string(ctx.options.max_steps) + " steps per run");
     }
   }
-  const int64_t id = SubmitTuningJob({ctx.db, ctx.jobs}, spec, label);
+  const int64_t id = SubmitTuningJob({ctx.db, ctx.jobs}, tuning, label);
   res.set_header("Location", "/api/tunings/" + std::to_string(id));
   SendJson(res, JobJson(RequireJob(ctx, id)), 202);
 }

@@ -57,7 +57,7 @@ std::string FieldOf(const std::string& key, const json& value) {
   else
     j[key] = value;
   try {
-    TuningSpecFromJson(j);
+    ResolvedTuningFromJson(j);
   } catch (const ConfigError& e) {
     return e.field();
   }
@@ -91,6 +91,22 @@ TEST(TuningJson, ErrorsNameTheField) {
   EXPECT_EQ(FieldOf("threads", 1000), "threads");
   EXPECT_EQ(FieldOf("keep_runs", "some"), "keep_runs");
   EXPECT_EQ(FieldOf("colour", "red"), "colour");
+}
+
+TEST(TuningJson, ParsingLeavesTheMeaningToTheOneResolve) {
+  // A spec that is well-formed JSON but names a parameter tlc does not have:
+  // the parser takes it, the resolver (run once, by the caller) refuses it.
+  json j = IssueSpec();
+  j["fixed"] = {{"nope", 1}};
+  EXPECT_EQ(TuningSpecFromJson(j).fixed.at("nope"), 1.0);
+  EXPECT_THROW(ResolveTuning(TuningSpecFromJson(j)), ConfigError);
+  // The resolved form carries the search space with tlc's named rule expanded.
+  const ResolvedTuning resolved = ResolvedTuningFromJson(IssueSpec());
+  EXPECT_EQ(resolved.spec.controller, "tlc");
+  ASSERT_EQ(resolved.problem.space.constraints().size(), 3u);
+  EXPECT_EQ(resolved.problem.space.constraints()[0].numerator, "omega_21");
+  EXPECT_EQ(resolved.problem.space.constraints()[0].denominator, "omega_11");
+  EXPECT_EQ(resolved.problem.max_evals, 321);
 }
 
 TEST(TuningJson, EvaluationRoundTripKeepsWhatResumeNeeds) {

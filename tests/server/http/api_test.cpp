@@ -5,6 +5,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <thread>
 
 #include "db/database.h"
@@ -238,6 +239,72 @@ TEST(Api, CompareStoresEveryRunAndTheTable) {
   }
   for (const json& id : cmp["run_ids"]) EXPECT_EQ(client->Get(("/api/runs/" + id.dump()).c_str())->status, 200);
   EXPECT_EQ(Body(client->Get(cmp["links"]["self"].get<std::string>().c_str()))["run_ids"], cmp["run_ids"]);
+}
+
+TEST(Api, CompareTableHasTheStudysRatiosForEveryMetric) {
+  TestServer server;
+  auto client = server.Client();
+  const json request = {{"scenario", "calm"}, {"overrides", {{"T", 5.0}}}, {"controllers", {"pid", "backstepping"}}};
+  auto r = client->Post("/api/compare", request.dump(), kJson);
+  ASSERT_TRUE(r);
+  ASSERT_EQ(r->status, 201) << r->body;
+  const json cmp = Body(r);
+  EXPECT_EQ(cmp["scenario"], "calm");
+  double best_sum = std::numeric_limits<double>::infinity();
+  for (const json& row : cmp["table"]) best_sum = std::min(best_sum, row["itae_sum"].get<double>());
+  for (const json& row : cmp["table"]) {
+    EXPECT_EQ(row["ratio_to_best"]["itae"], row["itae_ratio_to_best"]);
+    for (const char* key : {"iae", "max_error_after_settle", "control_energy", "saturated_fraction"}) {
+      EXPECT_EQ(row["ratio_to_best"][key].size(), 3u) << key;
+    }
+    EXPECT_DOUBLE_EQ(row["ratio_to_best"]["itae_sum"].get<double>(), row["itae_sum"].get<double>() / best_sum);
+  }
+  // Read back, the stored comparison answers the same table.
+  EXPECT_EQ(Body(client->Get(cmp["links"]["self"].get<std::string>().c_str()))["table"], cmp["table"]);
+}
+
+/// Counts the rows a compare writes, straight from the file.
+int64_t StoredRows(const std::string& db_path) {
+  db::Database database(db_path);
+  int64_t n = 0;
+  for (const char* table : {"runs", "run_tags", "run_series", "comparisons", "comparison_runs"}) {
+    n += database.connection().QueryInt(std::string("SELECT count(*) FROM ") + table);
+  }
+  return n;
+}
+
+TEST(Api, ACompareThatFailsHalfwayStoresNothing) {
+  TestServer server;
+  auto client = server.Client();
+  const json request = {{"scenario", "calm"},
+                        {"overrides", {{"T", 5.0}}},
+                        {"controllers", {"pid", "backstepping", "adsmc"}},
+                        {"tags", {"half"}}};
+  // Faults planted in the file, as a full disk would hit: the second run's
+  // insert (the first one is already written), then the comparison row.
+  for (const char* trigger :
+       {"CREATE TRIGGER fault BEFORE INSERT ON runs WHEN (SELECT count(*) FROM runs) >= 1 "
+        "BEGIN SELECT RAISE(ABORT, 'injected fault'); END",
+        "CREATE TRIGGER fault BEFORE INSERT ON comparisons BEGIN SELECT RAISE(ABORT, 'injected fault'); END"}) {
+    {
+      db::Database database(server.db_path());
+      database.connection().Exec(trigger);
+    }
+    auto r = client->Post("/api/compare", request.dump(), kJson);
+    ASSERT_TRUE(r);
+    EXPECT_EQ(r->status, 503) << r->body;
+    EXPECT_EQ(Body(r)["error"]["code"], "unavailable");
+    EXPECT_EQ(StoredRows(server.db_path()), 0) << trigger;
+    EXPECT_EQ(Body(client->Get("/api/runs"))["items"].size(), 0u);
+    db::Database database(server.db_path());
+    database.connection().Exec("DROP TRIGGER fault");
+  }
+  // Without the fault the same request stores its three runs and the comparison.
+  auto ok = client->Post("/api/compare", request.dump(), kJson);
+  ASSERT_TRUE(ok);
+  ASSERT_EQ(ok->status, 201) << ok->body;
+  EXPECT_EQ(Body(ok)["run_ids"].size(), 3u);
+  EXPECT_EQ(Body(client->Get("/api/runs"))["items"].size(), 3u);
 }
 
 TEST(Api, MetricsCountRequestsByRouteAndStoredRuns) {
