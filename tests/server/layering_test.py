@@ -2,7 +2,7 @@
 """The layering check (scripts/check_layers.py): the real tree passes, and a
 copy of the table over a small planted tree fails on each kind of forbidden
 include (an upward edge, a relative include in server/, a server header from
-the engine) while the allowed edges pass."""
+the engine, a controller's header from tuning/) while the allowed edges pass."""
 import pathlib
 import shutil
 import subprocess
@@ -70,6 +70,20 @@ with tempfile.TemporaryDirectory() as tmp:
     expect(code == 1 and "engine may not include ../server/codec/json_io.h (server/codec)" in err,
            f"the engine including server/ fails: {err}")
     (tree / "engine/leak.cpp").unlink()
+
+    # The tuner knows controllers only through the registry: a controller's own header is refused.
+    write("engine/controller_registry.h", '#pragma once\n#include "tlc/tuning_rules.h"\n')
+    write("engine/tlc/tuning_rules.h", '#pragma once\n#include "../types.h"\n')
+    write("engine/controllers/pid.h", '#pragma once\n#include "../types.h"\n')
+    write("tuning/search_space.cpp", '#include "engine/controller_registry.h"\n')
+    code, err = run(tree)
+    expect(code == 0, f"tuning including the registry passes, and the registry its controllers: {err}")
+    for header, layer in (("engine/tlc/tuning_rules.h", "engine/tlc"), ("engine/controllers/pid.h", "engine/controllers")):
+        write("tuning/search_space.cpp", f'#include "engine/controller_registry.h"\n#include "{header}"\n')
+        code, err = run(tree)
+        expect(code == 1 and f"tuning/search_space.cpp:2: tuning may not include {header} ({layer})" in err,
+               f"tuning including a controller's header fails: {err}")
+    (tree / "tuning/search_space.cpp").unlink()
 
     code, err = run(tree)
     expect(code == 0, f"the tree passes again once the planted includes are gone: {err}")
