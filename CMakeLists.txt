@@ -18,19 +18,19 @@ endif()
 add_compile_options(-Wall -Wextra -Wpedantic)
 
 # The engine version stamped on every stored run: -DVESSELTUNE_VERSION=... when
-# given (the image build, which has no .git), else git describe when available.
-set(VESSELTUNE_VERSION "" CACHE STRING "version stamped on stored runs (default: git describe)")
-if(VESSELTUNE_VERSION)
-  set(VESSELTUNE_GIT_DESCRIBE "${VESSELTUNE_VERSION}")
-else()
-  execute_process(COMMAND git describe --always --dirty --tags
-                  WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
-                  OUTPUT_VARIABLE VESSELTUNE_GIT_DESCRIBE
-                  OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
-endif()
-if(NOT VESSELTUNE_GIT_DESCRIBE)
-  set(VESSELTUNE_GIT_DESCRIBE "${PROJECT_VERSION}")
-endif()
+# given (the image build, which has no .git), else git describe, taken at every
+# build by the target vesseltune_version (cmake/version.cmake), so a commit
+# changes it without re-running cmake.
+set(VESSELTUNE_VERSION "" CACHE STRING "version stamped on stored runs (default: git describe at build time)")
+set(VESSELTUNE_VERSION_HEADER ${CMAKE_BINARY_DIR}/generated/vesseltune_version.h)
+set(VESSELTUNE_VERSION_ARGS -DSOURCE_DIR=${CMAKE_SOURCE_DIR} -DOUTPUT=${VESSELTUNE_VERSION_HEADER}
+    -DFALLBACK=${PROJECT_VERSION} -DFORCED=${VESSELTUNE_VERSION} -P ${CMAKE_SOURCE_DIR}/cmake/version.cmake)
+execute_process(COMMAND ${CMAKE_COMMAND} ${VESSELTUNE_VERSION_ARGS})  # the header exists before the first build
+add_custom_target(vesseltune_version
+  COMMAND ${CMAKE_COMMAND} ${VESSELTUNE_VERSION_ARGS}
+  BYPRODUCTS ${VESSELTUNE_VERSION_HEADER}
+  COMMENT "Stamping the version (git describe)"
+  VERBATIM)
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(nlohmann_json 3.11 REQUIRED)

@@ -2,7 +2,10 @@
 add_library(vesseltune_store STATIC
   run_storage.cpp run_storage.h
   study_storage.cpp study_storage.h
-  tuning_store.cpp tuning_store.h)
+  tuning_store.cpp tuning_store.h
+  version.cpp)
 add_library(vesseltune::store ALIAS vesseltune_store)
 target_link_libraries(vesseltune_store PUBLIC vesseltune::study vesseltune::codec vesseltune::db)
-target_compile_definitions(vesseltune_store PRIVATE VESSELTUNE_VERSION="${VESSELTUNE_GIT_DESCRIBE}")
+# version.cpp alone reads the generated header, so a new version recompiles one file.
+target_include_directories(vesseltune_store PRIVATE ${CMAKE_BINARY_DIR}/generated)
+add_dependencies(vesseltune_store vesseltune_version)

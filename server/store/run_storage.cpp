@@ -26,8 +26,6 @@ json ParseStored(const std::string& text) {
 
 }  // namespace
 
-const char* EngineVersion() { return VESSELTUNE_VERSION; }
-
 db::NewRun MakeNewRun(const Scenario& scenario, const ControllerConfig& config, const SimResult& result,
                       const std::vector<std::string>& tags, const std::string& label) {
   db::NewRun run;

@@ -13,7 +13,8 @@
 
 namespace vt {
 
-/// The engine version stamped on stored runs (git describe of this build).
+/// The engine version stamped on stored runs: git describe when this binary
+/// was built (version.cpp), or the version the build was given.
 const char* EngineVersion();
 
 /// The row for a run (its series views into result.record, which must outlive
