@@ -59,7 +59,6 @@ Database::Database(const std::string& path, const OpenOptions& options)
 
 int Database::schema_version() { return static_cast<int>(conn_.QueryInt("PRAGMA user_version")); }
 
-void Database::Ping() { conn_.Prepare("SELECT count(*) FROM sqlite_schema")->Run(); }
 
 std::string Database::QuickCheck() { return conn_.QueryText("PRAGMA quick_check"); }
 

@@ -54,9 +54,6 @@ class Database {
   const std::string& path() const { return path_; }
   /// PRAGMA user_version of the open file (kSchemaVersion after Open).
   int schema_version();
-  /// Cheap liveness for /api/health: reads the schema; throws Error when the
-  /// file cannot be read.
-  void Ping();
   /// PRAGMA quick_check: "ok" or the problems found. Reads the whole file
   /// (seconds for a GB): for diagnostics, not for health probes.
   std::string QuickCheck();
@@ -90,15 +87,12 @@ class Database {
   std::optional<ComparisonRow> GetComparison(int64_t id);
   /// Newest first.
   Page<ComparisonRow> ListComparisons(int limit, const std::string& cursor);
-  bool DeleteComparison(int64_t id);
 
   // ---- tuning jobs ----
   int64_t CreateJob(const NewJob& job);
   std::optional<JobRow> GetJob(int64_t id);
   /// Newest first; GET /api/tunings?label=nightly&limit=1 is the latest nightly.
   Page<JobRow> ListJobs(const JobQuery& query);
-  /// The newest job with this label, if any.
-  std::optional<JobRow> LatestJobWithLabel(const std::string& label);
   /// Sets the status (and started_at on the first running, finished_at on
   /// done/failed/cancelled/interrupted, error when given; running records
   /// this process as the job's owner for start-up recovery). With a non-empty

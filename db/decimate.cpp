@@ -66,11 +66,4 @@ void MinMaxDecimator::Add(std::span<const double> chunk) {
 
 void MinMaxDecimator::Finish() { FlushBucket(); }
 
-std::vector<size_t> MinMaxIndices(std::span<const double> values, size_t max_points) {
-  MinMaxDecimator d(values.size(), max_points);
-  d.Add(values);
-  d.Finish();
-  return d.indices();
-}
-
 }  // namespace db

@@ -39,7 +39,4 @@ class MinMaxDecimator {
   std::vector<double> values_;
 };
 
-/// Indices of the samples to keep, ascending, at most max(max_points, 2).
-std::vector<size_t> MinMaxIndices(std::span<const double> values, size_t max_points);
-
 }  // namespace db

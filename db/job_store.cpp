@@ -127,15 +127,6 @@ Page<JobRow> Database::ListJobs(const JobQuery& query) {
   return page;
 }
 
-std::optional<JobRow> Database::LatestJobWithLabel(const std::string& label) {
-  JobQuery q;
-  q.label = label;
-  q.limit = 1;
-  Page<JobRow> page = ListJobs(q);
-  if (page.items.empty()) return std::nullopt;
-  return page.items.front();
-}
-
 bool Database::SetJobStatus(int64_t job_id, JobStatus status, std::span<const JobStatus> only_from,
                             const std::string& error) {
   Transaction tx(conn_);

@@ -546,11 +546,5 @@ Page<ComparisonRow> Database::ListComparisons(int limit, const std::string& curs
   return page;
 }
 
-bool Database::DeleteComparison(int64_t id) {
-  Transaction tx(conn_);
-  const bool deleted = conn_.RunForId("DELETE FROM comparisons WHERE id = ?", id) > 0;
-  tx.Commit();
-  return deleted;
-}
 
 }  // namespace db

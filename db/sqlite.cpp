@@ -60,10 +60,6 @@ std::string Statement::Text(int col) const {
   const auto* p = reinterpret_cast<const char*>(sqlite3_column_text(stmt_, col));
   return p ? std::string(p, static_cast<size_t>(sqlite3_column_bytes(stmt_, col))) : std::string();
 }
-std::span<const unsigned char> Statement::Blob(int col) const {
-  const auto* p = static_cast<const unsigned char*>(sqlite3_column_blob(stmt_, col));
-  return {p, static_cast<size_t>(sqlite3_column_bytes(stmt_, col))};
-}
 
 Connection::Connection(const std::string& path, int busy_timeout_ms) {
   const int rc = sqlite3_open_v2(path.c_str(), &db_,

@@ -53,8 +53,6 @@ class Statement {
   int64_t Int(int col) const;
   double Double(int col) const;
   std::string Text(int col) const;
-  /// The blob's bytes; valid until the next Step/Reset.
-  std::span<const unsigned char> Blob(int col) const;
 
   sqlite3_stmt* handle() const { return stmt_; }
 

@@ -8,7 +8,6 @@ Vec3 UnmodeledDynamics(const Plant& plant, const Vec3& nu) {
   return plant.theta.cwiseProduct(NominalDrift(plant.vessel, nu));
 }
 
-Vec3 DisturbanceAcceleration(const Plant& plant, const Vec3& b) { return MassSolve(plant.vessel, b); }
 
 namespace {
 

@@ -26,8 +26,6 @@ struct Plant {
 
 /// The true unmodeled dynamics theta F1(nu) (acceleration level).
 Vec3 UnmodeledDynamics(const Plant& plant, const Vec3& nu);
-/// The true disturbance d = M^-1 b (acceleration level), given b.
-Vec3 DisturbanceAcceleration(const Plant& plant, const Vec3& b);
 /// The current's part of the true lumped disturbance at (psi, nu): everything
 /// nu_dot has beyond F1(nu) + theta F1(nu) + M^-1 (tau + b); zero without current.
 Vec3 CurrentAcceleration(const Plant& plant, double psi, const Vec3& nu);

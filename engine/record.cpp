@@ -12,14 +12,6 @@ const std::array<std::string_view, kChannelCount>& ChannelNames() {
   return names;
 }
 
-int FindChannel(std::string_view name) {
-  const auto& names = ChannelNames();
-  for (int i = 0; i < kChannelCount; ++i) {
-    if (names[i] == name) return i;
-  }
-  return -1;
-}
-
 void Record::Allocate(size_t n) {
   // Each channel sized in place (no copies of a prototype vector).
   channels.resize(kChannelCount);

@@ -29,8 +29,6 @@ enum Channel : int {
 
 /// Names as used by the API, CSV headers and storage ("t", "x", "tau1", ...).
 const std::array<std::string_view, kChannelCount>& ChannelNames();
-/// -1 when unknown.
-int FindChannel(std::string_view name);
 
 struct Record {
   std::vector<std::vector<double>> channels;  ///< [channel][sample]

@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
-#include <sstream>
 
 #include "angle.h"
 #include "config_error.h"
@@ -72,12 +71,6 @@ const char* ReferenceKindName(ReferenceSpec::Kind kind) {
   return "circle";
 }
 
-std::vector<ReferenceSpec::Kind> ReferenceKinds() {
-  std::vector<ReferenceSpec::Kind> out;
-  for (const KindName& k : kKinds) out.push_back(k.kind);
-  return out;
-}
-
 ReferenceSpec::Kind ParseReferenceKind(const std::string& name, const std::string& field) {
   std::string known;
   for (const KindName& k : kKinds) {
@@ -129,63 +122,6 @@ void ValidateReference(const ReferenceSpec& r, const std::string& prefix) {
     RequireFiniteInRange(f + ".psi", row.psi, -1e6, 1e6);
     if (i > 0 && row.t <= r.table[i - 1].t) throw ConfigError(f + ".t", "times must increase strictly");
   }
-}
-
-std::vector<ReferenceRow> ParseReferenceCsv(const std::string& text, const std::string& field) {
-  std::istringstream in(text);
-  std::string line;
-  int columns[4] = {-1, -1, -1, -1};  // t, x, y, psi
-  size_t line_no = 0;
-  std::vector<ReferenceRow> rows;
-  const auto split = [](const std::string& l) {
-    std::vector<std::string> cells;
-    std::string cell;
-    std::istringstream ls(l);
-    while (std::getline(ls, cell, ',')) {
-      cell.erase(0, cell.find_first_not_of(" \t\r"));
-      cell.erase(cell.find_last_not_of(" \t\r") + 1);
-      cells.push_back(cell);
-    }
-    return cells;
-  };
-  size_t width = 0;
-  while (std::getline(in, line)) {
-    ++line_no;
-    if (line.find_first_not_of(" \t\r") == std::string::npos) continue;
-    const std::vector<std::string> cells = split(line);
-    if (columns[0] < 0 && rows.empty()) {
-      const char* names[4] = {"t", "x", "y", "psi"};
-      for (size_t c = 0; c < cells.size(); ++c) {
-        for (int k = 0; k < 4; ++k) {
-          if (cells[c] == names[k]) columns[k] = static_cast<int>(c);
-        }
-      }
-      for (int k = 0; k < 4; ++k) {
-        if (columns[k] < 0) throw ConfigError(field, std::string("the header has no column '") + names[k] + "'");
-      }
-      width = cells.size();
-      continue;
-    }
-    const std::string where = field + " line " + std::to_string(line_no);
-    if (cells.size() != width) throw ConfigError(where, "expected " + std::to_string(width) + " cells");
-    double v[4];
-    for (int k = 0; k < 4; ++k) {
-      const std::string& cell = cells[columns[k]];
-      size_t used = 0;
-      try {
-        v[k] = std::stod(cell, &used);
-      } catch (const std::exception&) {
-        used = 0;
-      }
-      if (used == 0 || used != cell.size() || !std::isfinite(v[k])) {
-        throw ConfigError(where, "'" + cell + "' is not a number");
-      }
-    }
-    if (rows.size() >= kMaxPoints) throw ConfigError(field, "at most 100000 rows");
-    rows.push_back({v[0], v[1], v[2], v[3]});
-  }
-  if (columns[0] < 0) throw ConfigError(field, "empty table (expected a header t,x,y,psi)");
-  return rows;
 }
 
 std::vector<Waypoint> LawnmowerWaypoints(const ReferenceSpec& r) {

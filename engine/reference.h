@@ -58,14 +58,9 @@ struct ReferenceSample {
 
 /// "circle", "line", "point", "lemniscate", "waypoints", "lawnmower", "table".
 const char* ReferenceKindName(ReferenceSpec::Kind kind);
-/// Every kind, in display order.
-std::vector<ReferenceSpec::Kind> ReferenceKinds();
 /// Throws ConfigError(field, ...) for an unknown name.
 ReferenceSpec::Kind ParseReferenceKind(const std::string& name, const std::string& field);
 void ValidateReference(const ReferenceSpec& r, const std::string& prefix);
-/// Rows of a CSV with a header naming t, x, y, psi (any order, extra columns
-/// ignored); throws ConfigError(field, ...) naming the line of a bad row.
-std::vector<ReferenceRow> ParseReferenceCsv(const std::string& text, const std::string& field);
 /// The survey's corner points (the waypoint list a lawn-mower path follows).
 std::vector<Waypoint> LawnmowerWaypoints(const ReferenceSpec& r);
 

@@ -101,31 +101,6 @@ const std::vector<std::string>& EnsembleVaryKeys() {
   return keys;
 }
 
-const std::vector<std::pair<EnsembleAggregate, std::string>>& EnsembleAggregateNames() {
-  static const std::vector<std::pair<EnsembleAggregate, std::string>> names = {
-      {EnsembleAggregate::kMean, "mean"},
-      {EnsembleAggregate::kMax, "max"},
-      {EnsembleAggregate::kCvar, "cvar"},
-      {EnsembleAggregate::kQuantile, "quantile"}};
-  return names;
-}
-
-const std::string& EnsembleAggregateName(EnsembleAggregate a) {
-  for (const auto& [agg, name] : EnsembleAggregateNames()) {
-    if (agg == a) return name;
-  }
-  return EnsembleAggregateNames().front().second;
-}
-
-EnsembleAggregate ParseEnsembleAggregate(const std::string& name, const std::string& field) {
-  std::string known;
-  for (const auto& [agg, n] : EnsembleAggregateNames()) {
-    if (n == name) return agg;
-    known += (known.empty() ? "" : ", ") + n;
-  }
-  throw ConfigError(field, "unknown aggregate '" + name + "' (known: " + known + ")");
-}
-
 void ValidateEnsemble(const ScenarioEnsemble& e) {
   if (e.samples < 1 || e.samples > kMaxEnsembleSamples) {
     throw ConfigError("samples", "must be an integer in [1, " + std::to_string(kMaxEnsembleSamples) + "], got " +

@@ -53,10 +53,6 @@ struct ScenarioEnsemble {
 inline constexpr int kMaxEnsembleSamples = 4096;
 
 const std::vector<std::string>& EnsembleVaryKeys();
-const std::vector<std::pair<EnsembleAggregate, std::string>>& EnsembleAggregateNames();
-const std::string& EnsembleAggregateName(EnsembleAggregate a);
-/// ConfigError(field) listing the known names.
-EnsembleAggregate ParseEnsembleAggregate(const std::string& name, const std::string& field);
 
 /// Throws ConfigError naming the field (relative to the ensemble: "vary.theta", "samples").
 void ValidateEnsemble(const ScenarioEnsemble& e);

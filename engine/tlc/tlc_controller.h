@@ -64,7 +64,6 @@ class TlcController final : public Controller {
   const tlc::KinematicLoop& kinematic_loop() const { return kinematic_; }
   const tlc::KineticLoop& kinetic_loop() const { return kinetic_; }
   const tlc::ReferenceFilter& reference_filter() const { return filter_; }
-  const Mat6& p2() const { return p2_; }
 
  private:
   struct Switches {

@@ -60,9 +60,6 @@ class ConnectionServer : public httplib::Server {
   /// for the fuzz harness, which hands it memory.
   void ServeStream(httplib::Stream& stream);
 
-  /// Connections open now (for tests and metrics).
-  int open_connections() const { return open_.load(); }
-
   struct Connection;
 
  private:

@@ -10,11 +10,19 @@ namespace {
 
 using vt_test::TempDir;
 
+/// The indices the decimator keeps of a whole series, ascending.
+std::vector<size_t> MinMaxIndices(std::span<const double> values, size_t max_points) {
+  db::MinMaxDecimator d(values.size(), max_points);
+  d.Add(values);
+  d.Finish();
+  return d.indices();
+}
+
 TEST(MinMaxDecimation, KeepsASingleSampleSpikeInEachDirection) {
   std::vector<double> v(30'001, 0.0);
   v[12'345] = 7.0;
   v[20'000] = -3.0;
-  const auto keep = db::MinMaxIndices(v, 2000);
+  const auto keep = MinMaxIndices(v, 2000);
   EXPECT_LE(keep.size(), 2000u);
   EXPECT_TRUE(std::is_sorted(keep.begin(), keep.end()));
   EXPECT_NE(std::find(keep.begin(), keep.end(), 12'345u), keep.end());
@@ -28,7 +36,7 @@ TEST(MinMaxDecimation, EveryBucketsExtremesSurviveSoTheEnvelopeIsExact) {
   std::uniform_real_distribution<double> u(-10, 10);
   std::vector<double> v(10'000);
   for (double& x : v) x = std::clamp(u(rng), -8.0, 8.0);  // saturated stretches
-  const auto keep = db::MinMaxIndices(v, 500);
+  const auto keep = MinMaxIndices(v, 500);
   double lo = 1e9, hi = -1e9;
   for (size_t i : keep) {
     lo = std::min(lo, v[i]);
@@ -41,8 +49,8 @@ TEST(MinMaxDecimation, EveryBucketsExtremesSurviveSoTheEnvelopeIsExact) {
 
 TEST(MinMaxDecimation, AShortSeriesIsKeptWhole) {
   std::vector<double> v = {3, 1, 2};
-  EXPECT_EQ(db::MinMaxIndices(v, 2000), (std::vector<size_t>{0, 1, 2}));
-  EXPECT_TRUE(db::MinMaxIndices({}, 10).empty());
+  EXPECT_EQ(MinMaxIndices(v, 2000), (std::vector<size_t>{0, 1, 2}));
+  EXPECT_TRUE(MinMaxIndices({}, 10).empty());
 }
 
 TEST(MinMaxDecimation, StoredSeriesDecimatesEachChannelAgainstItsTime) {

@@ -130,8 +130,6 @@ TEST_F(Jobs, ListingByLabelFindsTheNewestFirst) {
   ASSERT_EQ(next.items.size(), 1u);
   EXPECT_EQ(next.items[0].id, a);
   EXPECT_TRUE(next.next_cursor.empty());
-  EXPECT_EQ(database_.LatestJobWithLabel("nightly")->id, c);
-  EXPECT_FALSE(database_.LatestJobWithLabel("weekly"));
   EXPECT_EQ(database_.ListJobs(db::JobQuery::FromParams({{"status", "queued"}})).items.size(), 3u);
   EXPECT_EQ(database_.ListJobs(db::JobQuery::FromParams({{"status", "running"}})).items.size(), 0u);
 }
@@ -262,7 +260,7 @@ TEST_F(Jobs, ComparisonsKeepTheirRunsInOrder) {
   ASSERT_EQ(page.items.size(), 1u);
   EXPECT_EQ(page.items[0].id, c2);
   EXPECT_EQ(database_.ListComparisons(1, page.next_cursor).items[0].id, c1);
-  EXPECT_TRUE(database_.DeleteComparison(c1));
+  EXPECT_EQ(database_.connection().RunForId("DELETE FROM comparisons WHERE id = ?", c1), 1);
   EXPECT_FALSE(database_.GetComparison(c1));
   EXPECT_TRUE(database_.GetRun(ids[2]));  // runs outlive their comparisons
 }

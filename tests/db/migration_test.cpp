@@ -41,7 +41,6 @@ TEST(Migration, AnEmptyFileGetsTheCurrentSchemaWithWalAndForeignKeys) {
   EXPECT_EQ(database.connection().QueryInt("PRAGMA foreign_keys"), 1);
   EXPECT_EQ(database.connection().QueryInt("PRAGMA page_size"), 65536);
   EXPECT_EQ(database.QuickCheck(), "ok");
-  EXPECT_NO_THROW(database.Ping());
 }
 
 TEST(Migration, ManyConnectionsOpeningANewFileAtOnceAllSucceed) {

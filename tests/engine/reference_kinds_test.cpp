@@ -162,20 +162,7 @@ TEST(ReferenceKinds, TablePassesThroughItsRowsAndUnwrapsPsi) {
   EXPECT_EQ(g.At(60.0).eta_dot.norm(), 0.0);
 }
 
-TEST(ReferenceKinds, CsvParsesAnyColumnOrderAndNamesBadLines) {
-  const std::vector<ReferenceRow> rows = ParseReferenceCsv("x, t,psi,y,extra\n1,0,0.5,2,z\n\n3,1.5,0.25,4,q\n", "file");
-  ASSERT_EQ(rows.size(), 2u);
-  EXPECT_EQ(rows[1].t, 1.5);
-  EXPECT_EQ(rows[1].x, 3.0);
-  EXPECT_EQ(rows[1].y, 4.0);
-  EXPECT_EQ(rows[1].psi, 0.25);
-  try {
-    ParseReferenceCsv("t,x,y,psi\n0,0,0,0\n1,2,abc,0\n", "reference.csv");
-    FAIL();
-  } catch (const ConfigError& e) {
-    EXPECT_EQ(e.field(), "reference.csv line 3");
-  }
-  EXPECT_THROW(ParseReferenceCsv("t,x,y\n0,0,0\n", "f"), ConfigError);
+TEST(ReferenceKinds, ATableWhoseTimesDoNotIncreaseNamesTheRow) {
   ReferenceSpec r = Table();
   r.table[2].t = 5.0;
   try {
