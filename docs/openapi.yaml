@@ -569,6 +569,12 @@ components:
               itae: {$ref: "#/components/schemas/Axis3"}
               itae_sum: {type: number}
               itae_ratio_to_best: {$ref: "#/components/schemas/Axis3"}
+              ratio_to_best:
+                type: object
+                description: >-
+                  Per compared metric (itae, iae, max_error_after_settle, control_energy,
+                  saturated_fraction) its [x, y, psi] ratio to the best run's, and itae_sum's;
+                  1 is the best, null where the ratio is not finite. The CLI's `compare --json` gives the same.
               metrics: {$ref: "#/components/schemas/Metrics"}
               links: {type: object}
         links: {type: object}
