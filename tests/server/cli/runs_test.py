@@ -3,10 +3,12 @@
 database path rules. Usage: runs_test.py PATH/TO/vesseltune"""
 import json
 import os
+import re
 import subprocess
 import sys
 import tempfile
 import unittest
+import urllib.request
 
 EXE = os.path.abspath(sys.argv.pop(1) if len(sys.argv) > 1 else "build/server/vesseltune")
 
@@ -68,6 +70,42 @@ class StoredRuns(unittest.TestCase):
         tlc1 = out["cases"]["paper-case1"]["controllers"]["tlc"]["itae"]
         stored = [r for r in listed if r["controller"] == "tlc" and r["scenario"] == "paper-case1"]
         self.assertEqual(stored[0]["itae"], tlc1)
+
+    def test_a_cli_compare_is_the_comparison_the_api_serves(self):
+        # One comparison: what `compare --db` stores, the API reopens with the
+        # same scenario and the same ratios the CLI printed.
+        p = run("compare", "--scenario", "calm", "--T", "5", "--controllers", "pid,backstepping,adsmc",
+                "--db", self.db, "--json")
+        self.assertEqual(p.returncode, 0, p.stderr)
+        out = json.loads(p.stdout)
+        server = subprocess.Popen([EXE, "serve", "--port", "0", "--db", self.db, "--access-log", "off"],
+                                  stdout=subprocess.PIPE, stderr=subprocess.DEVNULL)
+        try:
+            line = server.stdout.readline().decode()
+            port = int(re.search(r"listening on http://[^:]+:(\d+)", line).group(1))
+            url = f"http://127.0.0.1:{port}/api/comparisons/{out['comparison_id']}"
+            with urllib.request.urlopen(url, timeout=10) as r:
+                served = json.load(r)
+        finally:
+            server.terminate()
+            server.wait(10)
+            server.stdout.close()
+        self.assertEqual(served["scenario"], "calm")
+        self.assertEqual(served["run_ids"], out["ids"])
+        self.assertEqual([row["controller"] for row in served["table"]], out["order"])
+        for row in served["table"]:
+            cli = out["controllers"][row["controller"]]["ratio_to_best"]
+            self.assertEqual(row["ratio_to_best"].keys(), cli.keys())
+            for key, value in cli.items():
+                if isinstance(value, list):
+                    for a, b in zip(row["ratio_to_best"][key], value):
+                        if b is None:
+                            self.assertIsNone(a, key)
+                        else:
+                            self.assertAlmostEqual(a, b, places=12, msg=key)
+                else:
+                    self.assertAlmostEqual(row["ratio_to_best"][key], value, places=12, msg=key)
+            self.assertEqual(row["itae_ratio_to_best"], row["ratio_to_best"]["itae"])
 
     def test_text_output_names_the_stored_id(self):
         p = run("simulate", "--scenario", "calm", "--controller", "pid", "--T", "2", "--db", self.db)
