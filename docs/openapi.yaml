@@ -970,7 +970,7 @@ components:
           items:
             type: object
             additionalProperties: false
-            required: [run_id, controller, status, itae, itae_sum, itae_ratio_to_best, metrics, links]
+            required: [run_id, controller, status, itae, itae_sum, itae_ratio_to_best, ratio_to_best, metrics, links]
             properties:
               run_id: {type: integer}
               controller: {type: string}
@@ -980,7 +980,7 @@ components:
               itae_ratio_to_best: {$ref: "#/components/schemas/NullableAxis3"}
               ratio_to_best:
                 type: object
-                description: "per compared metric its [x, y, psi] ratio to the best run's (1 is the best, null where not finite), and itae_sum's"
+                description: "per compared metric its [x, y, psi] ratio to the best run's (1 is the best, null where not finite), and itae_sum's; the CLI's compare --json gives the same"
                 additionalProperties: false
                 required: [itae, iae, max_error_after_settle, control_energy, saturated_fraction, itae_sum]
                 properties:

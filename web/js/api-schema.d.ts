@@ -656,8 +656,8 @@ export interface components {
                 itae: components["schemas"]["NullableAxis3"];
                 itae_sum: number | null;
                 itae_ratio_to_best: components["schemas"]["NullableAxis3"];
-                /** @description per compared metric its [x, y, psi] ratio to the best run's (1 is the best, null where not finite), and itae_sum's */
-                ratio_to_best?: {
+                /** @description per compared metric its [x, y, psi] ratio to the best run's (1 is the best, null where not finite), and itae_sum's; the CLI's compare --json gives the same */
+                ratio_to_best: {
                     itae: components["schemas"]["NullableAxis3"];
                     iae: components["schemas"]["NullableAxis3"];
                     max_error_after_settle: components["schemas"]["NullableAxis3"];
