@@ -9,23 +9,26 @@ namespace {
 
 constexpr size_t kFinishedJobsKept = 256;
 
-bool IsFinalState(const std::string& s) { return s == "done" || s == "failed" || s == "cancelled" || s == "interrupted"; }
-
 }  // namespace
 
-std::string Job::state() const {
+db::JobStatus Job::state() const {
   std::lock_guard<std::mutex> lock(mutex_);
   return state_;
 }
 
-bool Job::Finished() const { return IsFinalState(state()); }
+// Interrupted is not terminal for the stored row (it can be resumed), but this
+// process's run of the job has ended.
+bool Job::Finished() const {
+  const db::JobStatus s = state();
+  return db::IsTerminal(s) || s == db::JobStatus::kInterrupted;
+}
 
-void Job::SetState(const std::string& state, const std::string& error) {
+void Job::SetState(db::JobStatus state, const std::string& error) {
   {
     std::lock_guard<std::mutex> lock(mutex_);
     state_ = state;
   }
-  nlohmann::json data = {{"id", id_}, {"state", state}};
+  nlohmann::json data = {{"id", id_}, {"state", std::string(db::ToString(state))}};
   if (!error.empty()) data["error"] = error;
   events_.Append("state", data.dump());
 }
@@ -41,7 +44,7 @@ std::shared_ptr<Job> JobPool::Submit(int64_t id, const std::string& kind, JobWor
   {
     std::lock_guard<std::mutex> lock(mutex_);
     if (shutting_down_ || queue_.size() >= max_queued_) return nullptr;
-    job->SetState("queued");  // before a worker can see it, so the events stay in order
+    job->SetState(db::JobStatus::kQueued);  // before a worker can see it, so the events stay in order
     jobs_[id] = job;
     queue_.push_back({job, std::move(work)});
     Forget();
@@ -74,12 +77,12 @@ void JobPool::Shutdown() {
   for (Task& t : never_started) {
     // The work still gets the chance to record the interruption (e.g. in the
     // database): it sees ShouldStop() at once.
-    t.job->SetState("running");
+    t.job->SetState(db::JobStatus::kRunning);
     try {
       t.work(*t.job);
     } catch (...) {
     }
-    if (!t.job->Finished()) t.job->SetState("interrupted");
+    if (!t.job->Finished()) t.job->SetState(db::JobStatus::kInterrupted);
     t.job->events().Close();
   }
   for (std::thread& w : workers_) w.join();
@@ -97,14 +100,14 @@ void JobPool::WorkerLoop() {
       queue_.pop_front();
     }
     Job& job = *task.job;
-    job.SetState("running");
+    job.SetState(db::JobStatus::kRunning);
     try {
       task.work(job);
-      if (!job.Finished()) job.SetState("done");
+      if (!job.Finished()) job.SetState(db::JobStatus::kDone);
     } catch (const std::exception& e) {
-      job.SetState("failed", e.what());
+      job.SetState(db::JobStatus::kFailed, e.what());
     } catch (...) {
-      job.SetState("failed", "unknown error");
+      job.SetState(db::JobStatus::kFailed, "unknown error");
     }
     job.events().Close();
   }

@@ -17,6 +17,7 @@
 #include <thread>
 #include <vector>
 
+#include "db/job.h"
 #include "server/jobs/event_log.h"
 
 namespace vt {
@@ -27,10 +28,11 @@ class Job {
 
   int64_t id() const { return id_; }
   const std::string& kind() const { return kind_; }
-  /// "queued", "running", "done", "failed", "cancelled", "interrupted".
-  std::string state() const;
-  /// Records the state and appends a "state" event {"id","state"[,"error"]}.
-  void SetState(const std::string& state, const std::string& error = "");
+  /// The same state type as the job's stored row, so the two cannot drift.
+  db::JobStatus state() const;
+  /// Records the state and appends a "state" event {"id","state"[,"error"]}
+  /// with the state's stored name.
+  void SetState(db::JobStatus state, const std::string& error = "");
   bool Finished() const;
 
   void RequestCancel() {
@@ -53,7 +55,7 @@ class Job {
   const int64_t id_;
   const std::string kind_;
   mutable std::mutex mutex_;
-  std::string state_{"queued"};
+  db::JobStatus state_{db::JobStatus::kQueued};
   std::atomic<bool> cancel_requested_{false};
   std::atomic<bool> interrupt_requested_{false};
   std::atomic<bool> stop_{false};

@@ -75,7 +75,7 @@ class EventObserver final : public TuningJobObserver {
     job_.events().Append("evaluation", event.dump());
   }
   void OnStatus(db::JobStatus status, const std::string& error) override {
-    job_.SetState(std::string(db::ToString(status)), error);
+    job_.SetState(status, error);
   }
 
  private:

@@ -53,8 +53,8 @@ std::shared_ptr<Job> SubmitTestJob(TestServer& server, int evaluations, std::chr
       std::this_thread::sleep_for(step);
       job.events().Append("evaluation", json({{"index", i}, {"objective", 10.0 - i}}).dump());
     }
-    if (job.cancel_requested()) job.SetState("cancelled");
-    else if (job.interrupt_requested()) job.SetState("interrupted");
+    if (job.cancel_requested()) job.SetState(db::JobStatus::kCancelled);
+    else if (job.interrupt_requested()) job.SetState(db::JobStatus::kInterrupted);
   });
 }
 
@@ -89,7 +89,7 @@ TEST(Sse, ClientReceivesEveryEventInOrderAndTheStreamEndsWithTheJob) {
   }
   EXPECT_EQ(events[7].type, "state");
   EXPECT_EQ(ParseJson(events[7].data)["state"], "done");
-  EXPECT_EQ(job->state(), "done");
+  EXPECT_EQ(job->state(), db::JobStatus::kDone);
 }
 
 TEST(Sse, LastEventIdResumesAfterThatEvent) {
@@ -180,7 +180,7 @@ TEST(Sse, StoppingTheServerEndsOpenStreamsAndInterruptsTheJob) {
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   reader.join();
   EXPECT_LT(seconds, 5.0);
-  EXPECT_EQ(job->state(), "interrupted");
+  EXPECT_EQ(job->state(), db::JobStatus::kInterrupted);
 }
 
 }  // namespace
