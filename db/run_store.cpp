@@ -5,6 +5,7 @@
 #include <cstring>
 #include <set>
 
+#include "channel_reader.h"
 #include "cursor.h"
 #include "disk_reserve.h"
 #include "database.h"
@@ -76,72 +77,6 @@ void BindChannel(Statement& s, int index, std::span<const double> values, std::v
     s.BindBlob(index, scratch->data(), values.size_bytes());
   }
 }
-
-void FromLittleEndian(std::span<double> values) {
-  if constexpr (std::endian::native != std::endian::little) {
-    for (double& v : values) v = std::bit_cast<double>(__builtin_bswap64(std::bit_cast<uint64_t>(v)));
-  }
-}
-
-struct ChannelRef {
-  int64_t rowid;
-  std::string name;
-  int64_t samples;
-};
-
-std::vector<ChannelRef> ChannelRefs(Connection& c, int64_t run_id) {
-  auto q = c.Prepare("SELECT rowid, name, samples FROM run_series WHERE run_id = ? ORDER BY channel");
-  q->Bind(1, run_id);
-  std::vector<ChannelRef> refs;
-  while (q->Step()) refs.push_back({q->Int(0), q->Text(1), q->Int(2)});
-  return refs;
-}
-
-// The channels asked for, in that order (all when none are named).
-std::vector<ChannelRef> SelectChannels(const std::vector<ChannelRef>& all, const std::vector<std::string>& names) {
-  if (names.empty()) return all;
-  std::vector<ChannelRef> picked;
-  for (const std::string& name : names) {
-    auto it = std::find_if(all.begin(), all.end(), [&](const ChannelRef& r) { return r.name == name; });
-    if (it == all.end()) throw FieldError("channels", "unknown channel '" + name + "'");
-    picked.push_back(*it);
-  }
-  return picked;
-}
-
-// Incremental blob I/O over a run's channel rows: one handle moved from row
-// to row, samples read straight into the caller's memory (one copy, where
-// sqlite3_column_blob plus memcpy would make two).
-class ChannelReader {
- public:
-  explicit ChannelReader(Connection& c) : c_(c) {}
-  ~ChannelReader() { sqlite3_blob_close(blob_); }
-  ChannelReader(const ChannelReader&) = delete;
-  ChannelReader& operator=(const ChannelReader&) = delete;
-
-  void Open(const ChannelRef& ref) {
-    const int rc = blob_ ? sqlite3_blob_reopen(blob_, ref.rowid)
-                         : sqlite3_blob_open(c_.handle(), "main", "run_series", "data", ref.rowid, 0, &blob_);
-    Check(c_.handle(), rc, "read series");
-    const int64_t bytes = sqlite3_blob_bytes(blob_);
-    if (bytes != ref.samples * static_cast<int64_t>(sizeof(double))) {
-      throw Error(SQLITE_CORRUPT, "series channel '" + ref.name + "' has " + std::to_string(bytes) + " bytes for " +
-                                      std::to_string(ref.samples) + " samples");
-    }
-  }
-  /// Samples [first, first + out.size()) of the open channel.
-  void Read(size_t first, std::span<double> out) {
-    if (out.empty()) return;
-    Check(c_.handle(),
-          sqlite3_blob_read(blob_, out.data(), static_cast<int>(out.size_bytes()), static_cast<int>(first * 8)),
-          "read series");
-    FromLittleEndian(out);
-  }
-
- private:
-  Connection& c_;
-  sqlite3_blob* blob_{nullptr};
-};
 
 Series ReadChannels(Connection& c, const std::vector<ChannelRef>& refs) {
   Series series;

@@ -66,6 +66,10 @@ SimResult Simulate(const Scenario& scenario, Controller& controller, const SimOp
   size_t recorded = 0;
 
   for (long k = 0; k <= n_steps; ++k) {
+    if (options.stop != nullptr && k % kStopCheckSteps == 0 && options.stop->load(std::memory_order_relaxed)) {
+      result.stopped = true;
+      break;
+    }
     const double t = static_cast<double>(k) * h;
     ControllerInput in;
     in.t = t;

@@ -9,6 +9,8 @@
 ///   6. one RK4 step of the plant over [t_k, t_k + h] with tau held and
 ///      b(t) evaluated at the stage times
 /// Deterministic and allocation-free inside the loop (the record is sized first).
+#include <atomic>
+
 #include "controller.h"
 #include "metrics.h"
 #include "plant.h"
@@ -21,12 +23,20 @@ struct SimOptions {
   int record_every{1};          ///< keep every k-th sample in the record (metrics use all)
   bool record{true};            ///< false: metrics only (the tuner's evaluations)
   double divergence_bound{1e4}; ///< |position error| (m) or |nu| beyond which the run is stopped
+  /// Polled every kStopCheckSteps steps: once true the run ends early with
+  /// SimResult::stopped set (a cancelled job must not wait for a long run).
+  const std::atomic<bool>* stop{nullptr};
 };
+
+/// Steps between two polls of SimOptions::stop: a relaxed atomic load per
+/// 1024 steps is free next to the steps, and 1024 steps take well under 10 ms.
+inline constexpr long kStopCheckSteps = 1024;
 
 struct SimResult {
   Record record;
   Metrics metrics;
   PlantState final_state{PlantState::Zero()};
+  bool stopped{false};  ///< SimOptions::stop ended the run early: its metrics and record are partial
 };
 
 /// Throws ConfigError for an invalid scenario or options.

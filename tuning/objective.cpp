@@ -143,7 +143,10 @@ std::vector<std::optional<EvaluationOutcome>> SimulationObjective::EvaluateBatch
     auto controller = MakeController(config, scenarios_[i]);
     SimOptions options;
     options.record = keep_records;
+    options.stop = &cancel;
     SimResult r = Simulate(scenarios_[i], *controller, options);
+    // Cut short by the cancel: a partial run is no evaluation (the candidate counts as not run).
+    if (r.stopped) return;
     ScenarioOutcome& s = outs[c].scenarios[i];
     s.scenario = scenarios_[i].name;
     s.cost = ScenarioCost(spec_, r.metrics, scenarios_[i].T);

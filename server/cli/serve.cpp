@@ -39,6 +39,8 @@ std::vector<OptionSpec> ServeOptions() {
       {"body-limit", true, false, "largest request body in bytes (default 1048576)"},
       {"max-steps", true, false, "step budget T/h of one POST /api/runs simulation (default 1000000)"},
       {"max-streams", true, false, "concurrent event streams, each on a thread of its own, 503 beyond (default 8)"},
+      {"max-downloads", true, false,
+       "CSV and large series downloads streaming at once, each on a request thread, 503 beyond (default 4)"},
       {"job-workers", true, false, "tuning jobs run at once (default 1)"},
       {"keep-alive", true, false, "seconds an idle keep-alive connection stays open (default 3)"},
       {"request-timeout", true, false, "seconds for a request's headers and body to arrive, else 408 (default 10)"},
@@ -64,6 +66,7 @@ ServerOptions ServerOptionsFromArgs(const Args& args) {
   o.body_limit = static_cast<size_t>(body_limit);
   o.max_steps = args.GetInteger("max-steps", o.max_steps);
   o.max_streams = static_cast<int>(args.GetInteger("max-streams", o.max_streams));
+  o.max_downloads = static_cast<int>(args.GetInteger("max-downloads", o.max_downloads));
   o.job_workers = static_cast<int>(args.GetInteger("job-workers", o.job_workers));
   o.keep_alive_seconds = static_cast<int>(args.GetInteger("keep-alive", o.keep_alive_seconds));
   if (o.keep_alive_seconds < 1 || o.keep_alive_seconds > 60) throw ConfigError("--keep-alive", "must be in [1, 60]");

@@ -34,6 +34,7 @@ struct ServerOptions {
   size_t body_limit{1 << 20};         ///< bytes; larger bodies are 413
   long max_steps{1'000'000};          ///< step budget (T / h) of one POST /api/runs simulation
   int max_streams{8};                 ///< concurrent SSE streams (503 beyond), each on a thread of its own
+  int max_downloads{4};               ///< heavy downloads (CSV, large series) streaming at once (503 beyond)
   int job_workers{1};                 ///< tuning jobs run at once
   int max_queued_jobs{16};            ///< jobs waiting beyond that are 503
   int keep_alive_seconds{3};          ///< idle keep-alive connections close after this
@@ -51,6 +52,7 @@ struct ApiContext {
   ServerMetrics metrics;
   JobPool jobs;
   StreamSlots streams;
+  StreamSlots downloads;              ///< heavy downloads in progress (each holds a request thread)
   std::unique_ptr<StaticFiles> web;   ///< null without --web
   AccessLog access_log;
   std::atomic<bool> stopping{false};

@@ -111,6 +111,7 @@ void ValidateOptions(const ServerOptions& o) {
   if (o.max_connections_per_address < 1 || o.max_connections_per_address > o.max_connections) {
     throw ConfigError("--max-connections-per-address", "must be in [1, --max-connections]");
   }
+  if (o.max_downloads < 1 || o.max_downloads > 256) throw ConfigError("--max-downloads", "must be in [1, 256]");
   if (o.job_workers < 1 || o.job_workers > 64) throw ConfigError("--job-workers", "must be in [1, 64]");
 }
 
@@ -140,6 +141,7 @@ ApiContext::ApiContext(ServerOptions o)
       db(options.db_path),
       jobs(options.job_workers, options.max_queued_jobs),
       streams(options.max_streams),
+      downloads(options.max_downloads),
       access_log(options.access_log) {
   if (!options.web_dir.empty()) web = std::make_unique<StaticFiles>(options.web_dir);
   // Opens this thread's connection: the migration runs and a bad file fails here, before binding.

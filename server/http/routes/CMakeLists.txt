@@ -2,6 +2,7 @@
 add_library(vesseltune_routes STATIC
   catalog.cpp
   compare.cpp
+  downloads.cpp downloads.h
   routes.h
   runs.cpp
   scenarios.cpp

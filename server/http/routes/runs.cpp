@@ -1,7 +1,6 @@
 // Runs: create (simulate on the request thread under the step budget, then
 // store with its whole record in one transaction), list, get, series
-// (decimated for plots), CSV, retag, delete.
-#include <charconv>
+// (decimated for plots) and CSV streamed from the database, retag, delete.
 #include <cmath>
 #include <limits>
 #include <sstream>
@@ -10,6 +9,7 @@
 #include "engine/config_error.h"
 #include "engine/controller_registry.h"
 #include "server/http/errors.h"
+#include "server/http/routes/downloads.h"
 #include "server/http/routes/routes.h"
 #include "server/http/request.h"
 #include "server/codec/run_request.h"
@@ -29,23 +29,6 @@ json StoredRunJson(db::Database& database, int64_t id, bool include_scenario) {
   json body = RunToJson(*row, include_scenario);
   body["links"] = RunLinks(id);
   return body;
-}
-
-/// Numbers in shortest round-trip form, non-finite ones as null: the series is
-/// the biggest response there is, so it is written directly, not through a json tree.
-void AppendNumbers(std::string& out, const std::vector<double>& values) {
-  out += '[';
-  char buffer[32];
-  for (size_t i = 0; i < values.size(); ++i) {
-    if (i > 0) out += ',';
-    if (!std::isfinite(values[i])) {
-      out += "null";
-      continue;
-    }
-    const auto res = std::to_chars(buffer, buffer + sizeof(buffer), values[i]);
-    out.append(buffer, res.ptr);
-  }
-  out += ']';
 }
 
 std::vector<std::string> ChannelList(const Request& req) {
@@ -105,31 +88,11 @@ void HandleGetRunSeries(ApiContext& ctx, const Request& req, Response& res) {
                             to.value_or(std::numeric_limits<double>::infinity())};
     if (window->t_to < window->t_from) throw ApiError(ErrorCode::kBadRequest, "must be >= t_from", "t_to");
   }
-  const auto series = ctx.db.Get().GetSeriesDecimated(id, channels, static_cast<size_t>(max_points), window);
-  if (!series) throw ApiError(ErrorCode::kNotFound, "no run " + std::to_string(id));
-
-  std::string out = "{\"run_id\":" + std::to_string(id) + ",\"source_samples\":" +
-                    std::to_string(series->source_samples) +
-                    ",\"decimated\":" + (series->decimated ? "true" : "false") + ",\"channels\":[";
-  for (size_t c = 0; c < series->channels.size(); ++c) {
-    const db::DecimatedChannel& ch = series->channels[c];
-    if (c > 0) out += ',';
-    out += "{\"name\":" + json(ch.name).dump() + ",\"t\":";
-    AppendNumbers(out, ch.t);
-    out += ",\"values\":";
-    AppendNumbers(out, ch.values);
-    out += '}';
-  }
-  out += "]}";
-  res.set_content(std::move(out), "application/json");
+  StreamRunSeries(ctx, id, SeriesQuery{channels, static_cast<size_t>(max_points), window}, res);
 }
 
 void HandleGetRunCsv(ApiContext& ctx, const Request& req, Response& res) {
-  const int64_t id = PathId(req, "run");
-  std::ostringstream csv;
-  if (!ExportRunCsv(ctx.db.Get(), id, csv)) throw ApiError(ErrorCode::kNotFound, "no run " + std::to_string(id));
-  res.set_header("Content-Disposition", "attachment; filename=\"run-" + std::to_string(id) + ".csv\"");
-  res.set_content(csv.str(), "text/csv; charset=utf-8");
+  StreamRunCsv(ctx, PathId(req, "run"), res);
 }
 
 void HandleUpdateRun(ApiContext& ctx, const Request& req, Response& res) {

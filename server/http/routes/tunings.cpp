@@ -70,14 +70,16 @@ void HandleCreateTuning(ApiContext& ctx, const Request& req, Response& res) {
   const std::string label = LabelFromJson(body.value("label", json()), "label");
   body.erase("label");
   const TuningSpec spec = TuningSpecFromJson(body);
-  // Every evaluation simulates each scenario: each obeys the runs' step budget.
-  for (size_t i = 0; i < spec.scenarios.size(); ++i) {
-    const long steps = StepCount(spec.scenarios[i]);
-    if (steps > ctx.options.max_steps) {
-      throw ConfigError("scenarios[" + std::to_string(i) + "].T",
-                        "T / h = " + std::to_string(steps) + " steps is over this server's budget of " +
-                            std::to_string(ctx.options.max_steps) + " steps per run");
-    }
+  // One evaluation simulates every scenario and every ensemble sample: together
+  // they obey the step budget of one run, so a spec cannot buy a hundred runs'
+  // worth of work per evaluation by splitting it into scenarios.
+  long steps = 0;
+  for (const Scenario& s : spec.scenarios) steps += StepCount(s);
+  for (const ScenarioEnsemble& e : spec.ensembles) steps += static_cast<long>(e.samples) * StepCount(e.base);
+  if (steps > ctx.options.max_steps) {
+    throw ConfigError("scenarios", "one evaluation simulates " + std::to_string(steps) +
+                                       " steps (T / h summed over the scenarios and ensemble samples), over this "
+                                       "server's budget of " + std::to_string(ctx.options.max_steps) + " steps");
   }
   const int64_t id = SubmitTuningJob({ctx.db, ctx.jobs}, spec, label);
   res.set_header("Location", "/api/tunings/" + std::to_string(id));

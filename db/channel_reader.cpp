@@ -1,0 +1,59 @@
+#include "channel_reader.h"
+
+#include <algorithm>
+#include <bit>
+
+#include "errors.h"
+
+namespace db {
+namespace {
+
+void FromLittleEndian(std::span<double> values) {
+  if constexpr (std::endian::native != std::endian::little) {
+    for (double& v : values) v = std::bit_cast<double>(__builtin_bswap64(std::bit_cast<uint64_t>(v)));
+  }
+}
+
+}  // namespace
+
+std::vector<ChannelRef> ChannelRefs(Connection& c, int64_t run_id) {
+  auto q = c.Prepare("SELECT rowid, name, samples FROM run_series WHERE run_id = ? ORDER BY channel");
+  q->Bind(1, run_id);
+  std::vector<ChannelRef> refs;
+  while (q->Step()) refs.push_back({q->Int(0), q->Text(1), q->Int(2)});
+  return refs;
+}
+
+std::vector<ChannelRef> SelectChannels(const std::vector<ChannelRef>& all, const std::vector<std::string>& names) {
+  if (names.empty()) return all;
+  std::vector<ChannelRef> picked;
+  for (const std::string& name : names) {
+    auto it = std::find_if(all.begin(), all.end(), [&](const ChannelRef& r) { return r.name == name; });
+    if (it == all.end()) throw FieldError("channels", "unknown channel '" + name + "'");
+    picked.push_back(*it);
+  }
+  return picked;
+}
+
+ChannelReader::~ChannelReader() { sqlite3_blob_close(blob_); }
+
+void ChannelReader::Open(const ChannelRef& ref) {
+  const int rc = blob_ ? sqlite3_blob_reopen(blob_, ref.rowid)
+                       : sqlite3_blob_open(c_.handle(), "main", "run_series", "data", ref.rowid, 0, &blob_);
+  Check(c_.handle(), rc, "read series");
+  const int64_t bytes = sqlite3_blob_bytes(blob_);
+  if (bytes != ref.samples * static_cast<int64_t>(sizeof(double))) {
+    throw Error(SQLITE_CORRUPT, "series channel '" + ref.name + "' has " + std::to_string(bytes) + " bytes for " +
+                                    std::to_string(ref.samples) + " samples");
+  }
+}
+
+void ChannelReader::Read(size_t first, std::span<double> out) {
+  if (out.empty()) return;
+  Check(c_.handle(),
+        sqlite3_blob_read(blob_, out.data(), static_cast<int>(out.size_bytes()), static_cast<int>(first * 8)),
+        "read series");
+  FromLittleEndian(out);
+}
+
+}  // namespace db

@@ -1,0 +1,47 @@
+#pragma once
+/// Reading stored series channels (one BLOB of little-endian float64 per
+/// channel row of run_series): used by the whole-series reads of
+/// run_store.cpp and by SeriesStream. Internal to the db library.
+#include <cstdint>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "sqlite.h"
+
+namespace db {
+
+struct ChannelRef {
+  int64_t rowid;
+  std::string name;
+  int64_t samples;
+};
+
+/// The run's channel rows in stored order (empty for a run without series).
+std::vector<ChannelRef> ChannelRefs(Connection& c, int64_t run_id);
+
+/// The channels asked for, in that order (all when none are named); an unknown
+/// name is FieldError("channels").
+std::vector<ChannelRef> SelectChannels(const std::vector<ChannelRef>& all, const std::vector<std::string>& names);
+
+/// Incremental blob I/O over a run's channel rows: one handle moved from row
+/// to row, samples read straight into the caller's memory (one copy, where
+/// sqlite3_column_blob plus memcpy would make two).
+class ChannelReader {
+ public:
+  explicit ChannelReader(Connection& c) : c_(c) {}
+  ~ChannelReader();
+  ChannelReader(const ChannelReader&) = delete;
+  ChannelReader& operator=(const ChannelReader&) = delete;
+
+  /// Points the handle at `ref`'s row; a blob of the wrong size is SQLITE_CORRUPT.
+  void Open(const ChannelRef& ref);
+  /// Samples [first, first + out.size()) of the open channel.
+  void Read(size_t first, std::span<double> out);
+
+ private:
+  Connection& c_;
+  sqlite3_blob* blob_{nullptr};
+};
+
+}  // namespace db
