@@ -6,7 +6,19 @@
 
 namespace db {
 
-SeriesStream::SeriesStream(Connection& c) : conn_(c), tx_(c, Transaction::kRead) {}
+SeriesStream::MmapOff::MmapOff(Connection& conn) : c(conn), old_size(conn.QueryInt("PRAGMA mmap_size")) {
+  c.Exec("PRAGMA mmap_size = 0");
+}
+
+SeriesStream::MmapOff::~MmapOff() {
+  try {
+    c.Exec("PRAGMA mmap_size = " + std::to_string(old_size));
+  } catch (const Error&) {
+    // Reads stay unmapped on this connection: slower, never wrong.
+  }
+}
+
+SeriesStream::SeriesStream(Connection& c) : conn_(c), mmap_off_(c), tx_(c, Transaction::kRead) {}
 
 // The transaction only read: its rollback (the destructor's) ends it like a commit would.
 SeriesStream::~SeriesStream() = default;

@@ -4,6 +4,9 @@
 /// happen inside one read transaction opened by Open() and ended by the
 /// destructor, so every piece comes from the same snapshot even when the run
 /// is deleted or the file written meanwhile (WAL keeps the snapshot).
+/// The stream reads through SQLite's bounded page cache, with memory-mapped
+/// reads off while it lasts: a mapped file counts in the process's resident
+/// memory page by page, and a 1 M-step run is 328 MB of file.
 /// Uses the Database's connection: keep it on the thread that owns that
 /// connection and do nothing else with the connection until it is destroyed.
 #include <cstdint>
@@ -43,7 +46,16 @@ class SeriesStream {
 
  private:
   explicit SeriesStream(Connection& c);
+  /// PRAGMA mmap_size = 0 for the stream's life, the old size back after its
+  /// transaction ended (declared before tx_ so that it is destroyed after it).
+  struct MmapOff {
+    explicit MmapOff(Connection& c);
+    ~MmapOff();
+    Connection& c;
+    int64_t old_size;
+  };
   Connection& conn_;
+  MmapOff mmap_off_;
   Transaction tx_;
   std::vector<std::string> names_;
   std::vector<ChannelRef> refs_;

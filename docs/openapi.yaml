@@ -225,6 +225,7 @@ paths:
               schema: {$ref: "#/components/schemas/Series"}
         "400": {$ref: "#/components/responses/Error"}
         "404": {$ref: "#/components/responses/Error"}
+        "503": {$ref: "#/components/responses/Error"}  # more heavy downloads than --max-downloads at once
   /api/runs/{id}.csv:
     get:
       summary: The run's whole series as CSV (header of channel names, one row per sample)
@@ -237,6 +238,7 @@ paths:
           content:
             text/csv: {schema: {type: string}}
         "404": {$ref: "#/components/responses/Error"}
+        "503": {$ref: "#/components/responses/Error"}  # more heavy downloads than --max-downloads at once
   /api/compare:
     post:
       summary: Run several controllers on one scenario; store the runs and the comparison

@@ -203,3 +203,71 @@ def wait_until(pred, timeout):
             return True
         time.sleep(0.02)
     return pred()
+
+
+class Download:
+    """A response body counted as it arrives, not kept: its size, newlines,
+    first and last bytes (for bodies of hundreds of MB)."""
+
+    def __init__(self, status, headers):
+        self.status, self.headers = status, headers
+        self.size, self.lines, self.head, self.tail = 0, 0, b"", b""
+
+    def add(self, data):
+        self.size += len(data)
+        self.lines += data.count(b"\n")
+        if len(self.head) < 256:
+            self.head += data[:256 - len(self.head)]
+        self.tail = (self.tail + data)[-256:]
+
+
+def start_download(port, path):
+    """Sends GET `path` and reads the response head only; returns (socket, file, status, headers)."""
+    s = socket.create_connection(("127.0.0.1", port), timeout=60)
+    s.sendall(f"GET {path} HTTP/1.1\r\nHost: 127.0.0.1:{port}\r\nConnection: close\r\n\r\n".encode())
+    f = s.makefile("rb")
+    status = int(f.readline().split()[1])
+    headers = {}
+    while True:
+        line = f.readline().decode("latin-1").strip()
+        if not line:
+            break
+        k, _, v = line.partition(":")
+        headers[k.strip().lower()] = v.strip()
+    return s, f, status, headers
+
+
+def finish_download(s, f, status, headers):
+    """Reads the rest of a response started by start_download (chunked or sized)."""
+    d = Download(status, headers)
+    try:
+        if headers.get("transfer-encoding") == "chunked":
+            while True:
+                size = int(f.readline().split(b";")[0], 16)
+                if size == 0:
+                    f.readline()
+                    break
+                left = size
+                while left:
+                    data = f.read(min(left, 1 << 20))
+                    if not data:
+                        raise ConnectionError("the body was cut short")
+                    d.add(data)
+                    left -= len(data)
+                f.readline()
+        else:
+            left = int(headers.get("content-length", "0"))
+            while left:
+                data = f.read(min(left, 1 << 20))
+                if not data:
+                    raise ConnectionError("the body was cut short")
+                d.add(data)
+                left -= len(data)
+    finally:
+        f.close()
+        s.close()
+    return d
+
+
+def download(port, path):
+    return finish_download(*start_download(port, path))
