@@ -80,9 +80,8 @@ def memory(steps=int(os.environ.get("STEPS", "1000000"))):
         ranges = ",".join(f"{i}-{i + 100_000_000}" for i in range(0, 200, 10))
 
         def twenty_ranges():
-            r = harness.request(server.port, "GET", f"/api/runs/{run_id}/series",
-                                headers={"Range": "bytes=" + ranges}, timeout=600)
-            assert r.status in (200, 206), r.status
+            d = harness.download(server.port, f"/api/runs/{run_id}/series", {"Range": "bytes=" + ranges})
+            assert d.status == 200 and d.tail.endswith(b"]}]}"), d.status  # the ranges ignored: the whole answer
         print(f"memory: 20 ranges on a series: peak {peak_above_idle(server, twenty_ranges):.1f} MB above idle")
 
         c = zlib.compressobj(9, zlib.DEFLATED, 31)
@@ -94,22 +93,39 @@ def memory(steps=int(os.environ.get("STEPS", "1000000"))):
         print(f"memory: a 400 MB gzip bomb ({len(bomb)} bytes sent): peak "
               f"{peak_above_idle(server, gzip_bomb):.1f} MB above idle")
 
-        downloads_paths = [] if os.environ.get("DOWNLOADS") == "0" else [f"/api/runs/{run_id}.csv", f"/api/runs/{run_id}/series"]
-        for path in downloads_paths:
-            sizes = []
-
-            def downloads():
-                def one(_):
-                    t = time.monotonic()
-                    r = harness.request(server.port, "GET", path, timeout=900)
-                    sizes.append((r.status, len(r.body), time.monotonic() - t))
-                harness.parallel(8, one)
-            peak = peak_above_idle(server, downloads)
-            print(f"memory: 8 parallel GET {path}: statuses {sorted(set(s for s, _, _ in sizes))}, "
-                  f"{max(b for _, b, _ in sizes) / 1e6:.0f} MB each, slowest {max(t for _, _, t in sizes):.1f} s, "
-                  f"peak {peak:.1f} MB above idle")
+        if os.environ.get("DOWNLOADS") != "0":
+            downloads(server, run_id, "the default --max-downloads 4")
     finally:
         server.close()
+    if os.environ.get("DOWNLOADS") != "0":
+        # All 8 at once: a cap of 8 and threads to spare for them.
+        server = harness.Server("--access-log", "off", "--max-steps", str(max(steps, 1000000)),
+                                "--max-downloads", "8", "--threads", "16")
+        try:
+            r = harness.request(server.port, "POST", "/api/runs", timeout=600, body={
+                "scenario": "calm", "controller": "pid", "overrides": {"T": steps * 0.01, "h": 0.01}})
+            assert r.status == 201, r.body[:300]
+            downloads(server, r.json()["id"], "--max-downloads 8 --threads 16")
+        finally:
+            server.close()
+
+
+def downloads(server, run_id, setting):
+    """8 parallel full downloads of the run, each read as it arrives (never held)."""
+    for path in [f"/api/runs/{run_id}.csv", f"/api/runs/{run_id}/series"]:
+        results = []
+
+        def eight():
+            def one(_):
+                t = time.monotonic()
+                d = harness.download(server.port, path)
+                results.append((d.status, d.size, time.monotonic() - t))
+            harness.parallel(8, one)
+        peak = peak_above_idle(server, eight)
+        ok = [r for r in results if r[0] == 200]
+        print(f"memory ({setting}): 8 parallel GET {path}: statuses "
+              f"{sorted(r[0] for r in results)}, {max(r[1] for r in ok) / 1e6:.0f} MB each, "
+              f"slowest {max(r[2] for r in ok):.1f} s, peak {peak:.1f} MB above idle")
 
 
 for w in WHAT:

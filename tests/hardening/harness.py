@@ -221,10 +221,11 @@ class Download:
         self.tail = (self.tail + data)[-256:]
 
 
-def start_download(port, path):
+def start_download(port, path, headers=None):
     """Sends GET `path` and reads the response head only; returns (socket, file, status, headers)."""
     s = socket.create_connection(("127.0.0.1", port), timeout=60)
-    s.sendall(f"GET {path} HTTP/1.1\r\nHost: 127.0.0.1:{port}\r\nConnection: close\r\n\r\n".encode())
+    extra = "".join(f"{k}: {v}\r\n" for k, v in (headers or {}).items())
+    s.sendall(f"GET {path} HTTP/1.1\r\nHost: 127.0.0.1:{port}\r\nConnection: close\r\n{extra}\r\n".encode())
     f = s.makefile("rb")
     status = int(f.readline().split()[1])
     headers = {}
@@ -269,5 +270,5 @@ def finish_download(s, f, status, headers):
     return d
 
 
-def download(port, path):
-    return finish_download(*start_download(port, path))
+def download(port, path, headers=None):
+    return finish_download(*start_download(port, path, headers))
