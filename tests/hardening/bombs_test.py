@@ -53,7 +53,8 @@ class MemoryBombs(harness.HardeningCase):
     def assertPeakBounded(self):
         rise_mb = (self.server.memory_kb("VmHWM") - self.base_kb) / 1024
         print(f"{self.id()}: peak {rise_mb:.1f} MB above the start", file=sys.stderr)
-        self.assertLess(rise_mb, LIMIT_MB)
+        if not harness.SANITIZED:
+            self.assertLess(rise_mb, LIMIT_MB)
 
     def test_many_ranges_on_an_api_response(self):
         ranges = ",".join(f"{i}-{i + 4_000_000}" for i in range(0, 20 * 10, 10))

@@ -13,6 +13,9 @@ import time
 import unittest
 
 EXE = os.environ.get("VESSELTUNE_EXE", "build/server/vesseltune")
+# An AddressSanitizer build (set by tests/hardening/CMakeLists.txt): memory
+# bounds are not asserted there, since its quarantine and shadow memory dominate.
+SANITIZED = os.environ.get("VESSELTUNE_SANITIZED") == "1"
 ERROR_CODES = {
     400: {"malformed_json", "bad_request"}, 401: {"unauthorized"}, 403: {"forbidden"}, 404: {"not_found"},
     405: {"method_not_allowed"}, 408: {"request_timeout"}, 409: {"conflict"}, 411: {"length_required"},

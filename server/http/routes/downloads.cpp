@@ -1,5 +1,6 @@
 #include "server/http/routes/downloads.h"
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <functional>
@@ -97,7 +98,11 @@ void StreamRunCsv(ApiContext& ctx, int64_t run_id, Response& res) {
       out += '\n';
       *header = false;
     }
-    const size_t n = std::min(kDownloadChunkSamples, s.samples() - *row);
+    // About kDownloadChunkSamples x 4 numbers (~300 kB of text) per piece,
+    // however many channels: a piece is built, copied once into its chunk
+    // frame by the library, then sent.
+    const size_t rows = std::max<size_t>(64, kDownloadChunkSamples * 4 / std::max<size_t>(1, columns->size()));
+    const size_t n = std::min(rows, s.samples() - *row);
     for (size_t c = 0; c < columns->size(); ++c) {
       (*columns)[c].resize(n);
       s.Read(c, *row, (*columns)[c]);

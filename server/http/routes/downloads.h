@@ -1,8 +1,9 @@
 #pragma once
 /// The two responses that can be as large as a run (a 1 M-step run is 328 MB
 /// stored): GET /api/runs/{id}.csv and GET /api/runs/{id}/series. Both are
-/// streamed from the database in chunks of kDownloadChunkSamples samples per
-/// channel, so a download holds a few MB whatever the run's size; a slow or
+/// streamed from the database in pieces of a few hundred kB (the series
+/// kDownloadChunkSamples numbers at a time, the CSV as many rows as make about
+/// four times that), so a download holds a few MB whatever the run's size; a slow or
 /// vanished reader stops it (each send is bounded by the write timeout).
 /// A heavy download (every CSV; a series of more than kHeavySeriesValues
 /// numbers) holds a request thread for as long as it lasts: at most
