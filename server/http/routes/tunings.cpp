@@ -69,7 +69,9 @@ void HandleCreateTuning(ApiContext& ctx, const Request& req, Response& res) {
   // "label" belongs to the job (GET /api/tunings?label=nightly), the rest is the tuner's spec.
   const std::string label = LabelFromJson(body.value("label", json()), "label");
   body.erase("label");
-  const TuningSpec spec = TuningSpecFromJson(body);
+  // Checked and resolved here, once: the worker runs what was resolved.
+  const ResolvedTuning tuning = ResolvedTuningFromJson(body);
+  const TuningSpec& spec = tuning.spec;
   // One evaluation simulates every scenario and every ensemble sample: together
   // they obey the step budget of one run, so a spec cannot buy a hundred runs'
   // worth of work per evaluation by splitting it into scenarios.
@@ -81,7 +83,7 @@ void HandleCreateTuning(ApiContext& ctx, const Request& req, Response& res) {
                                        " steps (T / h summed over the scenarios and ensemble samples), over this "
                                        "server's budget of " + std::to_string(ctx.options.max_steps) + " steps");
   }
-  const int64_t id = SubmitTuningJob({ctx.db, ctx.jobs}, spec, label);
+  const int64_t id = SubmitTuningJob({ctx.db, ctx.jobs}, tuning, label);
   res.set_header("Location", "/api/tunings/" + std::to_string(id));
   SendJson(res, JobJson(RequireJob(ctx, id)), 202);
 }
