@@ -46,9 +46,14 @@ class KillNine(harness.HardeningCase):
                                 "scenario": "calm", "controller": "pid", "overrides": {"T": 1}, "tags": [f"w{i}"]})
                         except OSError:
                             return
-                        if r.status == 201:
+                        # Acknowledged: a 201 whose body arrived whole (a kill can cut it after the status line).
+                        try:
+                            run_id = r.json()["id"] if r.status == 201 else None
+                        except ValueError:
+                            run_id = None
+                        if run_id is not None:
                             with lock:
-                                acknowledged.append(r.json()["id"])
+                                acknowledged.append(run_id)
                         n += 1
 
                 def comparer(port=server.port):
@@ -74,7 +79,9 @@ class KillNine(harness.HardeningCase):
                 server.close()
                 server = None
                 self.check(db, acknowledged)
-            print(f"kill -9 x {KILLS}: integrity ok, {len(acknowledged)} acknowledged writes present", file=sys.stderr)
+            print(f"kill -9 x {KILLS}: integrity ok, {len(acknowledged)} acknowledged writes present, "
+                  f"{self.comparisons} comparisons each with all {len(COMPARE['controllers'])} runs, "
+                  f"{self.jobs} tuning jobs", file=sys.stderr)
             # A server starts on what is left and serves it.
             server = harness.Server("--access-log", "off", db=db)
             self.assertEqual(harness.request(server.port, "GET", "/api/health").status, 200)
@@ -95,6 +102,8 @@ class KillNine(harness.HardeningCase):
                               "LEFT JOIN comparison_runs r ON r.comparison_id = c.id GROUP BY c.id").fetchall()
             for cid, n in sizes:
                 self.assertEqual(n, len(COMPARE["controllers"]), f"comparison {cid} has {n} runs")
+            self.comparisons = len(sizes)
+            self.jobs = c.execute("SELECT count(*) FROM tuning_jobs").fetchone()[0]
             orphans = c.execute("SELECT count(*) FROM runs WHERE controller IN ('tlc','backstepping','adsmc') "
                                 "AND id NOT IN (SELECT run_id FROM comparison_runs)").fetchone()[0]
             self.assertEqual(orphans, 0, "compare runs stored without their comparison")
