@@ -1,13 +1,13 @@
 #!/usr/bin/env bash
 # The keep-alive figure on loopback: GET /api/runs/{id} of a stored 300 s run
-# with wrk at 64 and 256 connections for SECONDS each (req/s, p50/p99,
+# with wrk at 64 and 256 connections for DURATION seconds each (req/s, p50/p99,
 # errors), then the same connection counts from bench/keepalive_clients.py,
 # which counts the connections that got answers (wrk does not).
-# Usage: bench/keepalive_figure.sh [BUILD_DIR]   (needs wrk and curl; SECONDS default 20)
+# Usage: bench/keepalive_figure.sh [BUILD_DIR]   (needs wrk and curl; DURATION seconds, default 20)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 EXE="${1:-build}/server/vesseltune"
-SECONDS_EACH="${SECONDS:-20}"
+SECONDS_EACH="${DURATION:-20}"
 tmp="$(mktemp -d)"
 server_pid=""
 cleanup() {
