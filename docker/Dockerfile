@@ -5,10 +5,10 @@
 
 FROM debian:bookworm AS build
 WORKDIR /src
-# No browser and no container tools in the image; npm trusts the system's CA
+# No browser, no container tools and no clang in the image; npm trusts the system's CA
 # bundle, which holds a corporate proxy's CA when the base image does
 # (docs/deploy.md, "Behind a TLS-intercepting proxy").
-ENV DEBIAN_FRONTEND=noninteractive VESSELTUNE_NO_BROWSER=1 VESSELTUNE_NO_CONTAINERS=1 \
+ENV DEBIAN_FRONTEND=noninteractive VESSELTUNE_NO_BROWSER=1 VESSELTUNE_NO_CONTAINERS=1 VESSELTUNE_NO_CLANG=1 \
     VESSELTUNE_BUILD_DIR=build-docker CCACHE_DIR=/root/.ccache \
     npm_config_cafile=/etc/ssl/certs/ca-certificates.crt NODE_EXTRA_CA_CERTS=/etc/ssl/certs/ca-certificates.crt
 # The Debian packages in a layer of their own: it stays cached while the sources change.
@@ -54,6 +54,8 @@ RUN apt-get update \
  && useradd --system --uid 10001 --home-dir /data --shell /usr/sbin/nologin vesseltune \
  && mkdir -p /data && chown vesseltune:vesseltune /data
 COPY --from=build /opt/vesseltune /opt/vesseltune
+# `docker compose exec server vesseltune db backup ...` (docs/deploy.md) finds it.
+ENV PATH=/opt/vesseltune/bin:/usr/local/sbin:/usr/local/bin:/usr/sbin:/usr/bin:/sbin:/bin
 USER vesseltune
 VOLUME /data
 EXPOSE 8080
