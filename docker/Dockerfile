@@ -33,6 +33,7 @@ RUN apt-get update \
  && apt-get install -y --no-install-recommends nginx \
  && apt-get clean && rm -rf /var/lib/apt/lists/* /etc/nginx/sites-enabled /etc/nginx/conf.d
 COPY docker/proxy/nginx.conf /etc/nginx/nginx.conf
+COPY docker/proxy/entrypoint.sh /usr/local/bin/vesseltune-proxy
 COPY --from=build /opt/vesseltune/share/vesseltune/web /srv/vesseltune/web
 # www-data (uid 33) owns nothing but reads the config and the dashboard; the
 # listening port is above 1024, so the proxy needs no capability either.
@@ -42,7 +43,8 @@ EXPOSE 8080
 # /dev/tcp: no curl in the image).
 HEALTHCHECK --interval=30s --timeout=5s --start-period=5s --retries=3 \
   CMD ["bash", "-c", "exec 3<>/dev/tcp/127.0.0.1/8080 && printf 'GET /api/health HTTP/1.0\\r\\n\\r\\n' >&3 && grep -q '\"status\":\"ok\"' <&3"]
-ENTRYPOINT ["nginx", "-e", "stderr", "-g", "daemon off;"]
+# nginx, reloaded when the server's container comes back on another address.
+ENTRYPOINT ["/usr/local/bin/vesseltune-proxy"]
 
 FROM debian:bookworm-slim AS runtime
 RUN apt-get update \

@@ -16,14 +16,16 @@ set_tests_properties(deploy.browser_label PROPERTIES PASS_REGULAR_EXPRESSION "we
 
 add_test(NAME deploy.nginx_config COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/nginx_config_test.sh ${CMAKE_SOURCE_DIR})
 
-# The image and the compose stack for real (scripts/container-test), where podman is installed.
-# Opt-in (-DVESSELTUNE_CONTAINER_TEST=ON) until the test has passed end to end on this machine:
-# it has never completed here, and a first image build takes most of CI's time budget.
-option(VESSELTUNE_CONTAINER_TEST "Register scripts/container-test with ctest (needs podman)" OFF)
+# The image and the compose stack for real (scripts/container-test), wherever podman is
+# installed (scripts/setup installs it): ./scripts/test runs it. It runs alone (it
+# builds images on both cores) and is skipped (exit 77) when not run as root.
+# `ctest -LE container` leaves it out; -DVESSELTUNE_CONTAINER_TEST=OFF unregisters it.
+option(VESSELTUNE_CONTAINER_TEST "Register scripts/container-test with ctest (needs podman)" ON)
 find_program(PODMAN_EXECUTABLE podman)
 if(PODMAN_EXECUTABLE AND VESSELTUNE_CONTAINER_TEST)
   add_test(NAME deploy.container COMMAND ${CMAKE_SOURCE_DIR}/scripts/container-test)
-  set_tests_properties(deploy.container PROPERTIES LABELS container TIMEOUT 2700 RUN_SERIAL TRUE)
+  set_tests_properties(deploy.container PROPERTIES LABELS container TIMEOUT 2700 RUN_SERIAL TRUE
+                       SKIP_RETURN_CODE 77)
 endif()
 
 add_test(NAME deploy.health_url
