@@ -40,9 +40,10 @@ COPY --from=build /opt/vesseltune/share/vesseltune/web /srv/vesseltune/web
 USER www-data
 EXPOSE 8080
 # Healthy when the server's health answers ok through the proxy (bash's
-# /dev/tcp: no curl in the image).
+# /dev/tcp: no curl in the image). The Host header: the server refuses a request
+# without one.
 HEALTHCHECK --interval=30s --timeout=5s --start-period=5s --retries=3 \
-  CMD ["bash", "-c", "exec 3<>/dev/tcp/127.0.0.1/8080 && printf 'GET /api/health HTTP/1.0\\r\\n\\r\\n' >&3 && grep -q '\"status\":\"ok\"' <&3"]
+  CMD ["bash", "-c", "exec 3<>/dev/tcp/127.0.0.1/8080 && printf 'GET /api/health HTTP/1.0\\r\\nHost: localhost\\r\\n\\r\\n' >&3 && grep -q '\"status\":\"ok\"' <&3"]
 # nginx, reloaded when the server's container comes back on another address.
 ENTRYPOINT ["/usr/local/bin/vesseltune-proxy"]
 

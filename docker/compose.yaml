@@ -2,7 +2,9 @@
 # and the API on http://localhost:8080 through the proxy, data on the named
 # volume vesseltune-data, a tuning job every night (docs/deploy.md).
 # The token for writes: VESSELTUNE_TOKEN in docker/.env (cp vesseltune.env.example .env),
-# which every compose implementation reads for ${...} interpolation.
+# which every compose implementation reads for ${...} interpolation. A value that
+# may be empty is written ${NAME}, never ${NAME:-}: podman-compose 1.0.3 leaves
+# ${NAME:-} in place, literally, even when NAME is set.
 name: vesseltune
 
 services:
@@ -12,8 +14,14 @@ services:
       dockerfile: docker/Dockerfile
       target: runtime
       args:
-        VESSELTUNE_VERSION: "${VESSELTUNE_VERSION:-}"
+        VESSELTUNE_VERSION: "${VESSELTUNE_VERSION}"
     image: vesseltune:latest
+    # The image's command, and the names the server answers to besides IP
+    # literals and localhost: `server` (the nightly service and the proxy's
+    # upstream) and VESSELTUNE_HOSTS, the names the proxy is reached under,
+    # which it passes on in the Host header.
+    command: ["serve", "--host", "0.0.0.0", "--port", "8080", "--db", "/data/vesseltune.db",
+              "--web", "/opt/vesseltune/share/vesseltune/web", "--allowed-hosts", "server,${VESSELTUNE_HOSTS}"]
     # No published port: only the proxy reaches it, on the compose network.
     expose:
       - "8080"
@@ -21,7 +29,7 @@ services:
       - vesseltune-data:/data
       - vesseltune-backup:/backup
     environment:
-      VESSELTUNE_TOKEN: "${VESSELTUNE_TOKEN:-}"
+      VESSELTUNE_TOKEN: "${VESSELTUNE_TOKEN}"
     read_only: true
     tmpfs:
       - /tmp
@@ -59,14 +67,14 @@ services:
 
   # Submits the nightly tuning job to the server over the API (only the server
   # writes the database) and follows it to the end. `docker compose run --rm
-  # nightly --once` runs it once now, for a host cron.
+  # --no-deps nightly --once` runs it once now, for a host cron.
   nightly:
     image: vesseltune:latest
     depends_on:
       server:
         condition: service_healthy
     environment:
-      VESSELTUNE_TOKEN: "${VESSELTUNE_TOKEN:-}"
+      VESSELTUNE_TOKEN: "${VESSELTUNE_TOKEN}"
       NIGHTLY_AT: "${NIGHTLY_AT:-02:00}"
       TZ: "${TZ:-UTC}"
     volumes:

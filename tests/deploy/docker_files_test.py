@@ -50,7 +50,7 @@ class Compose(unittest.TestCase):
         self.assertTrue(any(t.endswith("/api/health") for t in test))
         self.assertEqual(s["build"]["dockerfile"], "docker/Dockerfile")
         self.assertEqual(s["build"]["target"], "runtime")
-        self.assertEqual(s["build"]["args"]["VESSELTUNE_VERSION"], "${VESSELTUNE_VERSION:-}")
+        self.assertEqual(s["build"]["args"]["VESSELTUNE_VERSION"], "${VESSELTUNE_VERSION}")
 
     def test_every_container_is_read_only_without_capabilities(self):
         for name, service in self.c["services"].items():
@@ -62,8 +62,27 @@ class Compose(unittest.TestCase):
         for name in ("server", "nightly"):
             service = self.c["services"][name]
             self.assertNotIn("env_file", service)
-            self.assertEqual(service["environment"]["VESSELTUNE_TOKEN"], "${VESSELTUNE_TOKEN:-}")
+            self.assertEqual(service["environment"]["VESSELTUNE_TOKEN"], "${VESSELTUNE_TOKEN}")
         self.assertIn("VESSELTUNE_TOKEN=", read("docker", "vesseltune.env.example"))
+        self.assertIn("VESSELTUNE_HOSTS=", read("docker", "vesseltune.env.example"))
+        # podman-compose 1.0.3 substitutes ${NAME:-default} only for a non-empty
+        # default: ${NAME:-} stays in place, literally, even with NAME set.
+        def strings(node):
+            if isinstance(node, dict):
+                for v in node.values():
+                    yield from strings(v)
+            elif isinstance(node, list):
+                for v in node:
+                    yield from strings(v)
+            elif isinstance(node, str):
+                yield node
+        self.assertEqual([v for v in strings(self.c) if ":-}" in v], [])
+
+    def test_server_answers_to_its_service_name_and_the_public_names(self):
+        cmd = self.c["services"]["server"]["command"]
+        self.assertEqual(cmd[0], "serve")
+        self.assertEqual(cmd[cmd.index("--allowed-hosts") + 1], "server,${VESSELTUNE_HOSTS}")
+        self.assertEqual(cmd[cmd.index("--db") + 1], "/data/vesseltune.db")
         for token_file in ("docker/.env", "docker/vesseltune.env"):
             ignored = subprocess.run(["git", "-C", ROOT, "check-ignore", "-q", token_file])
             self.assertEqual(ignored.returncode, 0, token_file + " must be git-ignored")
