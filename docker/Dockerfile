@@ -21,8 +21,13 @@ ARG VESSELTUNE_VERSION=
 # Only the binary: the test suite ran in CI (scripts/test) before the image is
 # built, so the stage checks that the installed binary serves and answers its
 # own health probe. ccache's cache is a cache mount: it outlives the build, so
-# a rebuild after a change compiles only what changed.
+# a rebuild after a change compiles only what changed. VESSELTUNE_CCACHE_DIR
+# names another cache folder the builder mounts in instead (scripts/container-test
+# mounts the host's, warm from CI's build of the same sources just before):
+# paths relative to CCACHE_BASEDIR make the host's entries match here.
+ARG VESSELTUNE_CCACHE_DIR=/root/.ccache
 RUN --mount=type=cache,target=/root/.ccache \
+    CCACHE_DIR="${VESSELTUNE_CCACHE_DIR}" CCACHE_BASEDIR=/src CCACHE_NOHASHDIR=1 \
     VESSELTUNE_CMAKE_ARGS="-DBUILD_TESTING=OFF -DVESSELTUNE_BUILD_BENCH=OFF -DVESSELTUNE_VERSION=${VESSELTUNE_VERSION}" \
     VESSELTUNE_BUILD_TARGET=vesseltune ./scripts/build \
  && cmake --install build-docker --prefix /opt/vesseltune \
