@@ -24,10 +24,14 @@ ARG VESSELTUNE_VERSION=
 # a rebuild after a change compiles only what changed. VESSELTUNE_CCACHE_DIR
 # names another cache folder the builder mounts in instead (scripts/container-test
 # mounts the host's, warm from CI's build of the same sources just before):
-# paths relative to CCACHE_BASEDIR make the host's entries match here.
+# paths relative to CCACHE_BASEDIR make the host's entries match here, and
+# VESSELTUNE_CCACHE_MAXSIZE is then the host's limit (a smaller one would
+# evict the host's entries).
 ARG VESSELTUNE_CCACHE_DIR=/root/.ccache
+ARG VESSELTUNE_CCACHE_MAXSIZE=5G
 RUN --mount=type=cache,target=/root/.ccache \
-    CCACHE_DIR="${VESSELTUNE_CCACHE_DIR}" CCACHE_BASEDIR=/src CCACHE_NOHASHDIR=1 \
+    CCACHE_DIR="${VESSELTUNE_CCACHE_DIR}" CCACHE_MAXSIZE="${VESSELTUNE_CCACHE_MAXSIZE}" \
+    CCACHE_BASEDIR=/src CCACHE_NOHASHDIR=1 \
     VESSELTUNE_CMAKE_ARGS="-DBUILD_TESTING=OFF -DVESSELTUNE_BUILD_BENCH=OFF -DVESSELTUNE_VERSION=${VESSELTUNE_VERSION}" \
     VESSELTUNE_BUILD_TARGET=vesseltune ./scripts/build \
  && cmake --install build-docker --prefix /opt/vesseltune \
