@@ -75,6 +75,16 @@ BackupResult Restore(const std::string& backup, const std::string& target) {
   if (check != "ok") throw Error(SQLITE_CORRUPT, "backup '" + backup + "' is damaged: " + check);
   if (version > kSchemaVersion) throw SchemaTooNewError(static_cast<int>(version), kSchemaVersion);
   Connection to(target, 5000);
+  // The backup API cannot change the page size of a database in WAL mode
+  // (SQLITE_READONLY), and a backup made before the 64 KiB default, or by
+  // another tool, has another one: take the target out of WAL first (the
+  // server turns WAL on again when it opens the file). That needs the file to
+  // itself, so a server still running on it fails the restore here.
+  const std::string mode = to.QueryText("PRAGMA journal_mode=DELETE");
+  if (mode != "delete") {
+    throw Error(SQLITE_BUSY, "restore into '" + target + "': the database is in use (journal mode " + mode +
+                                 "): stop the server first");
+  }
   return CopyAll(from, to, "restore into '" + target + "'");
 }
 

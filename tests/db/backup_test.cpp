@@ -141,4 +141,47 @@ TEST(Restore, ReplacesTheTargetsRuns) {
   EXPECT_EQ(database.GetRun(kept)->label, "1");
 }
 
+// A backup with 4 KiB pages (a file from before the 64 KiB default, or made by
+// the sqlite3 tool) into a database in WAL mode with 64 KiB pages: the backup
+// API alone fails on that with SQLITE_READONLY.
+TEST(Restore, ABackupWithAnotherPageSizeRestoresIntoAWalDatabase) {
+  TempDir dir;
+  const std::string old_file = dir.File("old.db"), target = dir.File("target.db");
+  int64_t kept;
+  {
+    db::OpenOptions small;
+    small.page_size = 4096;
+    db::Database database(old_file, small);
+    kept = database.InsertRun(MakeSyntheticRun(4).run);
+    ASSERT_EQ(database.connection().QueryInt("PRAGMA page_size"), 4096);
+  }
+  {
+    db::Database database(target);
+    database.InsertRun(MakeSyntheticRun(5).run);
+    database.InsertRun(MakeSyntheticRun(6).run);
+    ASSERT_EQ(database.connection().QueryText("PRAGMA journal_mode"), "wal");
+    ASSERT_EQ(database.connection().QueryInt("PRAGMA page_size"), 65536);
+  }
+  db::Restore(old_file, target);
+  db::Database database(target);
+  EXPECT_EQ(database.CountRuns(), 1);
+  EXPECT_EQ(database.GetRun(kept)->label, "4");
+  EXPECT_EQ(database.QuickCheck(), "ok");
+  EXPECT_EQ(database.connection().QueryText("PRAGMA journal_mode"), "wal");
+}
+
+// The server holds the file open: the restore refuses instead of writing under it.
+TEST(Restore, RefusesADatabaseInUse) {
+  TempDir dir;
+  const std::string source = dir.File("source.db"), target = dir.File("target.db");
+  {
+    db::Database database(source);
+    database.InsertRun(MakeSyntheticRun(8).run);
+  }
+  db::Database server(target);
+  const int64_t id = server.InsertRun(MakeSyntheticRun(9).run);
+  EXPECT_THROW(db::Restore(source, target), db::Error);
+  EXPECT_TRUE(server.GetRun(id).has_value());
+}
+
 }  // namespace
