@@ -5,7 +5,7 @@
 ///   omega_hat_dot = Gamma2 |Psi2|^T - Gamma2 gamma omega_hat    (41)
 ///   u_r = G0 v_r = M v_r
 /// with Psi2 = E_Omega2^T P2 G22 (G22 = [0; I]). The text writes Psi2^T in (41);
-/// with |Psi2| element-wise (SPEC) omega_hat stays non-negative, as a gain must.
+/// with |Psi2| element-wise (docs/model.md, eq. 41) omega_hat stays non-negative, as a gain must.
 /// Option beyond the paper: eps > 0 replaces sgn(Psi2) by the boundary layer
 /// tanh(Psi2 / eps) against chattering; eps = 0 is the paper's sgn.
 #include "../types.h"

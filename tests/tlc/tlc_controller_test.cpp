@@ -1,5 +1,5 @@
 // The composition of tlc_controller.cpp: the order within a sample and what
-// each block receives (SPEC section 3).
+// each block receives, as docs/model.md describes.
 #include <gtest/gtest.h>
 
 #include <cmath>
