@@ -3,9 +3,11 @@
 add_library(vesseltune_cli STATIC
   args.cpp args.h
   catalog.cpp
+  command_table.cpp
   commands.h
   common.cpp common.h
   compare.cpp
+  failure.cpp failure.h
   nightly.cpp
   nightly_schedule.cpp nightly_schedule.h
   remote_tuning.cpp remote_tuning.h
@@ -15,7 +17,10 @@ add_library(vesseltune_cli STATIC
   serve.cpp
   server_url.cpp server_url.h
   simulate.cpp
-  tune.cpp)
+  tune.cpp
+  tune_progress.cpp tune_progress.h
+  tunings.cpp
+  version.cpp)
 add_library(vesseltune::cli ALIAS vesseltune_cli)
 target_link_libraries(vesseltune_cli PUBLIC vesseltune::routes vesseltune::http vesseltune::jobs vesseltune::store
                       vesseltune::study vesseltune::codec)

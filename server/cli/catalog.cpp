@@ -1,26 +1,22 @@
-// vesseltune scenarios / controllers: what can be run, as text or --json.
+// vesseltune scenarios / controllers: what can be run, as text or --json
+// ({"items": [...]}, the body of GET /api/scenarios and /api/controllers).
 #include <cstdio>
 #include <iostream>
 
-#include "server/cli/commands.h"
-#include "server/cli/args.h"
 #include "engine/controller_registry.h"
 #include "engine/scenario.h"
+#include "server/cli/commands.h"
+#include "server/cli/common.h"
 #include "server/codec/json_io.h"
 
 namespace vt {
+namespace {
 
-int RunScenarios(int argc, char** argv) {
-  const std::vector<OptionSpec> specs = {{"json", false, false, "print the full scenarios as JSON"}};
-  const Args args(argc, argv, 2, specs);
-  if (args.Has("help")) {
-    std::cout << Usage("scenarios", "Lists the built-in scenarios.", specs);
-    return 0;
-  }
+int RunScenarios(const Args& args) {
   if (args.Has("json")) {
-    json out = json::array();
-    for (const std::string& name : ScenarioNames()) out.push_back(ScenarioToJson(FindScenario(name)));
-    std::cout << out.dump(2) << "\n";
+    json items = json::array();
+    for (const std::string& name : ScenarioNames()) items.push_back(ScenarioToJson(FindScenario(name)));
+    std::cout << ItemList(items).dump(2) << "\n";
     return 0;
   }
   for (const std::string& name : ScenarioNames()) {
@@ -30,17 +26,11 @@ int RunScenarios(int argc, char** argv) {
   return 0;
 }
 
-int RunControllers(int argc, char** argv) {
-  const std::vector<OptionSpec> specs = {{"json", false, false, "print the schemas as JSON"}};
-  const Args args(argc, argv, 2, specs);
-  if (args.Has("help")) {
-    std::cout << Usage("controllers", "Lists the controllers with their parameter schemas.", specs);
-    return 0;
-  }
+int RunControllers(const Args& args) {
   if (args.Has("json")) {
-    json out = json::array();
-    for (const ControllerInfo& c : Controllers()) out.push_back(ControllerInfoToJson(c));
-    std::cout << out.dump(2) << "\n";
+    json items = json::array();
+    for (const ControllerInfo& c : Controllers()) items.push_back(ControllerInfoToJson(c));
+    std::cout << ItemList(items).dump(2) << "\n";
     return 0;
   }
   for (const ControllerInfo& c : Controllers()) {
@@ -51,6 +41,30 @@ int RunControllers(int argc, char** argv) {
     }
   }
   return 0;
+}
+
+}  // namespace
+
+Command ScenariosCommand() {
+  return {"scenarios",
+          "list the built-in scenarios",
+          "scenarios [--json]",
+          "Lists the built-in scenarios.",
+          {{"json", false, false, "print the full scenarios as JSON: {\"items\": [...]}, as GET /api/scenarios"}},
+          {"vesseltune scenarios --json"},
+          false,
+          RunScenarios};
+}
+
+Command ControllersCommand() {
+  return {"controllers",
+          "list the controllers and their parameter schemas",
+          "controllers [--json]",
+          "Lists the controllers with their parameter schemas.",
+          {{"json", false, false, "print the schemas as JSON: {\"items\": [...]}, as GET /api/controllers"}},
+          {"vesseltune controllers --json"},
+          false,
+          RunControllers};
 }
 
 }  // namespace vt

@@ -1,29 +1,29 @@
 #pragma once
-/// The `vesseltune` sub-commands. Each returns the process exit status; errors
-/// are thrown (ConfigError or std::exception) and reported by main as one line.
-#include <functional>
-#include <string>
+/// The `vesseltune` sub-commands, each declared by its table (server/cli/args.h)
+/// in its own file. main parses the options, answers -h/--help from the
+/// table and reports what the command throws (ConfigError, ApiError, JobError
+/// or std::exception) as one line, or as the API's error body with --json.
 #include <vector>
+
+#include "server/cli/args.h"
 
 namespace vt {
 
-struct Command {
-  std::string name;
-  std::string summary;
-  /// argv[0] is the program, argv[1] the sub-command; options start at argv[2].
-  std::function<int(int argc, char** argv)> run;
-};
+Command SimulateCommand();
+Command ScenariosCommand();
+Command ControllersCommand();
+Command CompareCommand();
+Command ReproduceCommand();
+Command RunsCommand();
+Command TuneCommand();
+Command TuningsCommand();
+Command ServeCommand();
+Command HealthCommand();
+Command NightlyCommand();
+Command DbCommand();
+Command VersionCommand();
 
-int RunSimulate(int argc, char** argv);
-int RunScenarios(int argc, char** argv);
-int RunControllers(int argc, char** argv);
-int RunCompare(int argc, char** argv);
-int RunReproduce(int argc, char** argv);
-int RunRuns(int argc, char** argv);
-int RunTune(int argc, char** argv);
-int RunServe(int argc, char** argv);
-int RunHealth(int argc, char** argv);
-int RunNightly(int argc, char** argv);
-int RunDb(int argc, char** argv);
+/// Every sub-command, in the order `vesseltune --help` lists them.
+const std::vector<Command>& CommandTable();
 
 }  // namespace vt

@@ -1,31 +1,66 @@
 #include "server/cli/common.h"
 
 #include <algorithm>
+#include <filesystem>
 #include <cstdlib>
 #include <fstream>
 #include <sstream>
 
+#include "db/database.h"
 #include "engine/config_error.h"
 
 namespace vt {
 
 std::vector<OptionSpec> ScenarioOptions() {
   return {
-      {"scenario", true, false, "scenario name (vesseltune scenarios) or a scenario JSON file"},
-      {"T", true, false, "override the horizon (s)"},
-      {"h", true, false, "override the step (s)"},
+      {"scenario", true, false, "scenario name (vesseltune scenarios) or a scenario JSON file", "", "yes"},
+      {"T", true, false, "override the horizon (s)", "the scenario's"},
+      {"h", true, false, "override the step (s)", "the scenario's"},
   };
 }
 
 std::vector<OptionSpec> ParamOptions() {
   return {
-      {"param", true, true, "controller parameter key=value"},
+      {"param", true, true, "controller parameter key=value, applied after --params", "the controller's defaults"},
       {"params", true, false, "JSON file of controller parameters"},
   };
 }
 
+OptionSpec DatabaseOption(const std::string& help) {
+  return {"db", true, false, help, std::string("$VESSELTUNE_DB, else ") + db::kDefaultPath};
+}
+
+std::string DatabasePath(const Args& args) { return db::ResolveDatabasePath(args.Get("db")); }
+
+std::string ExistingDatabasePath(const Args& args) {
+  const std::string path = DatabasePath(args);
+  std::error_code ec;
+  if (std::filesystem::is_regular_file(path, ec)) return path;
+  const char* source = args.Has("db") ? "--db" : (std::getenv("VESSELTUNE_DB") && *std::getenv("VESSELTUNE_DB"))
+                                                     ? "VESSELTUNE_DB"
+                                                     : "--db";
+  throw ConfigError(source, "no database at '" + path +
+                                "' (this command only reads one; a write such as simulate --db creates it)");
+}
+
+int64_t IdArgument(const Args& args, const std::string& missing) {
+  if (args.positional().size() != 2) throw ConfigError("ID", missing);
+  const std::string& text = args.positional()[1];
+  const double v = ParseNumber(text, "ID");
+  if (v != static_cast<double>(static_cast<int64_t>(v)) || v < 1) {
+    throw ConfigError("ID", "must be a positive integer, got " + text);
+  }
+  return static_cast<int64_t>(v);
+}
+
+json ItemList(const json& items, const std::string& old_key) {
+  json out = {{"items", items}};
+  if (!old_key.empty()) out[old_key] = items;
+  return out;
+}
+
 std::string TokenFromArgs(const Args& args) {
-  if (args.Has("token")) return args.Get("token");
+  if (args.Declares("token") && args.Has("token")) return args.Get("token");
   const char* env = std::getenv("VESSELTUNE_TOKEN");
   return env != nullptr ? env : "";
 }
@@ -73,7 +108,7 @@ Scenario ScenarioFromArgs(const Args& args) {
 ControllerConfig ControllerConfigFromArgs(const Args& args, const std::string& controller) {
   ControllerConfig config;
   config.name = controller;
-  if (args.Has("params")) {
+  if (args.Declares("params") && args.Has("params")) {
     json j = ReadJsonFile(args.Get("params"), "--params");
     // Keyed by controller when every value is an object: a controller the
     // file does not name keeps its defaults (compare/reproduce run several).
@@ -86,7 +121,7 @@ ControllerConfig ControllerConfigFromArgs(const Args& args, const std::string& c
     }
     config.params = ParamsFromJson(j, "params");
   }
-  for (const std::string& kv : args.GetAll("param")) {
+  for (const std::string& kv : args.Declares("param") ? args.GetAll("param") : std::vector<std::string>{}) {
     const auto eq = kv.find('=');
     if (eq == std::string::npos || eq == 0) throw ConfigError("--param", "expected key=value, got '" + kv + "'");
     const std::string key = kv.substr(0, eq);

@@ -1,6 +1,8 @@
 #pragma once
-/// Options shared by the sub-commands that run simulations (simulate, compare,
-/// reproduce, tune): how the scenario and the controller's parameters are given.
+/// What the sub-commands share besides the parser: how the scenario and the
+/// controller's parameters are given (simulate, compare, reproduce, tune),
+/// the token, the database path, ids and item lists.
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -29,5 +31,23 @@ std::string TokenFromArgs(const Args& args);
 
 /// Reads a whole file as JSON; ConfigError(field) when missing or malformed.
 json ReadJsonFile(const std::string& path, const std::string& field);
+
+/// The --db option of the commands that read stored results.
+OptionSpec DatabaseOption(const std::string& help);
+/// The database file: --db, else $VESSELTUNE_DB, else ./data/vesseltune.db.
+/// Commands that write (simulate, compare, reproduce, tune, serve) open it
+/// with db::Database, which creates a missing file.
+std::string DatabasePath(const Args& args);
+/// The same for a command that only reads (or deletes) what is stored: a
+/// missing file is an error naming the path instead of a new empty database.
+std::string ExistingDatabasePath(const Args& args);
+
+/// The one id after the action (runs show ID): a positive integer;
+/// ConfigError("ID", `missing`) without exactly one.
+int64_t IdArgument(const Args& args, const std::string& missing);
+
+/// An item list as the API writes one: {"items": [...]} plus, for the
+/// outputs that had it before, the same list under its old key.
+json ItemList(const json& items, const std::string& old_key = "");
 
 }  // namespace vt

@@ -20,12 +20,13 @@ namespace {
 
 std::vector<OptionSpec> CompareOptions() {
   std::vector<OptionSpec> specs = ScenarioOptions();
-  specs.push_back({"controllers", true, false,
-                   "comma-separated controller names (default: every controller but open_loop)"});
-  specs.push_back({"params", true, false, "JSON file of parameters keyed by controller: {\"pid\": {...}}"});
+  specs.push_back({"controllers", true, false, "comma-separated controller names", "every controller but open_loop"});
+  specs.push_back({"params", true, false, "JSON file of parameters keyed by controller: {\"pid\": {...}}",
+                   "every controller at its defaults"});
   specs.push_back({"json", false, false, "print one JSON object"});
   specs.push_back({"csv-dir", true, false, "write each run's record to DIR/<controller>.csv"});
-  specs.push_back({"db", true, false, "store every run with its series and the comparison in this database"});
+  specs.push_back({"db", true, false,
+                   "store every run with its series and the comparison in this database (created if missing)"});
   return specs;
 }
 
@@ -65,15 +66,7 @@ void WriteRunRecords(const std::string& dir, const std::vector<StudyRun>& runs, 
   }
 }
 
-}  // namespace
-
-int RunCompare(int argc, char** argv) {
-  const auto specs = CompareOptions();
-  const Args args(argc, argv, 2, specs);
-  if (args.Has("help")) {
-    std::cout << Usage("compare", "Runs several controllers on one scenario and compares their metrics.", specs);
-    return 0;
-  }
+int Run(const Args& args) {
   const Scenario scenario = ScenarioFromArgs(args);
   std::vector<StudyJob> jobs;
   for (const std::string& name : ControllerNames(args)) jobs.push_back({scenario, ControllerConfigFromArgs(args, name)});
@@ -103,6 +96,19 @@ int RunCompare(int argc, char** argv) {
     if (stored) PrintStoredStudy(*stored, args.Get("db"));
   }
   return diverged ? 3 : 0;
+}
+
+}  // namespace
+
+Command CompareCommand() {
+  return {"compare",
+          "run several controllers on one scenario, side by side",
+          "compare --scenario NAME|FILE [options]",
+          "Runs several controllers on one scenario and compares their metrics (exit 3 when one diverged).",
+          CompareOptions(),
+          {"vesseltune compare --scenario paper-case2 --controllers tlc,adsmc,pid --csv-dir runs/"},
+          false,
+          Run};
 }
 
 }  // namespace vt

@@ -26,24 +26,9 @@ void Report(const char* what, const std::string& file, const db::BackupResult& r
                static_cast<long long>(r.pages), static_cast<long long>(r.page_size), r.seconds);
 }
 
-}  // namespace
-
-int RunDb(int argc, char** argv) {
-  const std::vector<OptionSpec> specs = {
-      {"db", true, false, "the database file"},
-      {"out", true, false, "backup: the file to write (replaced when complete)"},
-      {"from", true, false, "restore: the backup to restore"},
-  };
-  const std::string action = argc > 2 ? argv[2] : "";
-  if (action.empty() || action == "--help" || action == "help") {
-    std::cout << Usage("db ACTION", kSummary, specs);
-    return action.empty() ? 2 : 0;
-  }
-  const Args args(argc, argv, 3, specs);
-  if (args.Has("help")) {
-    std::cout << Usage("db " + action, kSummary, specs);
-    return 0;
-  }
+int Run(const Args& args) {
+  const std::string action = args.positional().front();
+  if (args.positional().size() > 1) throw ConfigError("ACTION", "db " + action + " takes no further argument");
   if (action == "backup") {
     const std::string out = Required(args, "out");
     Report("backup", out, db::Backup(Required(args, "db"), out));
@@ -55,6 +40,24 @@ int RunDb(int argc, char** argv) {
     return 0;
   }
   throw ConfigError("ACTION", "unknown db action '" + action + "' (use backup or restore)");
+}
+
+}  // namespace
+
+Command DbCommand() {
+  return {"db",
+          "online backup and restore of the database file",
+          "db backup|restore [options]",
+          kSummary,
+          {
+              {"db", true, false, "the database file", "", "yes"},
+              {"out", true, false, "backup: the file to write (replaced when complete)", "", "for backup"},
+              {"from", true, false, "restore: the backup to restore", "", "for restore"},
+          },
+          {"vesseltune db backup --db data/vesseltune.db --out backup.db",
+           "vesseltune db restore --from backup.db --db data/vesseltune.db"},
+          true,
+          Run};
 }
 
 }  // namespace vt

@@ -1,60 +1,96 @@
-// vesseltune: the command-line entry point. One table of sub-commands; every
-// error becomes one line on stderr and a non-zero exit status.
-#include <cstdio>
-#include <exception>
+// vesseltune: the command-line entry point. One table of sub-commands
+// (commands.h); main parses each command's options from its table, answers
+// -h/--help and --version, and reports every error as one line on stderr (the
+// API's JSON error body with --json) with a non-zero exit status.
 #include <iostream>
+#include <string>
 
-#include "server/cli/commands.h"
 #include "engine/config_error.h"
+#include "server/cli/commands.h"
+#include "server/cli/failure.h"
+#include "server/codec/json_io.h"
 
 namespace {
 
-const std::vector<vt::Command>& CommandTable() {
-  static const std::vector<vt::Command> table = {
-      {"simulate", "run one scenario with one controller", vt::RunSimulate},
-      {"scenarios", "list the built-in scenarios", vt::RunScenarios},
-      {"controllers", "list the controllers and their parameter schemas", vt::RunControllers},
-      {"compare", "run several controllers on one scenario, side by side", vt::RunCompare},
-      {"reproduce", "the paper's study: Tables 3 and 4 beside ours, Figs. 4-13 as CSV", vt::RunReproduce},
-      {"runs", "list, show, export or delete stored runs", vt::RunRuns},
-      {"tune", "auto-tune a controller's parameters with NLopt (nightly jobs)", vt::RunTune},
-      {"serve", "serve the HTTP/JSON API and the dashboard", vt::RunServe},
-      {"health", "probe a server's /api/health (exit 0 when ok)", vt::RunHealth},
-      {"nightly", "submit a tuning job to a server every day at a time of day", vt::RunNightly},
-      {"db", "online backup and restore of the database file", vt::RunDb},
-  };
-  return table;
-}
-
-void PrintTopUsage() {
-  std::cout << "usage: vesseltune COMMAND [options]   (vesseltune COMMAND --help for each)\n\ncommands:\n";
-  for (const auto& c : CommandTable()) {
+void PrintTopUsage(std::ostream& out) {
+  out << "usage: vesseltune COMMAND [options]   (vesseltune COMMAND --help for each)\n"
+         "       vesseltune --version | --help\n\ncommands:\n";
+  for (const auto& c : vt::CommandTable()) {
     std::string left = "  " + c.name;
     left.resize(16, ' ');
-    std::cout << left << c.summary << "\n";
+    out << left << c.summary << "\n";
   }
+}
+
+const vt::Command* FindCommand(const std::string& name) {
+  for (const auto& c : vt::CommandTable()) {
+    if (c.name == name) return &c;
+  }
+  return nullptr;
+}
+
+bool AsksForHelp(int argc, char** argv) {
+  for (int i = 2; i < argc; ++i) {
+    const std::string a = argv[i];
+    if (a == "--help" || a == "-h") return true;
+  }
+  return argc > 2 && std::string(argv[2]) == "help";
+}
+
+/// vesseltune help [COMMAND] [--json]: the top usage, a command's help, or
+/// every command's table as JSON.
+int RunHelp(int argc, char** argv, bool as_json) {
+  std::string name;
+  for (int i = 2; i < argc; ++i) {
+    if (std::string(argv[i]) != "--json") name = argv[i];
+  }
+  if (!name.empty()) {
+    const vt::Command* c = FindCommand(name);
+    if (c == nullptr) throw vt::ConfigError("COMMAND", "unknown command '" + name + "' (see vesseltune --help)");
+    std::cout << (as_json ? vt::HelpJson(*c).dump(2) : vt::HelpText(*c)) << (as_json ? "\n" : "");
+    return 0;
+  }
+  if (!as_json) {
+    PrintTopUsage(std::cout);
+    return 0;
+  }
+  vt::json commands = vt::json::array();
+  for (const auto& c : vt::CommandTable()) commands.push_back(vt::HelpJson(c));
+  std::cout << vt::json{{"items", commands}, {"commands", commands}}.dump(2) << "\n";
+  return 0;
+}
+
+int Run(int argc, char** argv, bool as_json) {
+  const std::string first = argv[1];
+  if (first == "--help" || first == "-h" || first == "help") return RunHelp(argc, argv, as_json);
+  const vt::Command* c = FindCommand(first == "--version" ? "version" : first);
+  if (c == nullptr) throw vt::ConfigError("COMMAND", "unknown command '" + first + "' (see vesseltune --help)");
+  if (AsksForHelp(argc, argv)) {
+    std::cout << (as_json ? vt::HelpJson(*c).dump(2) + "\n" : vt::HelpText(*c));
+    return 0;
+  }
+  const vt::Args args(argc, argv, 2, c->options);
+  if (c->needs_action && args.positional().empty()) {
+    std::cout << vt::HelpText(*c);
+    return 2;
+  }
+  return c->run(args);
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
-  if (argc < 2 || std::string(argv[1]) == "--help" || std::string(argv[1]) == "help") {
-    PrintTopUsage();
-    return argc < 2 ? 2 : 0;
+  if (argc < 2) {
+    PrintTopUsage(std::cout);
+    return 2;
   }
-  const std::string name = argv[1];
-  for (const auto& c : CommandTable()) {
-    if (c.name != name) continue;
-    try {
-      return c.run(argc, argv);
-    } catch (const vt::ConfigError& e) {
-      std::cerr << "vesseltune " << name << ": error: " << e.field() << ": " << e.message() << "\n";
-      return 2;
-    } catch (const std::exception& e) {
-      std::cerr << "vesseltune " << name << ": error: " << e.what() << "\n";
-      return 1;
-    }
+  const bool as_json = vt::WantsJson(argc, argv);
+  const vt::Command* c = FindCommand(argv[1]);
+  try {
+    return Run(argc, argv, as_json);
+  } catch (...) {
+    const vt::Failure f = vt::DescribeCurrentException();
+    ReportFailure(c ? c->name : "", f, as_json);
+    return f.exit_status;
   }
-  std::cerr << "vesseltune: error: unknown command '" << name << "' (see vesseltune --help)\n";
-  return 2;
 }

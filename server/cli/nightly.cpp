@@ -20,11 +20,11 @@ namespace {
 
 std::vector<OptionSpec> NightlyOptions() {
   return {
-      {"server", true, false, "the server's URL, e.g. http://server:8080"},
-      {"spec", true, false, "tuning spec JSON file"},
-      {"label", true, false, "job label (default nightly)"},
-      {"at", true, false, "time of day HH:MM in the TZ time zone (default $NIGHTLY_AT or 02:00)"},
-      {"token", true, false, "Bearer token for the server (default $VESSELTUNE_TOKEN)"},
+      {"server", true, false, "the server's URL, e.g. http://server:8080", "", "yes"},
+      {"spec", true, false, "tuning spec JSON file (the POST /api/tunings body)", "", "yes"},
+      {"label", true, false, "job label", "nightly"},
+      {"at", true, false, "time of day HH:MM in the TZ time zone", "$NIGHTLY_AT, else 02:00"},
+      {"token", true, false, "Bearer token for the server", "$VESSELTUNE_TOKEN"},
       {"once", false, false, "run one job now, follow it to the end and exit with its status"},
       {"fail-if-worse-than", true, false, "a result above this objective is a failure (exit 4)"},
       {"json", false, false, "print each job's result as one JSON object"},
@@ -39,18 +39,7 @@ std::string Stamp(std::time_t t) {
   return buf;
 }
 
-}  // namespace
-
-int RunNightly(int argc, char** argv) {
-  const auto specs = NightlyOptions();
-  const Args args(argc, argv, 2, specs);
-  if (args.Has("help")) {
-    std::cout << Usage("nightly",
-                       "Submits a tuning job to a server every day at a time of day (docs/deploy.md).\n"
-                       "With --once: one job now, exit status as vesseltune tune.",
-                       specs);
-    return 0;
-  }
+int Run(const Args& args) {
   if (!args.Has("server")) throw ConfigError("--server", "is required");
   if (!args.Has("spec")) throw ConfigError("--spec", "is required");
   const char* env_at = std::getenv("NIGHTLY_AT");
@@ -63,7 +52,8 @@ int RunNightly(int argc, char** argv) {
   if (args.Has("fail-if-worse-than")) threshold = args.GetNumber("fail-if-worse-than", 0.0);
 
   auto run_once = [&] {
-    return ReportRemoteOutcome(RunRemoteTuning(server, spec, label), args.Has("json"), threshold);
+    TuneProgress progress(stderr, TuneProgress::UseBar());
+    return ReportRemoteOutcome(RunRemoteTuning(server, spec, label, progress), args.Has("json"), threshold);
   };
   if (args.Has("once")) return run_once();
 
@@ -91,6 +81,20 @@ int RunNightly(int argc, char** argv) {
     // Sleep in short slices so clock changes and a stop are noticed.
     while (std::time(nullptr) < wake) std::this_thread::sleep_for(std::chrono::seconds(std::min<long>(30, wake - std::time(nullptr))));
   }
+}
+
+}  // namespace
+
+Command NightlyCommand() {
+  return {"nightly",
+          "submit a tuning job to a server every day at a time of day",
+          "nightly --server URL --spec FILE [options]",
+          "Submits a tuning job to a server every day at a time of day (docs/deploy.md).\n"
+          "With --once: one job now, exit status as vesseltune tune.",
+          NightlyOptions(),
+          {"vesseltune nightly --server http://server:8080 --spec web/tuning/tlc.json --at 02:00"},
+          false,
+          Run};
 }
 
 }  // namespace vt

@@ -7,6 +7,8 @@
 
 #include "engine/config_error.h"
 #include "server/cli/server_url.h"
+#include "server/codec/error_json.h"
+#include "server/http/errors.h"
 #include "server/http/http_lib.h"
 
 namespace vt {
@@ -34,26 +36,31 @@ httplib::Headers AuthHeaders(const RemoteServer& server) {
   return h;
 }
 
-std::string Unreachable(const RemoteServer& server, httplib::Error e) {
-  return "cannot reach the server at " + server.url + ": " + httplib::to_string(e);
+[[noreturn]] void ThrowUnreachable(const RemoteServer& server, httplib::Error e) {
+  throw ApiError(ErrorCode::kUnavailable, "cannot reach the server at " + server.url + ": " + httplib::to_string(e),
+                 "--server");
 }
 
-/// The server's error body {"error":{code,message,field}} as a ConfigError or runtime_error.
+/// The server's error body {"error":{code,message,field}} as a ConfigError
+/// (a field of the spec) or an ApiError keeping the server's code.
 [[noreturn]] void ThrowServerError(int status, const std::string& body, const std::string& what) {
   const json j = json::parse(body, nullptr, false);
   std::string message = "HTTP " + std::to_string(status), field;
+  ErrorCode code = CodeForStatus(status);
   if (j.is_object() && j.contains("error") && j["error"].is_object()) {
-    message = j["error"].value("message", message);
-    if (j["error"].contains("field") && j["error"]["field"].is_string()) field = j["error"]["field"];
+    const json& e = j["error"];
+    if (e.contains("message") && e["message"].is_string()) message = e["message"];
+    if (e.contains("field") && e["field"].is_string()) field = e["field"];
+    if (e.contains("code") && e["code"].is_string()) code = ErrorCodeFromName(e["code"]).value_or(code);
   }
   if ((status == 400 || status == 422) && !field.empty()) throw ConfigError("spec." + field, message);
-  throw std::runtime_error(what + " failed (HTTP " + std::to_string(status) + "): " + message);
+  throw ApiError(code, what + " failed (HTTP " + std::to_string(status) + "): " + message, field);
 }
 
 json GetJson(httplib::Client& client, const RemoteServer& server, const std::string& path,
              const httplib::Params& params = {}) {
   auto res = client.Get(ApiPath(server, path), params, AuthHeaders(server));
-  if (!res) throw std::runtime_error(Unreachable(server, res.error()));
+  if (!res) ThrowUnreachable(server, res.error());
   if (res->status != 200) ThrowServerError(res->status, res->body, "GET " + path);
   return json::parse(res->body);
 }
@@ -108,14 +115,23 @@ std::optional<std::time_t> ParseUtcTimestamp(const std::string& text) {
   return timegm(&tm);
 }
 
-RemoteTuningOutcome RunRemoteTuning(const RemoteServer& server, json spec, const std::string& label) {
+json GetServerJson(const RemoteServer& server, const std::string& path,
+                   const std::vector<std::pair<std::string, std::string>>& params) {
+  httplib::Client client = MakeClient(server);
+  httplib::Params query;
+  for (const auto& [k, v] : params) query.emplace(k, v);
+  return GetJson(client, server, path, query);
+}
+
+RemoteTuningOutcome RunRemoteTuning(const RemoteServer& server, json spec, const std::string& label,
+                                    TuneProgress& progress) {
   httplib::Client client = MakeClient(server);
   if (!label.empty()) spec["label"] = label;
   auto res = client.Post(ApiPath(server, "/api/tunings"), AuthHeaders(server), spec.dump(), "application/json");
-  if (!res) throw std::runtime_error(Unreachable(server, res.error()));
+  if (!res) ThrowUnreachable(server, res.error());
   if (res->status != 202) ThrowServerError(res->status, res->body, "submitting the tuning job");
   const int64_t id = json::parse(res->body).at("id").get<int64_t>();
-  std::fprintf(stderr, "tune: job %lld on %s\n", static_cast<long long>(id), server.url.c_str());
+  progress.Message("tune: job " + std::to_string(id) + " on " + server.url);
 
   std::string final_state;
   EventParser parser;
@@ -132,31 +148,40 @@ RemoteTuningOutcome RunRemoteTuning(const RemoteServer& server, json spec, const
         if (!e.is_object()) return;
         if (type == "state") {
           const std::string state = e.value("state", "");
-          std::fprintf(stderr, "tune: job %lld is %s\n", static_cast<long long>(id), state.c_str());
+          progress.Message("tune: job " + std::to_string(id) + " is " + state);
           if (IsFinal(state)) final_state = state;
         } else if (type == "baseline") {
-          std::fprintf(stderr, "tune: baseline (defaults) objective %.6g\n", e.value("objective", std::nan("")));
-        } else if (type == "evaluation" && e.contains("progress")) {
+          progress.Baseline(e.value("objective", std::nan("")));
+        } else if (type == "stage") {
+          progress.Stage(e.value("stage", ""), e.value("algorithm", ""), e.value("budget_end", 0L));
+        } else if (type == "evaluation" && e.contains("progress") && e["progress"].is_object()) {
           const json& p = e["progress"];
-          const long done = p.value("done", 0L), budget = p.value("budget", 0L);
-          if (budget > 0 && (done % std::max<long>(1, budget / 20) == 0 || done == budget)) {
-            std::fprintf(stderr, "tune: %ld/%ld evaluations, best %.6g, %.1f s, eta %.0f s\n", done, budget,
-                         p.value("best_objective", std::nan("")), p.value("elapsed_seconds", 0.0),
-                         p.value("eta_seconds", 0.0));
-          }
+          TuneProgressPoint point;
+          point.done = p.value("done", 0L);
+          point.budget = p.value("budget", 0L);
+          point.best_index = p.value("best_index", -1L);
+          point.best_objective = p.contains("best_objective") && p["best_objective"].is_number()
+                                     ? p["best_objective"].get<double>()
+                                     : std::nan("");
+          point.elapsed_seconds = p.value("elapsed_seconds", 0.0);
+          point.eta_seconds = p.value("eta_seconds", 0.0);
+          point.stage = p.value("stage", "");
+          if (point.budget > 0) progress.Evaluation(point);
         }
       });
       return true;
     });
     if (!stream && final_state.empty()) {
-      throw std::runtime_error("lost the server at " + server.url + " while following job " + std::to_string(id) +
+      throw ApiError(ErrorCode::kUnavailable, "lost the server at " + server.url + " while following job " + std::to_string(id) +
                                " (" + httplib::to_string(stream.error()) + "); the job is interrupted there and can "
-                               "be resumed with POST /api/tunings/" + std::to_string(id) + "/resume");
+                               "be resumed with POST /api/tunings/" + std::to_string(id) + "/resume",
+                     "--server");
     }
     if (stream && stream->status != 200) ThrowServerError(stream->status, stream->body, "following the job");
   }
   if (final_state.empty()) {
-    throw std::runtime_error("the event stream of job " + std::to_string(id) + " ended before the job did");
+    throw ApiError(ErrorCode::kUnavailable,
+                   "the event stream of job " + std::to_string(id) + " ended before the job did", "--server");
   }
 
   const json job = GetJson(client, server, "/api/tunings/" + std::to_string(id));
@@ -168,6 +193,8 @@ RemoteTuningOutcome RunRemoteTuning(const RemoteServer& server, json spec, const
   if (!out.result.contains("best") && job.contains("best")) out.result["best"] = job["best"];
   if (!out.result.contains("evaluations")) out.result["evaluations"] = job.value("evaluations", 0L);
   if (!out.result.contains("seconds")) out.result["seconds"] = job.value("elapsed_s", 0.0);
+  const json reason = out.result.value("stop_reason", json());
+  progress.Finish(reason.is_string() ? reason.get<std::string>() : "");
   return out;
 }
 
@@ -190,8 +217,10 @@ int ReportRemoteOutcome(const RemoteTuningOutcome& outcome, bool as_json, std::o
   if (as_json) {
     std::cout << r.dump() << "\n";
   } else {
-    std::printf("job %s: %s evaluations in %.1f s\n", r["id"].dump().c_str(), r.value("evaluations", json()).dump().c_str(),
-                r.value("seconds", 0.0));
+    const json reason = r.value("stop_reason", json());
+    std::printf("job %s: %s evaluations in %.1f s%s\n", r["id"].dump().c_str(),
+                r.value("evaluations", json()).dump().c_str(), r.value("seconds", 0.0),
+                reason.is_string() ? (" (" + reason.get<std::string>() + ")").c_str() : "");
     if (r.contains("baseline") && r["baseline"].is_object()) {
       std::printf("  baseline (defaults) objective %.6g\n", r["baseline"].value("objective", std::nan("")));
     }

@@ -8,8 +8,12 @@
 #include <ctime>
 #include <optional>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include <nlohmann/json.hpp>
+
+#include "server/cli/tune_progress.h"
 
 namespace vt {
 
@@ -24,11 +28,17 @@ struct RemoteTuningOutcome {
   nlohmann::json result; ///< {"best":{objective,params},"baseline":{objective},"evaluations","seconds","id"}
 };
 
-/// Submits `spec` (with `label`), follows the job to its end with progress on
-/// stderr and returns its outcome. Throws ConfigError("spec...") for a spec the
-/// server rejects (422/400) and std::runtime_error when the server cannot be
+/// Submits `spec` (with `label`), follows the job to its end with its progress
+/// shown on `progress` and returns its outcome. Throws ConfigError("spec...")
+/// for a spec the server rejects (422/400), ApiError with the server's code
+/// for any other refusal, and ApiError kUnavailable when the server cannot be
 /// reached or goes away before the job ends.
-RemoteTuningOutcome RunRemoteTuning(const RemoteServer& server, nlohmann::json spec, const std::string& label);
+RemoteTuningOutcome RunRemoteTuning(const RemoteServer& server, nlohmann::json spec, const std::string& label,
+                                    TuneProgress& progress);
+
+/// GET `path` (with `params`) from the server as JSON, with the same errors.
+nlohmann::json GetServerJson(const RemoteServer& server, const std::string& path,
+                             const std::vector<std::pair<std::string, std::string>>& params = {});
 
 /// When the latest job with `label` was submitted (nullopt: none yet).
 std::optional<std::time_t> LatestJobTime(const RemoteServer& server, const std::string& label);

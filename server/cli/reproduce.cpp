@@ -33,30 +33,23 @@ int RunStressAblation(const Args& args) {
   return 0;
 }
 
-}  // namespace
-
-int RunReproduce(int argc, char** argv) {
-  const std::vector<OptionSpec> specs = {
+std::vector<OptionSpec> ReproduceOptions() {
+  return {
       {"json", false, false, "print one JSON object instead of the tables"},
       {"out", true, false, "write the time series of Figs. 4-13 as CSV files into this directory"},
-      {"record-every", true, false, "with --out: keep every k-th sample (default 1)"},
-      {"params", true, false,
-       "JSON file of parameters keyed by controller, e.g. {\"tlc\": {\"lag_comp\": 1}} (default: all defaults)"},
-      {"db", true, false, "store the eight runs with their series and the comparison in this database"},
+      {"record-every", true, false, "with --out: keep every k-th sample", "1"},
+      {"params", true, false, "JSON file of parameters keyed by controller, e.g. {\"tlc\": {\"lag_comp\": 1}}",
+       "every controller at its defaults"},
+      {"db", true, false, "store the eight runs with their series and the comparison in this database (created if missing)"},
       {"variant", true, false,
        "measurement convention (scenario, tlc parameter and ITAE overrides) to compare with the paper; "
-       "'list' prints them (default: faithful)"},
+       "'list' prints them",
+       "faithful"},
       {"ablation", false, false, "instead: tlc's blocks removed one at a time under stress scenarios"},
   };
-  const Args args(argc, argv, 2, specs);
-  if (args.Has("help")) {
-    std::cout << Usage("reproduce",
-                       "Runs paper-case1 and paper-case2 with tlc, backstepping, adsmc and pid and prints our "
-                       "ITAE beside the paper's Tables 3 and 4 (under --variant's convention), or with --ablation tlc's blocks "
-                       "removed under stress.",
-                       specs);
-    return 0;
-  }
+}
+
+int Run(const Args& args) {
   if (args.Get("variant") == "list") {
     std::cout << PaperVariantList();
     return 0;
@@ -109,6 +102,21 @@ int RunReproduce(int argc, char** argv) {
     if (stored) PrintStoredStudy(*stored, args.Get("db"));
   }
   return diverged ? 3 : 0;
+}
+
+}  // namespace
+
+Command ReproduceCommand() {
+  return {"reproduce",
+          "the paper's study: Tables 3 and 4 beside ours, Figs. 4-13 as CSV",
+          "reproduce [options]",
+          "Runs paper-case1 and paper-case2 with tlc, backstepping, adsmc and pid and prints our ITAE beside the\n"
+          "paper's Tables 3 and 4 (under --variant's convention), or with --ablation tlc's blocks removed under stress.",
+          ReproduceOptions(),
+          {"vesseltune reproduce --out figures/", "vesseltune reproduce --variant list",
+           "vesseltune reproduce --ablation --json"},
+          false,
+          Run};
 }
 
 }  // namespace vt

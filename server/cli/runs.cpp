@@ -5,7 +5,8 @@
 #include <iostream>
 
 #include "server/cli/commands.h"
-#include "server/cli/args.h"
+#include "server/cli/common.h"
+#include "server/codec/error_json.h"
 #include "engine/config_error.h"
 #include "server/store/run_storage.h"
 
@@ -21,8 +22,8 @@ constexpr const char* kSummary =
 
 std::vector<OptionSpec> RunsOptions() {
   return {
-      {"db", true, false, "SQLite database (default $VESSELTUNE_DB, else ./data/vesseltune.db)"},
-      {"json", false, false, "print JSON"},
+      DatabaseOption("SQLite database holding the runs (must exist)"),
+      {"json", false, false, "print JSON (list: {\"items\": [...], \"runs\": [...], \"next_cursor\"}, as GET /api/runs)"},
       {"scenario", true, false, "list: only runs of this scenario"},
       {"controller", true, false, "list: only runs of this controller"},
       {"tag", true, false, "list: only runs with this tag"},
@@ -30,10 +31,10 @@ std::vector<OptionSpec> RunsOptions() {
       {"status", true, false, "list: only runs with this status (done, diverged)"},
       {"created-after", true, false, "list: created at or after (ISO 8601 UTC or Unix ms)"},
       {"created-before", true, false, "list: created before (ISO 8601 UTC or Unix ms)"},
-      {"sort", true, false, "list: created, itae_sum, itae_x, itae_y, itae_psi or id; '-' descending (default -created)"},
-      {"limit", true, false, "list: runs per page, 1..1000 (default 50)"},
+      {"sort", true, false, "list: created, itae_sum, itae_x, itae_y, itae_psi or id; '-' descending", "-created"},
+      {"limit", true, false, "list: runs per page, 1..1000", "50"},
       {"cursor", true, false, "list: the next_cursor of the previous page"},
-      {"out", true, false, "export: write the CSV to this file"},
+      {"out", true, false, "export: write the CSV to this file", "stdout"},
   };
 }
 
@@ -47,18 +48,13 @@ std::vector<OptionSpec> RunsOptions() {
 }
 
 int64_t RunIdArgument(const Args& args, const std::string& action) {
-  if (args.positional().size() != 1) throw ConfigError("ID", "runs " + action + " needs one run id");
-  const double v = ParseNumber(args.positional()[0], "ID");
-  if (v != static_cast<double>(static_cast<int64_t>(v)) || v < 1) {
-    throw ConfigError("ID", "must be a positive integer, got " + args.positional()[0]);
-  }
-  return static_cast<int64_t>(v);
+  return IdArgument(args, "runs " + action + " needs one run id");
 }
 
-[[noreturn]] void NotFound(int64_t id) { throw std::runtime_error("no run " + std::to_string(id)); }
+[[noreturn]] void NotFound(int64_t id) { throw ApiError(ErrorCode::kNotFound, "no run " + std::to_string(id)); }
 
 int List(db::Database& database, const Args& args) {
-  if (!args.positional().empty()) throw ConfigError("ID", "runs list takes no id");
+  if (args.positional().size() > 1) throw ConfigError("ID", "runs list takes no id");
   std::map<std::string, std::string> params;
   for (const char* key : {"scenario", "controller", "tag", "label", "status", "sort", "limit", "cursor"}) {
     if (args.Has(key)) params[key] = args.Get(key);
@@ -74,7 +70,8 @@ int List(db::Database& database, const Args& args) {
   if (args.Has("json")) {
     json runs = json::array();
     for (const db::RunRow& r : page.items) runs.push_back(RunToJson(r));
-    json out = {{"runs", runs}, {"next_cursor", page.next_cursor.empty() ? json(nullptr) : json(page.next_cursor)}};
+    json out = ItemList(runs, "runs");
+    out["next_cursor"] = page.next_cursor.empty() ? json(nullptr) : json(page.next_cursor);
     std::cout << out.dump() << "\n";
     return 0;
   }
@@ -121,28 +118,30 @@ int Delete(db::Database& database, const Args& args) {
   return 0;
 }
 
-}  // namespace
-
-int RunRuns(int argc, char** argv) {
-  const auto specs = RunsOptions();
-  const std::string action = argc > 2 ? argv[2] : "";
-  if (action.empty() || action == "--help" || action == "help") {
-    std::cout << Usage("runs ACTION", kSummary, specs);
-    return action.empty() ? 2 : 0;
-  }
-  const Args args(argc, argv, 3, specs);
-  if (args.Has("help")) {
-    std::cout << Usage("runs " + action, kSummary, specs);
-    return 0;
-  }
+int Run(const Args& args) {
+  const std::string action = args.positional().front();
   using Action = int (*)(db::Database&, const Args&);
   const std::pair<const char*, Action> actions[] = {{"list", List}, {"show", Show}, {"export", Export}, {"delete", Delete}};
   for (const auto& [name, run] : actions) {
     if (action != name) continue;
-    db::Database database(db::ResolveDatabasePath(args.Get("db")));
+    db::Database database(ExistingDatabasePath(args));
     return run(database, args);
   }
   throw ConfigError("ACTION", "unknown runs action '" + action + "' (use list, show, export or delete)");
+}
+
+}  // namespace
+
+Command RunsCommand() {
+  return {"runs",
+          "list, show, export or delete stored runs",
+          "runs list|show ID|export ID|delete ID [options]",
+          kSummary,
+          RunsOptions(),
+          {"vesseltune runs list --db data/vesseltune.db --scenario paper-case1 --sort itae_sum --json",
+           "vesseltune runs export 12 --out run12.csv"},
+          true,
+          Run};
 }
 
 }  // namespace vt

@@ -30,22 +30,24 @@ constexpr int kStopDeadlineMs = 4500;
 
 std::vector<OptionSpec> ServeOptions() {
   return {
-      {"host", true, false, "address to listen on (default 127.0.0.1; 0.0.0.0 for every interface)"},
-      {"port", true, false, "TCP port (default 8080; 0 = any free port, printed on stdout)"},
-      {"db", true, false, "SQLite database file (default $VESSELTUNE_DB or ./data/vesseltune.db)"},
-      {"web", true, false, "folder of the dashboard's static files (default: none)"},
-      {"threads", true, false, "threads answering requests (default twice the cores, at least 4)"},
-      {"token", true, false, "bearer token required for writes (default $VESSELTUNE_TOKEN; none: open)"},
-      {"body-limit", true, false, "largest request body in bytes (default 1048576)"},
-      {"max-steps", true, false, "step budget T/h of one POST /api/runs simulation (default 1000000)"},
-      {"max-streams", true, false, "concurrent event streams, each on a thread of its own, 503 beyond (default 8)"},
-      {"job-workers", true, false, "tuning jobs run at once (default 1)"},
-      {"keep-alive", true, false, "seconds an idle keep-alive connection stays open (default 3)"},
-      {"request-timeout", true, false, "seconds for a request's headers and body to arrive, else 408 (default 10)"},
-      {"max-connections", true, false, "open connections in all, 503 beyond (default 2048)"},
-      {"max-connections-per-address", true, false, "open connections from one client address (default 512)"},
-      {"allowed-hosts", true, false, "Host names served besides IP literals and localhost, comma-separated; * for any"},
-      {"access-log", true, false, "access log: - for stderr (default), a file, or 'off'"},
+      {"host", true, false, "address to listen on (0.0.0.0 for every interface)", "127.0.0.1"},
+      {"port", true, false, "TCP port (0 = any free port, printed on stdout)", "8080"},
+      {"db", true, false, "SQLite database file (created if missing)",
+       std::string("$VESSELTUNE_DB, else ") + db::kDefaultPath},
+      {"web", true, false, "folder of the dashboard's static files", "none"},
+      {"threads", true, false, "threads answering requests", "twice the cores, at least 4"},
+      {"token", true, false, "bearer token required for writes", "$VESSELTUNE_TOKEN; none: open"},
+      {"body-limit", true, false, "largest request body in bytes", "1048576"},
+      {"max-steps", true, false, "step budget T/h of one POST /api/runs simulation", "1000000"},
+      {"max-streams", true, false, "concurrent event streams, each on a thread of its own, 503 beyond", "8"},
+      {"job-workers", true, false, "tuning jobs run at once", "1"},
+      {"keep-alive", true, false, "seconds an idle keep-alive connection stays open", "3"},
+      {"request-timeout", true, false, "seconds for a request's headers and body to arrive, else 408", "10"},
+      {"max-connections", true, false, "open connections in all, 503 beyond", "2048"},
+      {"max-connections-per-address", true, false, "open connections from one client address", "512"},
+      {"allowed-hosts", true, false, "Host names served besides IP literals and localhost, comma-separated; * for any",
+       "none"},
+      {"access-log", true, false, "access log: - for stderr, a file, or 'off'", "-"},
   };
 }
 
@@ -77,16 +79,7 @@ ServerOptions ServerOptionsFromArgs(const Args& args) {
   return o;
 }
 
-}  // namespace
-
-int RunServe(int argc, char** argv) {
-  const auto specs = ServeOptions();
-  const Args args(argc, argv, 2, specs);
-  if (args.Has("help")) {
-    std::cout << Usage("serve", "Serves the HTTP/JSON API (docs/api.md) and the dashboard until SIGTERM or SIGINT.",
-                       specs);
-    return 0;
-  }
+int RunServe(const Args& args) {
   const ServerOptions options = ServerOptionsFromArgs(args);
   // Every connection is a descriptor: the soft limit (often 1024) goes up to
   // the hard one so that --max-connections can be reached.
@@ -134,17 +127,7 @@ int RunServe(int argc, char** argv) {
   return 0;  // the server's destructor joins the job workers and closes the database
 }
 
-int RunHealth(int argc, char** argv) {
-  const std::vector<OptionSpec> specs = {
-      {"url", true, false, "the server (default http://127.0.0.1:8080)"},
-      {"timeout", true, false, "seconds to wait for the answer (default 5)"},
-  };
-  const Args args(argc, argv, 2, specs);
-  if (args.Has("help")) {
-    std::cout << Usage("health", "Exits 0 when the server's /api/health answers status ok (a HEALTHCHECK probe).",
-                       specs);
-    return 0;
-  }
+int RunHealth(const Args& args) {
   const std::string url = args.Get("url", "http://127.0.0.1:8080");
   const long timeout = args.GetInteger("timeout", 5);
   if (timeout < 1 || timeout > 300) throw ConfigError("--timeout", "must be in [1, 300] seconds");
@@ -163,6 +146,33 @@ int RunHealth(int argc, char** argv) {
   std::cout << res->body << "\n";
   if (!ok) std::cerr << "vesseltune health: " << url << " answered " << res->status << "\n";
   return ok ? 0 : 1;
+}
+
+}  // namespace
+
+Command ServeCommand() {
+  return {"serve",
+          "serve the HTTP/JSON API and the dashboard",
+          "serve [options]",
+          "Serves the HTTP/JSON API (docs/api.md) and the dashboard until SIGTERM or SIGINT.",
+          ServeOptions(),
+          {"vesseltune serve --port 8080 --db data/vesseltune.db --web build/web"},
+          false,
+          RunServe};
+}
+
+Command HealthCommand() {
+  return {"health",
+          "probe a server's /api/health (exit 0 when ok)",
+          "health [--url URL] [--timeout S]",
+          "Exits 0 when the server's /api/health answers status ok (a HEALTHCHECK probe); prints its body.",
+          {
+              {"url", true, false, "the server", "http://127.0.0.1:8080"},
+              {"timeout", true, false, "seconds to wait for the answer", "5"},
+          },
+          {"vesseltune health --url http://127.0.0.1:8080"},
+          false,
+          RunHealth};
 }
 
 }  // namespace vt

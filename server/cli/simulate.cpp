@@ -18,14 +18,14 @@ namespace {
 
 std::vector<OptionSpec> SimulateOptions() {
   std::vector<OptionSpec> specs = ScenarioOptions();
-  specs.push_back({"controller", true, false, "controller name (vesseltune controllers)"});
+  specs.push_back({"controller", true, false, "controller name (vesseltune controllers)", "", "yes"});
   for (const OptionSpec& p : ParamOptions()) specs.push_back(p);
-  specs.push_back({"record-every", true, false, "keep every k-th sample in the record of --csv / --db (default 1)"});
+  specs.push_back({"record-every", true, false, "keep every k-th sample in the record of --csv / --db", "1"});
   specs.push_back({"json", false, false, "print one JSON object"});
   specs.push_back({"csv", true, false, "write the recorded series to this CSV file"});
-  specs.push_back({"db", true, false, "store the run with its series in this SQLite database and print its id"});
-  specs.push_back({"tag", true, true, "tag of the stored run (with --db)"});
-  specs.push_back({"label", true, false, "label of the stored run (with --db)"});
+  specs.push_back({"db", true, false, "store the run with its series in this SQLite database (created if missing) and print its id"});
+  specs.push_back({"tag", true, true, "tag of the stored run (with --db)", "none"});
+  specs.push_back({"label", true, false, "label of the stored run (with --db)", "none"});
   return specs;
 }
 
@@ -33,15 +33,7 @@ void PrintAxisRow(const char* label, const Axis3& a) {
   std::printf("  %-24s %14.6g %14.6g %14.6g\n", label, a[0], a[1], a[2]);
 }
 
-}  // namespace
-
-int RunSimulate(int argc, char** argv) {
-  const auto specs = SimulateOptions();
-  const Args args(argc, argv, 2, specs);
-  if (args.Has("help")) {
-    std::cout << Usage("simulate", "Runs one scenario with one controller and prints its metrics.", specs);
-    return 0;
-  }
+int Run(const Args& args) {
   const Scenario scenario = ScenarioFromArgs(args);
   if (!args.Has("controller")) throw ConfigError("--controller", "is required (see vesseltune controllers)");
   const ControllerConfig config = ControllerConfigFromArgs(args, args.Get("controller"));
@@ -89,6 +81,20 @@ int RunSimulate(int argc, char** argv) {
     if (id) std::printf("stored run %lld in %s\n", static_cast<long long>(*id), database->path().c_str());
   }
   return result.metrics.diverged ? 3 : 0;
+}
+
+}  // namespace
+
+Command SimulateCommand() {
+  return {"simulate",
+          "run one scenario with one controller",
+          "simulate --scenario NAME|FILE --controller NAME [options]",
+          "Runs one scenario with one controller and prints its metrics (exit 3 when it diverged).",
+          SimulateOptions(),
+          {"vesseltune simulate --scenario paper-case2 --controller pid --json",
+           "vesseltune simulate --scenario calm --controller open_loop --param tau_u=1 --T 600 --csv run.csv"},
+          false,
+          Run};
 }
 
 }  // namespace vt

@@ -18,6 +18,8 @@
 #include "engine/config_error.h"
 #include "server/cli/remote_tuning.h"
 #include "server/codec/tuning_json.h"
+#include "server/codec/tuning_request.h"
+#include "server/cli/tune_progress.h"
 
 namespace vt {
 namespace {
@@ -28,27 +30,30 @@ extern "C" void OnSignal(int) { g_interrupted.store(true); }
 
 std::vector<OptionSpec> TuneOptions() {
   return {
-      {"spec", true, false, "tuning spec JSON file (the /api/tunings body)"},
-      {"controller", true, false, "controller to tune (instead of --spec)"},
-      {"scenario", true, true, "scenario name or scenario JSON file (instead of --spec)"},
-      {"max-evals", true, false, "evaluation budget (default 200, or the spec's)"},
-      {"max-seconds", true, false, "time limit in seconds (0: none)"},
+      {"spec", true, false, "tuning spec JSON file: any body POST /api/tunings takes (label included)", "",
+       "unless --controller and --scenario"},
+      {"controller", true, false, "controller to tune (instead of --spec)", "", "without --spec"},
+      {"scenario", true, true, "scenario name or scenario JSON file (instead of --spec)", "", "without --spec"},
+      {"max-evals", true, false, "evaluation budget", "the spec's, else 200"},
+      {"max-seconds", true, false, "time limit in seconds (0: none)", "the spec's, else 0"},
       {"algorithm", true, false,
-       "GN_DIRECT_L, GN_CRS2_LM, GN_ISRES, GN_ESCH, LN_BOBYQA, LN_NELDERMEAD, LN_SBPLX, LN_COBYLA, auto"},
-      {"seed", true, false, "seed of the stochastic algorithms (default 1)"},
-      {"threads", true, false, "threads running the scenarios of a candidate (default 1)"},
-      {"db", true, false, "store the job and every evaluation in this database"},
-      {"label", true, false, "job label in the database (default \"cli\")"},
+       "GN_DIRECT_L, GN_CRS2_LM, GN_ISRES, GN_ESCH, LN_BOBYQA, LN_NELDERMEAD, LN_SBPLX, LN_COBYLA, auto",
+       "the spec's, else auto"},
+      {"seed", true, false, "seed of the stochastic algorithms", "the spec's, else 1"},
+      {"threads", true, false, "threads running the scenarios of a candidate", "the spec's, else 1"},
+      {"db", true, false, "store the job and every evaluation in this database (created if missing)"},
+      {"label", true, false, "job label in the database or on the server", "the spec's label, else \"cli\""},
       {"resume", true, false, "continue the interrupted job with this id (needs --db)"},
-      {"json", false, false, "print one JSON object"},
+      {"json", false, false, "print one JSON object (the same keys locally and with --server)"},
       {"fail-if-worse-than", true, false, "exit 4 when the best objective is above this value"},
       {"server", true, false, "run the job on this vesseltune server (URL) instead of here, and follow it"},
-      {"token", true, false, "Bearer token for --server (default $VESSELTUNE_TOKEN)"},
+      {"token", true, false, "Bearer token for --server", "$VESSELTUNE_TOKEN"},
   };
 }
 
-/// The spec from --spec or the flags, with the flag overrides applied.
-TuningSpec SpecFromArgs(const Args& args) {
+/// The request (label and spec) from --spec or the flags, with the flag
+/// overrides applied, parsed as POST /api/tunings parses its body.
+TuningRequest RequestFromArgs(const Args& args) {
   json j;
   if (args.Has("spec")) {
     for (const char* flag : {"controller", "scenario"}) {
@@ -70,82 +75,70 @@ TuningSpec SpecFromArgs(const Args& args) {
     if (args.Has(flag)) j[key] = args.GetNumber(flag, 0.0);
   }
   if (args.Has("algorithm")) j["algorithm"] = args.Get("algorithm");
+  if (args.Has("label")) j["label"] = args.Get("label");
+  if (!j.contains("label") || j["label"].is_null()) j["label"] = "cli";
   try {
-    return TuningSpecFromJson(j);
+    return TuningRequestFromJson(j);
   } catch (const ConfigError& e) {
     for (const auto& [flag, key] : numeric) {
       if (e.field() == key && args.Has(flag)) throw ConfigError("--" + flag, e.message());
     }
-    if (e.field() == "algorithm" && args.Has("algorithm")) throw ConfigError("--algorithm", e.message());
+    for (const char* flag : {"algorithm", "label"}) {
+      if (e.field() == flag && args.Has(flag)) throw ConfigError(std::string("--") + flag, e.message());
+    }
     throw;
   }
 }
 
-/// Progress lines on stderr (the job itself stores what there is to store).
-class ProgressLines final : public TuningJobObserver {
+/// The job's reports on stderr (the job itself stores what there is to store).
+class ProgressObserver final : public TuningJobObserver {
  public:
-  ProgressLines(int64_t job_id, long budget) : job_id_(job_id), step_(std::max<long>(1, budget / 20)) {}
+  ProgressObserver(int64_t job_id, TuneProgress& progress) : job_id_(job_id), progress_(progress) {}
 
-  void OnBaseline(const EvaluationRecord& b) override {
-    std::fprintf(stderr, "tune: baseline (defaults) objective %.6g\n", b.objective);
-  }
+  void OnBaseline(const EvaluationRecord& b) override { progress_.Baseline(b.objective); }
 
   void OnStage(const std::string& stage, const std::string& algorithm, long end) override {
-    std::fprintf(stderr, "tune: %s stage, %s, up to evaluation %ld\n", stage.c_str(), algorithm.c_str(), end);
+    progress_.Stage(stage, algorithm, end);
   }
 
   void OnEvaluation(const EvaluationRecord&, const TuningProgress& p) override {
-    if (p.done % step_ == 0 || p.done == p.budget) {
-      std::fprintf(stderr, "tune: %ld/%ld evaluations, best %.6g (evaluation %ld), %.1f s, eta %.0f s\n", p.done,
-                   p.budget, p.best_objective, p.best_index, p.elapsed_seconds, p.eta_seconds);
-    }
+    progress_.Evaluation({p.done, p.budget, p.best_objective, p.best_index, p.elapsed_seconds, p.eta_seconds, p.stage});
   }
 
   void OnReplay(size_t stored) override {
-    std::fprintf(stderr, "tune: resuming job %lld with %zu stored evaluations\n", static_cast<long long>(job_id_),
-                 stored);
+    progress_.Message("tune: resuming job " + std::to_string(job_id_) + " with " + std::to_string(stored) +
+                      " stored evaluations");
   }
 
  private:
   int64_t job_id_;
-  long step_;
+  TuneProgress& progress_;
 };
 
-}  // namespace
-
-int RunTune(int argc, char** argv) {
-  const auto specs = TuneOptions();
-  const Args args(argc, argv, 2, specs);
-  if (args.Has("help")) {
-    std::cout << Usage("tune",
-                       "Tunes a controller's parameters over one or more scenarios (docs/tuning.md).\n"
-                       "Exit 0 on success, 2 for bad input, 1 on failure, 4 with --fail-if-worse-than\n"
-                       "when the best objective is above it, 130 when interrupted (resumable with --db).",
-                       specs);
-    return 0;
-  }
+int Run(const Args& args) {
   const bool has_threshold = args.Has("fail-if-worse-than");
   const double threshold = args.GetNumber("fail-if-worse-than", 0.0);
 
+  TuneProgress progress(stderr, TuneProgress::UseBar());
   if (args.Has("server")) {
     for (const char* flag : {"db", "resume"}) {
       if (args.Has(flag)) throw ConfigError(std::string("--") + flag, "not with --server: the server stores the job");
     }
     const RemoteServer server{args.Get("server"), TokenFromArgs(args)};
-    const TuningSpec spec = SpecFromArgs(args);  // validated here first: errors name the flag or field
-    const RemoteTuningOutcome outcome = RunRemoteTuning(server, TuningSpecToJson(spec), args.Get("label", "cli"));
+    const TuningRequest request = RequestFromArgs(args);  // validated here first: errors name the flag or field
+    const RemoteTuningOutcome outcome = RunRemoteTuning(server, TuningSpecToJson(request.spec), request.label, progress);
     return ReportRemoteOutcome(outcome, args.Has("json"),
                                has_threshold ? std::optional<double>(threshold) : std::nullopt);
   }
 
   std::unique_ptr<db::Database> database;
-  if (args.Has("db")) database = std::make_unique<db::Database>(db::ResolveDatabasePath(args.Get("db")));
   TuningJobRun run;
   if (args.Has("resume")) {
-    if (!database) throw ConfigError("--resume", "needs --db PATH (the database holding the job)");
+    if (!args.Has("db")) throw ConfigError("--resume", "needs --db PATH (the database holding the job)");
     for (const char* flag : {"spec", "controller", "scenario", "max-evals", "max-seconds", "algorithm", "seed"}) {
       if (args.Has(flag)) throw ConfigError(std::string("--") + flag, "a resumed job keeps its stored spec");
     }
+    database = std::make_unique<db::Database>(ExistingDatabasePath(args));
     run.id = args.GetInteger("resume", 0);
     run.resume = true;
     database->RecoverInterruptedJobs();  // a killed job still says running; its dead owner makes it interrupted
@@ -164,33 +157,41 @@ int RunTune(int argc, char** argv) {
       throw;
     }
   } else {
-    run.spec = SpecFromArgs(args);
-    if (database) {
-      run.id = CreateTuningJob(*database, run.spec, args.Get("label", "cli"));
-      std::fprintf(stderr, "tune: job %lld\n", static_cast<long long>(run.id));
+    const TuningRequest request = RequestFromArgs(args);
+    run.spec = request.spec;
+    if (args.Has("db")) {
+      database = std::make_unique<db::Database>(DatabasePath(args));
+      run.id = CreateTuningJob(*database, run.spec, request.label);
+      progress.Message("tune: job " + std::to_string(run.id));
     }
   }
 
-  ProgressLines progress(run.id, run.spec.max_evals);
-  run.observer = &progress;
+  ProgressObserver observer(run.id, progress);
+  run.observer = &observer;
   run.stop = &g_interrupted;  // Ctrl-C / SIGTERM: interrupted, resumable
   signal(SIGINT, OnSignal);
   signal(SIGTERM, OnSignal);
 
   const TuningJobOutcome outcome = RunTuningJob(database.get(), run);
-  if (outcome.status == db::JobStatus::kFailed) throw std::runtime_error(outcome.error);
+  if (outcome.status == db::JobStatus::kFailed) {
+    progress.Finish("");
+    throw std::runtime_error(outcome.error);
+  }
   const TuningResult& result = outcome.result;
   const TuningSpec& spec = run.spec;
   const int64_t job_id = run.id;
-  const json out = TuningResultToJson(result, database ? json(job_id) : json());
   if (result.status == TuningStatus::kCancelled) {
+    progress.Finish("");
     std::fprintf(stderr, "tune: interrupted after %ld evaluations%s\n", result.evaluations,
                  database ? " (resume with --resume and the same --db)" : "");
     return 130;
   }
+  progress.Finish(result.stop_reason);
 
   if (args.Has("json")) {
-    std::cout << out.dump() << "\n";
+    // The job's result as stored and as GET /api/tunings/{id} (and so
+    // tune --server --json) returns it.
+    std::cout << outcome.result_json.dump() << "\n";
   } else {
     std::printf("%s: %ld evaluations in %.1f s (%s)\n", spec.controller.c_str(), result.evaluations, result.seconds,
                 result.stop_reason.c_str());
@@ -207,6 +208,24 @@ int RunTune(int argc, char** argv) {
     return 4;
   }
   return 0;
+}
+
+}  // namespace
+
+Command TuneCommand() {
+  return {"tune",
+          "auto-tune a controller's parameters with NLopt (nightly jobs)",
+          "tune --spec FILE | --controller NAME --scenario NAME... [options]",
+          "Tunes a controller's parameters over one or more scenarios (docs/tuning.md). Progress on stderr:\n"
+          "a bar on a terminal, lines otherwise; the result on stdout. Exit 0 on success, 2 for bad input,\n"
+          "1 on failure, 4 with --fail-if-worse-than when the best objective is above it, 130 when\n"
+          "interrupted (resumable with --db).",
+          TuneOptions(),
+          {"vesseltune tune --controller pid --scenario paper-case1 --max-evals 40 --json",
+           "vesseltune tune --spec web/tuning/tlc.json --db data/vesseltune.db",
+           "vesseltune tune --spec web/tuning/pid.json --server http://127.0.0.1:8080"},
+          false,
+          Run};
 }
 
 }  // namespace vt

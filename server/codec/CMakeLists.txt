@@ -1,8 +1,10 @@
 # JSON <-> engine and tuning types, and the CSV export of a record.
 add_library(vesseltune_codec STATIC
   csv_export.cpp csv_export.h
+  error_json.cpp error_json.h
   json_io.cpp json_io.h
   run_request.cpp run_request.h
-  tuning_json.cpp tuning_json.h)
+  tuning_json.cpp tuning_json.h
+  tuning_request.cpp tuning_request.h)
 add_library(vesseltune::codec ALIAS vesseltune_codec)
 target_link_libraries(vesseltune_codec PUBLIC vesseltune::engine vesseltune::tuning nlohmann_json::nlohmann_json)

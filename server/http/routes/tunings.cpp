@@ -1,7 +1,5 @@
 // Tuning jobs: start and resume (on the worker pool, server/jobs/tuning_job.h), cancel,
 // listing, state, evaluations, and live events from the job pool.
-#include <chrono>
-
 #include "db/errors.h"
 #include "engine/config_error.h"
 #include "engine/scenario.h"
@@ -10,51 +8,12 @@
 #include "server/http/request.h"
 #include "server/codec/run_request.h"
 #include "server/jobs/tuning_job.h"
+#include "server/store/tuning_job_json.h"
 #include "server/codec/tuning_json.h"
+#include "server/codec/tuning_request.h"
 
 namespace vt {
 namespace {
-
-json ParsedOrNull(const std::string& text) {
-  if (text.empty()) return nullptr;
-  json j = json::parse(text, nullptr, false);
-  return j.is_discarded() ? json() : j;
-}
-
-int64_t NowMs() {
-  using namespace std::chrono;
-  return duration_cast<milliseconds>(system_clock::now().time_since_epoch()).count();
-}
-
-json JobJson(const db::JobRow& job) {
-  const std::string self = "/api/tunings/" + std::to_string(job.id);
-  json best = nullptr;
-  if (job.best_objective) {
-    best = {{"objective", *job.best_objective},
-            {"params", ParsedOrNull(job.best_params_json)},
-            {"index", job.best_index ? json(*job.best_index) : json()},
-            {"run_id", job.best_run_id ? json(*job.best_run_id) : json()}};
-  }
-  const auto time_or_null = [](const std::optional<int64_t>& ms) { return ms ? json(db::FormatTimeMs(*ms)) : json(); };
-  double elapsed = 0.0;
-  if (job.started_at_ms) elapsed = static_cast<double>(job.finished_at_ms.value_or(NowMs()) - *job.started_at_ms) / 1e3;
-  return {{"id", job.id},
-          {"label", job.label},
-          {"status", std::string(db::ToString(job.status))},
-          {"error", job.error.empty() ? json() : json(job.error)},
-          {"spec", ParsedOrNull(job.spec_json)},
-          {"created_at", db::FormatTimeMs(job.created_at_ms)},
-          {"started_at", time_or_null(job.started_at_ms)},
-          {"finished_at", time_or_null(job.finished_at_ms)},
-          {"updated_at", db::FormatTimeMs(job.updated_at_ms)},
-          {"elapsed_s", elapsed},
-          {"evaluations", job.evaluations},
-          {"best", best},
-          {"result", ParsedOrNull(job.result_json)},
-          {"links",
-           {{"self", self}, {"evaluations", self + "/evaluations"}, {"events", self + "/events"},
-            {"cancel", self + "/cancel"}, {"resume", self + "/resume"}}}};
-}
 
 db::JobRow RequireJob(ApiContext& ctx, int64_t id) {
   auto job = ctx.db.Get().GetJob(id);
@@ -65,11 +24,8 @@ db::JobRow RequireJob(ApiContext& ctx, int64_t id) {
 }  // namespace
 
 void HandleCreateTuning(ApiContext& ctx, const Request& req, Response& res) {
-  json body = ParseJsonObjectBody(req);
-  // "label" belongs to the job (GET /api/tunings?label=nightly), the rest is the tuner's spec.
-  const std::string label = LabelFromJson(body.value("label", json()), "label");
-  body.erase("label");
-  const TuningSpec spec = TuningSpecFromJson(body);
+  const TuningRequest request = TuningRequestFromJson(ParseJsonObjectBody(req));
+  const TuningSpec& spec = request.spec;
   // Every evaluation simulates each scenario: each obeys the runs' step budget.
   for (size_t i = 0; i < spec.scenarios.size(); ++i) {
     const long steps = StepCount(spec.scenarios[i]);
@@ -79,21 +35,21 @@ void HandleCreateTuning(ApiContext& ctx, const Request& req, Response& res) {
                             std::to_string(ctx.options.max_steps) + " steps per run");
     }
   }
-  const int64_t id = SubmitTuningJob({ctx.db, ctx.jobs}, spec, label);
+  const int64_t id = SubmitTuningJob({ctx.db, ctx.jobs}, spec, request.label);
   res.set_header("Location", "/api/tunings/" + std::to_string(id));
-  SendJson(res, JobJson(RequireJob(ctx, id)), 202);
+  SendJson(res, TuningJobToJson(RequireJob(ctx, id)), 202);
 }
 
 void HandleListTunings(ApiContext& ctx, const Request& req, Response& res) {
   const db::JobQuery query = db::JobQuery::FromParams(QueryParams(req));
   const db::Page<db::JobRow> page = ctx.db.Get().ListJobs(query);
   json items = json::array();
-  for (const db::JobRow& job : page.items) items.push_back(JobJson(job));
+  for (const db::JobRow& job : page.items) items.push_back(TuningJobToJson(job));
   SendJson(res, {{"items", items}, {"next_cursor", page.next_cursor.empty() ? json() : json(page.next_cursor)}});
 }
 
 void HandleGetTuning(ApiContext& ctx, const Request& req, Response& res) {
-  SendJson(res, JobJson(RequireJob(ctx, PathId(req, "tuning job"))));
+  SendJson(res, TuningJobToJson(RequireJob(ctx, PathId(req, "tuning job"))));
 }
 
 void HandleListEvaluations(ApiContext& ctx, const Request& req, Response& res) {
@@ -104,14 +60,7 @@ void HandleListEvaluations(ApiContext& ctx, const Request& req, Response& res) {
   const std::string cursor = req.has_param("cursor") ? req.get_param_value("cursor") : "";
   const auto page = ctx.db.Get().ListEvaluations(id, static_cast<int>(limit), cursor);
   json items = json::array();
-  for (const db::EvaluationRow& e : page.items) {
-    items.push_back({{"index", e.index},
-                     {"params", ParsedOrNull(e.params_json)},
-                     {"objective", e.objective},
-                     {"metrics", ParsedOrNull(e.metrics_json)},
-                     {"run_id", e.run_id ? json(*e.run_id) : json()},
-                     {"created_at", db::FormatTimeMs(e.created_at_ms)}});
-  }
+  for (const db::EvaluationRow& e : page.items) items.push_back(StoredEvaluationToJson(e));
   SendJson(res, {{"items", items}, {"next_cursor", page.next_cursor.empty() ? json() : json(page.next_cursor)}});
 }
 
@@ -155,7 +104,7 @@ void HandleCancelTuning(ApiContext& ctx, const Request& req, Response& res) {
 void HandleResumeTuning(ApiContext& ctx, const Request& req, Response& res) {
   const int64_t id = PathId(req, "tuning job");
   ResumeTuningJob({ctx.db, ctx.jobs}, id);
-  SendJson(res, JobJson(RequireJob(ctx, id)), 202);
+  SendJson(res, TuningJobToJson(RequireJob(ctx, id)), 202);
 }
 
 }  // namespace vt

@@ -1,0 +1,20 @@
+#pragma once
+/// The body of POST /api/tunings, which `vesseltune tune --spec FILE` reads
+/// too: the tuner's spec (server/codec/tuning_json.h) plus the job's own
+/// fields. One parser, so that a spec file the server takes the CLI takes.
+#include <string>
+
+#include "server/codec/json_io.h"
+#include "tuning/tuner.h"
+
+namespace vt {
+
+struct TuningRequest {
+  std::string label;  ///< the job's label ("" when the body has none); GET /api/tunings?label=...
+  TuningSpec spec;
+};
+
+/// Parses and validates the body; errors are ConfigError naming the field.
+TuningRequest TuningRequestFromJson(json body);
+
+}  // namespace vt
