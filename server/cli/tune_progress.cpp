@@ -25,7 +25,8 @@ int TerminalColumns(std::FILE* out) {
 std::string Seconds(double s) {
   char buf[32];
   if (!std::isfinite(s) || s < 0) return "?";
-  if (s < 60) std::snprintf(buf, sizeof buf, "%.0f s", s);
+  if (s < 10) std::snprintf(buf, sizeof buf, "%.1f s", s);
+  else if (s < 60) std::snprintf(buf, sizeof buf, "%.0f s", s);
   else if (s < 3600) std::snprintf(buf, sizeof buf, "%dm%02ds", static_cast<int>(s) / 60, static_cast<int>(s) % 60);
   else std::snprintf(buf, sizeof buf, "%dh%02dm", static_cast<int>(s) / 3600, static_cast<int>(s) / 60 % 60);
   return buf;
@@ -97,14 +98,14 @@ void TuneProgress::Draw(bool force) {
   char buf[256];
   std::snprintf(buf, sizeof buf, "%ld/%ld %3.0f%%", p.done, p.budget, fraction * 100.0);
   line += buf;
+  line += "  " + Seconds(p.elapsed_seconds) + "  eta " + Seconds(p.done >= p.budget ? 0.0 : p.eta_seconds);
   if (p.best_index >= 0) {
     std::snprintf(buf, sizeof buf, "  best %.6g", p.best_objective);
     line += buf;
   }
   if (!p.stage.empty()) line += "  " + p.stage + (algorithm_.empty() ? "" : " " + algorithm_);
-  line += "  " + Seconds(p.elapsed_seconds) + "  eta " + Seconds(p.done >= p.budget ? 0.0 : p.eta_seconds);
   // A line longer than the terminal would wrap, and "\r" would then redraw
-  // only its last row.
+  // only its last row; the stage goes first, the count and the ETA last.
   const size_t columns = static_cast<size_t>(std::max(20, TerminalColumns(out_) - 1));
   if (line.size() > columns) line.resize(columns);
   std::fprintf(out_, "\r%s\033[K", line.c_str());

@@ -8,3 +8,8 @@ add_test(NAME study.compare_and_reproduce_cli
          COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/study_cli_test.py $<TARGET_FILE:vesseltune>)
 add_test(NAME cli.tune_db_stores_best_runs
          COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/tune_db_test.py $<TARGET_FILE:vesseltune>)
+add_test(NAME cli.conventions
+         COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/conventions_test.py $<TARGET_FILE:vesseltune>)
+add_test(NAME cli.tune_progress_and_tunings
+         COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/tune_cli_test.py $<TARGET_FILE:vesseltune>)
+set_tests_properties(cli.tune_progress_and_tunings PROPERTIES TIMEOUT 600)

@@ -84,14 +84,14 @@ class Catalog(unittest.TestCase):
     def test_scenarios_json_lists_the_presets(self):
         p = run("scenarios", "--json")
         self.assertEqual(p.returncode, 0, p.stderr)
-        names = [s["name"] for s in json.loads(p.stdout)]
+        names = [s["name"] for s in json.loads(p.stdout)["items"]]
         for n in ("paper-case1", "paper-case2", "calm"):
             self.assertIn(n, names)
 
     def test_controllers_json_has_schemas(self):
         p = run("controllers", "--json")
         self.assertEqual(p.returncode, 0, p.stderr)
-        ctl = {c["name"]: c for c in json.loads(p.stdout)}
+        ctl = {c["name"]: c for c in json.loads(p.stdout)["items"]}
         self.assertIn("pid", ctl)
         for spec in ctl["pid"]["params"]:
             for key in ("name", "default", "min", "max", "unit", "doc", "tunable"):

@@ -133,10 +133,48 @@ class StoredRuns(unittest.TestCase):
         self.simulate()
         p = run("runs", "list", "--json", env={"VESSELTUNE_DB": self.db})
         self.assertEqual(len(json.loads(p.stdout)["runs"]), 1)
+        # The default path is where write commands put the database; a read
+        # command finds it there and never creates it.
+        default = os.path.join(self.dir.name, "data", "vesseltune.db")
+        p = run("runs", "list", "--json", cwd=self.dir.name)
+        self.assertEqual(p.returncode, 2)
+        self.assertIn("./data/vesseltune.db", json.loads(p.stderr)["error"]["message"])
+        self.assertFalse(os.path.exists(default))
+        p = run("simulate", "--scenario", "calm", "--controller", "pid", "--T", "5", "--db", default)
+        self.assertEqual(p.returncode, 0, p.stderr)
         p = run("runs", "list", "--json", cwd=self.dir.name)
         self.assertEqual(p.returncode, 0, p.stderr)
-        self.assertEqual(json.loads(p.stdout)["runs"], [])
-        self.assertTrue(os.path.exists(os.path.join(self.dir.name, "data", "vesseltune.db")))
+        self.assertEqual(len(json.loads(p.stdout)["runs"]), 1)
+
+    def test_read_commands_never_create_a_database(self):
+        typo = os.path.join(self.dir.name, "typo.db")
+        for args in (["runs", "list"], ["runs", "show", "1"], ["runs", "export", "1"], ["runs", "delete", "1"],
+                     ["tunings", "list"], ["tunings", "show", "1"]):
+            with self.subTest(args=args):
+                p = run(*args, "--db", typo)
+                self.assertEqual(p.returncode, 2, p.stderr)
+                self.assertEqual(p.stdout, "")
+                self.assertIn("--db: no database at '%s'" % typo, p.stderr)
+                p = run(*args, "--db", typo, "--json")
+                error = json.loads(p.stderr)["error"]
+                self.assertEqual(error, {"code": "invalid_field", "field": "--db", "message": error["message"]})
+                self.assertIn(typo, error["message"])
+                self.assertFalse(os.path.exists(typo))
+        p = run("runs", "list", env={"VESSELTUNE_DB": typo})
+        self.assertIn("VESSELTUNE_DB: no database at '%s'" % typo, p.stderr)
+        # A write command creates it, as before.
+        p = run("simulate", "--scenario", "calm", "--controller", "pid", "--T", "1", "--db", typo)
+        self.assertEqual(p.returncode, 0, p.stderr)
+        self.assertTrue(os.path.exists(typo))
+        self.assertEqual(run("runs", "list", "--db", typo).returncode, 0)
+
+    def test_list_has_items_beside_runs(self):
+        self.simulate()
+        self.simulate()
+        out = json.loads(run("runs", "list", "--db", self.db, "--json").stdout)
+        self.assertEqual(len(out["items"]), 2)
+        self.assertEqual(out["items"], out["runs"])
+        self.assertIn("next_cursor", out)
 
     def test_help(self):
         for args in (["runs", "--help"], ["runs", "list", "--help"]):
