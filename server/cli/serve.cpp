@@ -156,7 +156,7 @@ Command ServeCommand() {
           "serve [options]",
           "Serves the HTTP/JSON API (docs/api.md) and the dashboard until SIGTERM or SIGINT.",
           ServeOptions(),
-          {"vesseltune serve --port 8080 --db data/vesseltune.db --web build/web"},
+          {"vesseltune serve --host 127.0.0.1 --port 8080 --db data/vesseltune.db --web web"},
           false,
           RunServe};
 }
