@@ -56,7 +56,7 @@ int RunHelp(int argc, char** argv, bool as_json) {
   }
   vt::json commands = vt::json::array();
   for (const auto& c : vt::CommandTable()) commands.push_back(vt::HelpJson(c));
-  std::cout << vt::json{{"items", commands}, {"commands", commands}}.dump(2) << "\n";
+  std::cout << vt::json{{"items", commands}}.dump(2) << "\n";
   return 0;
 }
 

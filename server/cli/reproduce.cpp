@@ -43,7 +43,7 @@ std::vector<OptionSpec> ReproduceOptions() {
       {"db", true, false, "store the eight runs with their series and the comparison in this database (created if missing)"},
       {"variant", true, false,
        "measurement convention (scenario, tlc parameter and ITAE overrides) to compare with the paper; "
-       "'list' prints them",
+       "'list' prints them (with --json: {\"items\": [{name, summary, convention, best_fit}]})",
        "faithful"},
       {"ablation", false, false, "instead: tlc's blocks removed one at a time under stress scenarios"},
   };
@@ -51,7 +51,18 @@ std::vector<OptionSpec> ReproduceOptions() {
 
 int Run(const Args& args) {
   if (args.Get("variant") == "list") {
-    std::cout << PaperVariantList();
+    if (!args.Has("json")) {
+      std::cout << PaperVariantList();
+      return 0;
+    }
+    json items = json::array();
+    for (const PaperVariant& v : PaperVariants()) {
+      items.push_back({{"name", v.name},
+                       {"summary", v.summary},
+                       {"convention", v.Convention()},
+                       {"best_fit", v.name == BestFittingVariant()}});
+    }
+    std::cout << ItemList(items).dump() << "\n";
     return 0;
   }
   if (args.Has("ablation")) return RunStressAblation(args);

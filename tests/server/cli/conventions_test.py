@@ -190,6 +190,14 @@ class Lists(unittest.TestCase):
             self.assertEqual(json.loads(p.stdout), api[name])
             self.assertTrue(api[name]["items"])
 
+    def test_variant_list_has_items(self):
+        items = json.loads(run("reproduce", "--variant", "list", "--json").stdout)["items"]
+        text = run("reproduce", "--variant", "list").stdout
+        names = [l.split()[0] for l in text.splitlines() if l and not l.startswith(" ")]
+        self.assertEqual([v["name"] for v in items], names)
+        self.assertEqual(sum(v["best_fit"] for v in items), 1)
+        self.assertIn("(best fit)", text)
+
 
 if __name__ == "__main__":
     unittest.main(verbosity=2)
