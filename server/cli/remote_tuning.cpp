@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "engine/config_error.h"
+#include "server/cli/failure.h"
 #include "server/cli/server_url.h"
 #include "server/codec/error_json.h"
 #include "server/http/errors.h"
@@ -208,8 +209,12 @@ std::optional<std::time_t> LatestJobTime(const RemoteServer& server, const std::
 int ReportRemoteOutcome(const RemoteTuningOutcome& outcome, bool as_json, std::optional<double> fail_if_worse_than) {
   const json& r = outcome.result;
   if (outcome.status != "done") {
-    std::fprintf(stderr, "tune: job %s ended %s%s%s\n", r.value("id", json()).dump().c_str(), outcome.status.c_str(),
-                 outcome.error.empty() ? "" : ": ", outcome.error.c_str());
+    // As a local job that fails: one line, the API's error body with --json.
+    Failure f;
+    f.code = outcome.status == "failed" ? ErrorCode::kInternal : ErrorCode::kUnavailable;
+    f.message = "job " + r.value("id", json()).dump() + " ended " + outcome.status +
+                (outcome.error.empty() ? "" : ": " + outcome.error);
+    ReportFailure("tune", f, as_json);
     return 1;
   }
   const bool has_best = r.contains("best") && r["best"].is_object() && r["best"].contains("objective");

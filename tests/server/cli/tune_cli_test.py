@@ -16,6 +16,7 @@ import subprocess
 import sys
 import tempfile
 import termios
+import time
 import unittest
 import urllib.request
 
@@ -160,6 +161,28 @@ class Tune(unittest.TestCase):
             json.dump({"label": 7, "controller": "pid", "scenarios": ["calm"], "max_evals": 3}, f)
         err = json.loads(run("tune", "--spec", spec, "--json").stderr)["error"]
         self.assertEqual((err["code"], err["field"]), ("invalid_field", "label"))
+
+    def test_a_remote_job_that_does_not_finish_is_a_json_error(self):
+        client = subprocess.Popen([EXE, "tune", "--controller", "pid", "--scenario", self.scenario,
+                                   "--max-evals", "100000", "--server", self.server.url, "--label", "to-cancel",
+                                   "--json"],
+                                  stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+        deadline = time.time() + 60
+        job = None
+        while time.time() < deadline and job is None:
+            items = self.server.get("/api/tunings?label=to-cancel")["items"]
+            if items and items[0]["status"] == "running":
+                job = items[0]["id"]
+            time.sleep(0.05)
+        self.assertIsNotNone(job)
+        status, _ = self.server.post("/api/tunings/%d/cancel" % job, {})
+        self.assertEqual(status, 202)
+        out, err = client.communicate(timeout=120)
+        self.assertEqual(client.returncode, 1, err)
+        self.assertEqual(out, "")
+        error = json.loads(err.splitlines()[-1])["error"]
+        self.assertEqual(error["code"], "unavailable")
+        self.assertIn("job %d ended cancelled" % job, error["message"])
 
     def test_tunings_list_and_show_locally_and_from_the_server(self):
         p = run(*self.args("--server", self.server.url, "--json"))
