@@ -1,3 +1,8 @@
+# The argument parser and its help (unit level).
+add_executable(cli_tests args_test.cpp)
+target_link_libraries(cli_tests PRIVATE vesseltune::cli GTest::gtest_main)
+gtest_discover_tests(cli_tests DISCOVERY_TIMEOUT 60)
+
 # The `vesseltune` binary as a user runs it.
 find_package(Python3 REQUIRED COMPONENTS Interpreter)
 add_test(NAME cli.simulate_and_catalog
