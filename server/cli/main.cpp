@@ -71,6 +71,7 @@ int Run(int argc, char** argv, bool as_json) {
   }
   const vt::Args args(argc, argv, 2, c->options);
   if (c->needs_action && args.positional().empty()) {
+    if (as_json) throw vt::ConfigError("ACTION", "vesseltune " + c->name + " needs an action (see --help)");
     std::cout << vt::HelpText(*c);
     return 2;
   }

@@ -109,6 +109,10 @@ class Help(unittest.TestCase):
             p = run(name)
             self.assertEqual(p.returncode, 2)
             self.assertIn("usage: vesseltune " + name, p.stdout)
+            p = run(name, "--json")
+            self.assertEqual(p.returncode, 2)
+            self.assertEqual(p.stdout, "")
+            self.assertEqual(json.loads(p.stderr)["error"]["field"], "ACTION")
         self.assertEqual(run().returncode, 2)
 
 
