@@ -49,22 +49,25 @@ std::vector<OptionSpec> ReproduceOptions() {
   };
 }
 
-int Run(const Args& args) {
-  if (args.Get("variant") == "list") {
-    if (!args.Has("json")) {
-      std::cout << PaperVariantList();
-      return 0;
-    }
-    json items = json::array();
-    for (const PaperVariant& v : PaperVariants()) {
-      items.push_back({{"name", v.name},
-                       {"summary", v.summary},
-                       {"convention", v.Convention()},
-                       {"best_fit", v.name == BestFittingVariant()}});
-    }
-    std::cout << ItemList(items).dump() << "\n";
+/// --variant list: the measurement conventions, as text or {"items": [...]}.
+int ListVariants(const Args& args) {
+  if (!args.Has("json")) {
+    std::cout << PaperVariantList();
     return 0;
   }
+  json items = json::array();
+  for (const PaperVariant& v : PaperVariants()) {
+    items.push_back({{"name", v.name},
+                     {"summary", v.summary},
+                     {"convention", v.Convention()},
+                     {"best_fit", v.name == BestFittingVariant()}});
+  }
+  std::cout << ItemList(items).dump() << "\n";
+  return 0;
+}
+
+int Run(const Args& args) {
+  if (args.Get("variant") == "list") return ListVariants(args);
   if (args.Has("ablation")) return RunStressAblation(args);
   const PaperVariant& variant = FindPaperVariant(args.Has("variant") ? args.Get("variant") : "faithful");
   SimOptions options;

@@ -10,6 +10,7 @@
 #include <cstdlib>
 #include <iostream>
 #include <memory>
+#include <optional>
 
 #include "server/cli/commands.h"
 #include "server/cli/common.h"
@@ -115,57 +116,82 @@ class ProgressObserver final : public TuningJobObserver {
   TuneProgress& progress_;
 };
 
-int Run(const Args& args) {
-  const bool has_threshold = args.Has("fail-if-worse-than");
-  const double threshold = args.GetNumber("fail-if-worse-than", 0.0);
+std::optional<double> Threshold(const Args& args) {
+  if (!args.Has("fail-if-worse-than")) return std::nullopt;
+  return args.GetNumber("fail-if-worse-than", 0.0);
+}
 
-  TuneProgress progress(stderr, TuneProgress::UseBar());
-  if (args.Has("server")) {
-    for (const char* flag : {"db", "resume"}) {
-      if (args.Has(flag)) throw ConfigError(std::string("--") + flag, "not with --server: the server stores the job");
-    }
-    const RemoteServer server{args.Get("server"), TokenFromArgs(args)};
-    const TuningRequest request = RequestFromArgs(args);  // validated here first: errors name the flag or field
-    const RemoteTuningOutcome outcome = RunRemoteTuning(server, TuningSpecToJson(request.spec), request.label, progress);
-    return ReportRemoteOutcome(outcome, args.Has("json"),
-                               has_threshold ? std::optional<double>(threshold) : std::nullopt);
+/// tune --server: the job runs there; this process follows it.
+int RunOnServer(const Args& args, TuneProgress& progress) {
+  for (const char* flag : {"db", "resume"}) {
+    if (args.Has(flag)) throw ConfigError(std::string("--") + flag, "not with --server: the server stores the job");
   }
+  const RemoteServer server{args.Get("server"), TokenFromArgs(args)};
+  const TuningRequest request = RequestFromArgs(args);  // validated here first: errors name the flag or field
+  const RemoteTuningOutcome outcome = RunRemoteTuning(server, TuningSpecToJson(request.spec), request.label, progress);
+  return ReportRemoteOutcome(outcome, args.Has("json"), Threshold(args));
+}
+
+/// tune --resume ID --db PATH: the interrupted job claimed again, with its stored spec.
+void PrepareResume(const Args& args, std::unique_ptr<db::Database>& database, TuningJobRun& run) {
+  if (!args.Has("db")) throw ConfigError("--resume", "needs --db PATH (the database holding the job)");
+  for (const char* flag : {"spec", "controller", "scenario", "max-evals", "max-seconds", "algorithm", "seed"}) {
+    if (args.Has(flag)) throw ConfigError(std::string("--") + flag, "a resumed job keeps its stored spec");
+  }
+  database = std::make_unique<db::Database>(ExistingDatabasePath(args));
+  run.id = args.GetInteger("resume", 0);
+  run.resume = true;
+  database->RecoverInterruptedJobs();  // a killed job still says running; its dead owner makes it interrupted
+  db::JobRow job;
+  try {
+    job = ClaimTuningJobForResume(*database, run.id);
+  } catch (const JobError& e) {
+    throw ConfigError("--resume", e.what());
+  }
+  json stored = json::parse(job.spec_json);
+  if (args.Has("threads")) stored["threads"] = args.GetNumber("threads", 1.0);  // results do not depend on it
+  try {
+    run.spec = TuningSpecFromJson(stored);
+  } catch (...) {
+    database->SetJobStatus(run.id, db::JobStatus::kInterrupted);
+    throw;
+  }
+}
+
+/// A new job from --spec or the flags; with --db its row is created first.
+void PrepareNew(const Args& args, std::unique_ptr<db::Database>& database, TuningJobRun& run,
+                TuneProgress& progress) {
+  const TuningRequest request = RequestFromArgs(args);
+  run.spec = request.spec;
+  if (!args.Has("db")) return;
+  database = std::make_unique<db::Database>(DatabasePath(args));
+  run.id = CreateTuningJob(*database, run.spec, request.label);
+  progress.Message("tune: job " + std::to_string(run.id));
+}
+
+void PrintSummary(const TuningSpec& spec, const TuningResult& result, std::optional<int64_t> job_id) {
+  std::printf("%s: %ld evaluations in %.1f s (%s)\n", spec.controller.c_str(), result.evaluations, result.seconds,
+              result.stop_reason.c_str());
+  std::printf("  baseline (defaults) objective %.6g\n", result.baseline.objective);
+  if (result.best) {
+    std::printf("  best objective %.6g at evaluation %ld\n", result.best->objective, result.best->index);
+    for (const auto& [k, v] : result.best_params) std::printf("    %s = %.10g\n", k.c_str(), v);
+  }
+  if (job_id) std::printf("  job %lld\n", static_cast<long long>(*job_id));
+}
+
+int Run(const Args& args) {
+  TuneProgress progress(stderr, TuneProgress::UseBar());
+  if (args.Has("server")) return RunOnServer(args, progress);
+  const std::optional<double> threshold = Threshold(args);
 
   std::unique_ptr<db::Database> database;
   TuningJobRun run;
   if (args.Has("resume")) {
-    if (!args.Has("db")) throw ConfigError("--resume", "needs --db PATH (the database holding the job)");
-    for (const char* flag : {"spec", "controller", "scenario", "max-evals", "max-seconds", "algorithm", "seed"}) {
-      if (args.Has(flag)) throw ConfigError(std::string("--") + flag, "a resumed job keeps its stored spec");
-    }
-    database = std::make_unique<db::Database>(ExistingDatabasePath(args));
-    run.id = args.GetInteger("resume", 0);
-    run.resume = true;
-    database->RecoverInterruptedJobs();  // a killed job still says running; its dead owner makes it interrupted
-    db::JobRow job;
-    try {
-      job = ClaimTuningJobForResume(*database, run.id);
-    } catch (const JobError& e) {
-      throw ConfigError("--resume", e.what());
-    }
-    json stored = json::parse(job.spec_json);
-    if (args.Has("threads")) stored["threads"] = args.GetNumber("threads", 1.0);  // results do not depend on it
-    try {
-      run.spec = TuningSpecFromJson(stored);
-    } catch (...) {
-      database->SetJobStatus(run.id, db::JobStatus::kInterrupted);
-      throw;
-    }
+    PrepareResume(args, database, run);
   } else {
-    const TuningRequest request = RequestFromArgs(args);
-    run.spec = request.spec;
-    if (args.Has("db")) {
-      database = std::make_unique<db::Database>(DatabasePath(args));
-      run.id = CreateTuningJob(*database, run.spec, request.label);
-      progress.Message("tune: job " + std::to_string(run.id));
-    }
+    PrepareNew(args, database, run, progress);
   }
-
   ProgressObserver observer(run.id, progress);
   run.observer = &observer;
   run.stop = &g_interrupted;  // Ctrl-C / SIGTERM: interrupted, resumable
@@ -173,38 +199,25 @@ int Run(const Args& args) {
   signal(SIGTERM, OnSignal);
 
   const TuningJobOutcome outcome = RunTuningJob(database.get(), run);
-  if (outcome.status == db::JobStatus::kFailed) {
-    progress.Finish("");
-    throw std::runtime_error(outcome.error);
-  }
   const TuningResult& result = outcome.result;
-  const TuningSpec& spec = run.spec;
-  const int64_t job_id = run.id;
-  if (result.status == TuningStatus::kCancelled) {
+  if (outcome.status == db::JobStatus::kFailed || result.status == TuningStatus::kCancelled) {
     progress.Finish("");
+    if (outcome.status == db::JobStatus::kFailed) throw std::runtime_error(outcome.error);
     std::fprintf(stderr, "tune: interrupted after %ld evaluations%s\n", result.evaluations,
                  database ? " (resume with --resume and the same --db)" : "");
     return 130;
   }
   progress.Finish(result.stop_reason);
-
   if (args.Has("json")) {
     // The job's result as stored and as GET /api/tunings/{id} (and so
     // tune --server --json) returns it.
     std::cout << outcome.result_json.dump() << "\n";
   } else {
-    std::printf("%s: %ld evaluations in %.1f s (%s)\n", spec.controller.c_str(), result.evaluations, result.seconds,
-                result.stop_reason.c_str());
-    std::printf("  baseline (defaults) objective %.6g\n", result.baseline.objective);
-    if (result.best) {
-      std::printf("  best objective %.6g at evaluation %ld\n", result.best->objective, result.best->index);
-      for (const auto& [k, v] : result.best_params) std::printf("    %s = %.10g\n", k.c_str(), v);
-    }
-    if (database) std::printf("  job %lld\n", static_cast<long long>(job_id));
+    PrintSummary(run.spec, result, database ? std::optional<int64_t>(run.id) : std::nullopt);
   }
-  if (has_threshold && (!result.best || result.best->objective > threshold)) {
+  if (threshold && (!result.best || result.best->objective > *threshold)) {
     std::fprintf(stderr, "tune: best objective %.6g is worse than --fail-if-worse-than %.6g\n",
-                 result.best ? result.best->objective : std::nan(""), threshold);
+                 result.best ? result.best->objective : std::nan(""), *threshold);
     return 4;
   }
   return 0;
