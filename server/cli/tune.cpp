@@ -128,7 +128,7 @@ int RunOnServer(const Args& args, TuneProgress& progress) {
   }
   const RemoteServer server{args.Get("server"), TokenFromArgs(args)};
   const TuningRequest request = RequestFromArgs(args);  // validated here first: errors name the flag or field
-  const RemoteTuningOutcome outcome = RunRemoteTuning(server, TuningSpecToJson(request.spec), request.label, progress);
+  const RemoteTuningOutcome outcome = RunRemoteTuning(server, TuningSpecToJson(request.tuning.spec), request.label, progress);
   return ReportRemoteOutcome(outcome, args.Has("json"), Threshold(args));
 }
 
@@ -151,7 +151,7 @@ void PrepareResume(const Args& args, std::unique_ptr<db::Database>& database, Tu
   json stored = json::parse(job.spec_json);
   if (args.Has("threads")) stored["threads"] = args.GetNumber("threads", 1.0);  // results do not depend on it
   try {
-    run.spec = TuningSpecFromJson(stored);
+    run.tuning = ResolvedTuningFromJson(stored);
   } catch (...) {
     database->SetJobStatus(run.id, db::JobStatus::kInterrupted);
     throw;
@@ -162,10 +162,10 @@ void PrepareResume(const Args& args, std::unique_ptr<db::Database>& database, Tu
 void PrepareNew(const Args& args, std::unique_ptr<db::Database>& database, TuningJobRun& run,
                 TuneProgress& progress) {
   const TuningRequest request = RequestFromArgs(args);
-  run.spec = request.spec;
+  run.tuning = request.tuning;
   if (!args.Has("db")) return;
   database = std::make_unique<db::Database>(DatabasePath(args));
-  run.id = CreateTuningJob(*database, run.spec, request.label);
+  run.id = CreateTuningJob(*database, run.tuning.spec, request.label);
   progress.Message("tune: job " + std::to_string(run.id));
 }
 
@@ -213,7 +213,7 @@ int Run(const Args& args) {
     // tune --server --json) returns it.
     std::cout << outcome.result_json.dump() << "\n";
   } else {
-    PrintSummary(run.spec, result, database ? std::optional<int64_t>(run.id) : std::nullopt);
+    PrintSummary(run.tuning.spec, result, database ? std::optional<int64_t>(run.id) : std::nullopt);
   }
   if (threshold && (!result.best || result.best->objective > *threshold)) {
     std::fprintf(stderr, "tune: best objective %.6g is worse than --fail-if-worse-than %.6g\n",

@@ -12,7 +12,7 @@ TuningRequest TuningRequestFromJson(json body) {
   // "label" belongs to the job, the rest is the tuner's spec.
   request.label = LabelFromJson(body.value("label", json()), "label");
   body.erase("label");
-  request.spec = TuningSpecFromJson(body);
+  request.tuning = ResolvedTuningFromJson(body);
   return request;
 }
 

@@ -10,11 +10,11 @@
 namespace vt {
 
 struct TuningRequest {
-  std::string label;  ///< the job's label ("" when the body has none); GET /api/tunings?label=...
-  TuningSpec spec;
+  std::string label;      ///< the job's label ("" when the body has none); GET /api/tunings?label=...
+  ResolvedTuning tuning;  ///< the spec, checked and resolved once
 };
 
-/// Parses and validates the body; errors are ConfigError naming the field.
+/// Parses, validates and resolves the body; errors are ConfigError naming the field.
 TuningRequest TuningRequestFromJson(json body);
 
 }  // namespace vt

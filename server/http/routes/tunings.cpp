@@ -24,8 +24,9 @@ db::JobRow RequireJob(ApiContext& ctx, int64_t id) {
 }  // namespace
 
 void HandleCreateTuning(ApiContext& ctx, const Request& req, Response& res) {
+  // Checked and resolved here, once: the worker runs what was resolved.
   const TuningRequest request = TuningRequestFromJson(ParseJsonObjectBody(req));
-  const TuningSpec& spec = request.spec;
+  const TuningSpec& spec = request.tuning.spec;
   // Every evaluation simulates each scenario: each obeys the runs' step budget.
   for (size_t i = 0; i < spec.scenarios.size(); ++i) {
     const long steps = StepCount(spec.scenarios[i]);
@@ -35,7 +36,7 @@ void HandleCreateTuning(ApiContext& ctx, const Request& req, Response& res) {
                             std::to_string(ctx.options.max_steps) + " steps per run");
     }
   }
-  const int64_t id = SubmitTuningJob({ctx.db, ctx.jobs}, spec, request.label);
+  const int64_t id = SubmitTuningJob({ctx.db, ctx.jobs}, request.tuning, request.label);
   res.set_header("Location", "/api/tunings/" + std::to_string(id));
   SendJson(res, TuningJobToJson(RequireJob(ctx, id)), 202);
 }
