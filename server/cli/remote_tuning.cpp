@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <iostream>
 #include <stdexcept>
+#include <type_traits>
 
 #include "engine/config_error.h"
 #include "server/cli/failure.h"
@@ -63,7 +64,12 @@ json GetJson(httplib::Client& client, const RemoteServer& server, const std::str
   auto res = client.Get(ApiPath(server, path), params, AuthHeaders(server));
   if (!res) ThrowUnreachable(server, res.error());
   if (res->status != 200) ThrowServerError(res->status, res->body, "GET " + path);
-  return json::parse(res->body);
+  json j = json::parse(res->body, nullptr, false);
+  if (!j.is_object()) {
+    throw ApiError(ErrorCode::kUnavailable, "GET " + path + " on " + server.url + " did not answer a JSON object",
+                   "--server");
+  }
+  return j;
 }
 
 /// Parses "event: X\ndata: Y\n\n" blocks as they arrive.
@@ -102,6 +108,64 @@ bool IsFinal(const std::string& state) {
   return state == "done" || state == "failed" || state == "cancelled" || state == "interrupted";
 }
 
+/// The server's bytes are not trusted to have the documented types: a field
+/// of another type reads as the fallback.
+template <typename T>
+T Field(const json& j, const char* key, T fallback) {
+  if (!j.is_object() || !j.contains(key)) return fallback;
+  const json& v = j[key];
+  if constexpr (std::is_same_v<T, std::string>) {
+    return v.is_string() ? v.get<std::string>() : fallback;
+  } else {
+    return v.is_number() ? v.get<T>() : fallback;
+  }
+}
+
+TuneProgressPoint ProgressPointFromJson(const json& p) {
+  TuneProgressPoint point;
+  point.done = Field(p, "done", 0L);
+  point.budget = Field(p, "budget", 0L);
+  point.best_index = Field(p, "best_index", -1L);
+  point.best_objective = Field(p, "best_objective", std::nan(""));
+  point.elapsed_seconds = Field(p, "elapsed_seconds", 0.0);
+  point.eta_seconds = Field(p, "eta_seconds", 0.0);
+  point.stage = Field(p, "stage", std::string());
+  return point;
+}
+
+/// One event of the job's stream (GET /api/tunings/{id}/events) shown on
+/// `progress`; a final state is kept in `final_state`.
+void ShowEvent(const std::string& type, const json& e, int64_t id, TuneProgress& progress, std::string& final_state) {
+  if (!e.is_object()) return;
+  if (type == "state") {
+    const std::string state = Field(e, "state", std::string());
+    progress.Message("tune: job " + std::to_string(id) + " is " + state);
+    if (IsFinal(state)) final_state = state;
+  } else if (type == "baseline") {
+    progress.Baseline(Field(e, "objective", std::nan("")));
+  } else if (type == "stage") {
+    progress.Stage(Field(e, "stage", std::string()), Field(e, "algorithm", std::string()), Field(e, "budget_end", 0L));
+  } else if (type == "evaluation" && e.contains("progress")) {
+    const TuneProgressPoint point = ProgressPointFromJson(e["progress"]);
+    if (point.budget > 0) progress.Evaluation(point);
+  }
+}
+
+/// The finished job as GET /api/tunings/{id} has it: its status, error and result.
+RemoteTuningOutcome ReadOutcome(httplib::Client& client, const RemoteServer& server, int64_t id,
+                                const std::string& final_state) {
+  const json job = GetJson(client, server, "/api/tunings/" + std::to_string(id));
+  RemoteTuningOutcome out;
+  out.status = Field(job, "status", final_state);
+  out.error = Field(job, "error", std::string());
+  out.result = job.contains("result") && job["result"].is_object() ? job["result"] : json::object();
+  out.result["id"] = id;
+  if (!out.result.contains("best") && job.contains("best")) out.result["best"] = job["best"];
+  if (!out.result.contains("evaluations")) out.result["evaluations"] = Field(job, "evaluations", 0L);
+  if (!out.result.contains("seconds")) out.result["seconds"] = Field(job, "elapsed_s", 0.0);
+  return out;
+}
+
 }  // namespace
 
 std::optional<std::time_t> ParseUtcTimestamp(const std::string& text) {
@@ -131,7 +195,8 @@ RemoteTuningOutcome RunRemoteTuning(const RemoteServer& server, json spec, const
   auto res = client.Post(ApiPath(server, "/api/tunings"), AuthHeaders(server), spec.dump(), "application/json");
   if (!res) ThrowUnreachable(server, res.error());
   if (res->status != 202) ThrowServerError(res->status, res->body, "submitting the tuning job");
-  const int64_t id = json::parse(res->body).at("id").get<int64_t>();
+  const int64_t id = Field(json::parse(res->body, nullptr, false), "id", int64_t{0});
+  if (id <= 0) throw ApiError(ErrorCode::kUnavailable, "the server's answer names no job id", "--server");
   progress.Message("tune: job " + std::to_string(id) + " on " + server.url);
 
   std::string final_state;
@@ -145,30 +210,7 @@ RemoteTuningOutcome RunRemoteTuning(const RemoteServer& server, json spec, const
     auto stream = client.Get(path.c_str(), headers, [&](const char* data, size_t n) {
       parser.Feed(data, n, [&](const std::string& type, const std::string& payload) {
         ++last_event_id;
-        const json e = json::parse(payload, nullptr, false);
-        if (!e.is_object()) return;
-        if (type == "state") {
-          const std::string state = e.value("state", "");
-          progress.Message("tune: job " + std::to_string(id) + " is " + state);
-          if (IsFinal(state)) final_state = state;
-        } else if (type == "baseline") {
-          progress.Baseline(e.value("objective", std::nan("")));
-        } else if (type == "stage") {
-          progress.Stage(e.value("stage", ""), e.value("algorithm", ""), e.value("budget_end", 0L));
-        } else if (type == "evaluation" && e.contains("progress") && e["progress"].is_object()) {
-          const json& p = e["progress"];
-          TuneProgressPoint point;
-          point.done = p.value("done", 0L);
-          point.budget = p.value("budget", 0L);
-          point.best_index = p.value("best_index", -1L);
-          point.best_objective = p.contains("best_objective") && p["best_objective"].is_number()
-                                     ? p["best_objective"].get<double>()
-                                     : std::nan("");
-          point.elapsed_seconds = p.value("elapsed_seconds", 0.0);
-          point.eta_seconds = p.value("eta_seconds", 0.0);
-          point.stage = p.value("stage", "");
-          if (point.budget > 0) progress.Evaluation(point);
-        }
+        ShowEvent(type, json::parse(payload, nullptr, false), id, progress, final_state);
       });
       return true;
     });
@@ -185,15 +227,7 @@ RemoteTuningOutcome RunRemoteTuning(const RemoteServer& server, json spec, const
                    "the event stream of job " + std::to_string(id) + " ended before the job did", "--server");
   }
 
-  const json job = GetJson(client, server, "/api/tunings/" + std::to_string(id));
-  RemoteTuningOutcome out;
-  out.status = job.value("status", final_state);
-  if (job.contains("error") && job["error"].is_string()) out.error = job["error"];
-  out.result = job.contains("result") && job["result"].is_object() ? job["result"] : json::object();
-  out.result["id"] = id;
-  if (!out.result.contains("best") && job.contains("best")) out.result["best"] = job["best"];
-  if (!out.result.contains("evaluations")) out.result["evaluations"] = job.value("evaluations", 0L);
-  if (!out.result.contains("seconds")) out.result["seconds"] = job.value("elapsed_s", 0.0);
+  RemoteTuningOutcome out = ReadOutcome(client, server, id, final_state);
   const json reason = out.result.value("stop_reason", json());
   progress.Finish(reason.is_string() ? reason.get<std::string>() : "");
   return out;
