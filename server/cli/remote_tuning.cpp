@@ -4,9 +4,13 @@
 #include <cstdio>
 #include <iostream>
 #include <stdexcept>
+#include <type_traits>
 
 #include "engine/config_error.h"
+#include "server/cli/failure.h"
 #include "server/cli/server_url.h"
+#include "server/codec/error_json.h"
+#include "server/http/errors.h"
 #include "server/http/http_lib.h"
 
 namespace vt {
@@ -34,28 +38,38 @@ httplib::Headers AuthHeaders(const RemoteServer& server) {
   return h;
 }
 
-std::string Unreachable(const RemoteServer& server, httplib::Error e) {
-  return "cannot reach the server at " + server.url + ": " + httplib::to_string(e);
+[[noreturn]] void ThrowUnreachable(const RemoteServer& server, httplib::Error e) {
+  throw ApiError(ErrorCode::kUnavailable, "cannot reach the server at " + server.url + ": " + httplib::to_string(e),
+                 "--server");
 }
 
-/// The server's error body {"error":{code,message,field}} as a ConfigError or runtime_error.
+/// The server's error body {"error":{code,message,field}} as a ConfigError
+/// (a field of the spec) or an ApiError keeping the server's code.
 [[noreturn]] void ThrowServerError(int status, const std::string& body, const std::string& what) {
   const json j = json::parse(body, nullptr, false);
   std::string message = "HTTP " + std::to_string(status), field;
+  ErrorCode code = CodeForStatus(status);
   if (j.is_object() && j.contains("error") && j["error"].is_object()) {
-    message = j["error"].value("message", message);
-    if (j["error"].contains("field") && j["error"]["field"].is_string()) field = j["error"]["field"];
+    const json& e = j["error"];
+    if (e.contains("message") && e["message"].is_string()) message = e["message"];
+    if (e.contains("field") && e["field"].is_string()) field = e["field"];
+    if (e.contains("code") && e["code"].is_string()) code = ErrorCodeFromName(e["code"]).value_or(code);
   }
   if ((status == 400 || status == 422) && !field.empty()) throw ConfigError("spec." + field, message);
-  throw std::runtime_error(what + " failed (HTTP " + std::to_string(status) + "): " + message);
+  throw ApiError(code, what + " failed (HTTP " + std::to_string(status) + "): " + message, field);
 }
 
 json GetJson(httplib::Client& client, const RemoteServer& server, const std::string& path,
              const httplib::Params& params = {}) {
   auto res = client.Get(ApiPath(server, path), params, AuthHeaders(server));
-  if (!res) throw std::runtime_error(Unreachable(server, res.error()));
+  if (!res) ThrowUnreachable(server, res.error());
   if (res->status != 200) ThrowServerError(res->status, res->body, "GET " + path);
-  return json::parse(res->body);
+  json j = json::parse(res->body, nullptr, false);
+  if (!j.is_object()) {
+    throw ApiError(ErrorCode::kUnavailable, "GET " + path + " on " + server.url + " did not answer a JSON object",
+                   "--server");
+  }
+  return j;
 }
 
 /// Parses "event: X\ndata: Y\n\n" blocks as they arrive.
@@ -94,6 +108,64 @@ bool IsFinal(const std::string& state) {
   return state == "done" || state == "failed" || state == "cancelled" || state == "interrupted";
 }
 
+/// The server's bytes are not trusted to have the documented types: a field
+/// of another type reads as the fallback.
+template <typename T>
+T Field(const json& j, const char* key, T fallback) {
+  if (!j.is_object() || !j.contains(key)) return fallback;
+  const json& v = j[key];
+  if constexpr (std::is_same_v<T, std::string>) {
+    return v.is_string() ? v.get<std::string>() : fallback;
+  } else {
+    return v.is_number() ? v.get<T>() : fallback;
+  }
+}
+
+TuneProgressPoint ProgressPointFromJson(const json& p) {
+  TuneProgressPoint point;
+  point.done = Field(p, "done", 0L);
+  point.budget = Field(p, "budget", 0L);
+  point.best_index = Field(p, "best_index", -1L);
+  point.best_objective = Field(p, "best_objective", std::nan(""));
+  point.elapsed_seconds = Field(p, "elapsed_seconds", 0.0);
+  point.eta_seconds = Field(p, "eta_seconds", 0.0);
+  point.stage = Field(p, "stage", std::string());
+  return point;
+}
+
+/// One event of the job's stream (GET /api/tunings/{id}/events) shown on
+/// `progress`; a final state is kept in `final_state`.
+void ShowEvent(const std::string& type, const json& e, int64_t id, TuneProgress& progress, std::string& final_state) {
+  if (!e.is_object()) return;
+  if (type == "state") {
+    const std::string state = Field(e, "state", std::string());
+    progress.Message("tune: job " + std::to_string(id) + " is " + state);
+    if (IsFinal(state)) final_state = state;
+  } else if (type == "baseline") {
+    progress.Baseline(Field(e, "objective", std::nan("")));
+  } else if (type == "stage") {
+    progress.Stage(Field(e, "stage", std::string()), Field(e, "algorithm", std::string()), Field(e, "budget_end", 0L));
+  } else if (type == "evaluation" && e.contains("progress")) {
+    const TuneProgressPoint point = ProgressPointFromJson(e["progress"]);
+    if (point.budget > 0) progress.Evaluation(point);
+  }
+}
+
+/// The finished job as GET /api/tunings/{id} has it: its status, error and result.
+RemoteTuningOutcome ReadOutcome(httplib::Client& client, const RemoteServer& server, int64_t id,
+                                const std::string& final_state) {
+  const json job = GetJson(client, server, "/api/tunings/" + std::to_string(id));
+  RemoteTuningOutcome out;
+  out.status = Field(job, "status", final_state);
+  out.error = Field(job, "error", std::string());
+  out.result = job.contains("result") && job["result"].is_object() ? job["result"] : json::object();
+  out.result["id"] = id;
+  if (!out.result.contains("best") && job.contains("best")) out.result["best"] = job["best"];
+  if (!out.result.contains("evaluations")) out.result["evaluations"] = Field(job, "evaluations", 0L);
+  if (!out.result.contains("seconds")) out.result["seconds"] = Field(job, "elapsed_s", 0.0);
+  return out;
+}
+
 }  // namespace
 
 std::optional<std::time_t> ParseUtcTimestamp(const std::string& text) {
@@ -108,14 +180,24 @@ std::optional<std::time_t> ParseUtcTimestamp(const std::string& text) {
   return timegm(&tm);
 }
 
-RemoteTuningOutcome RunRemoteTuning(const RemoteServer& server, json spec, const std::string& label) {
+json GetServerJson(const RemoteServer& server, const std::string& path,
+                   const std::vector<std::pair<std::string, std::string>>& params) {
+  httplib::Client client = MakeClient(server);
+  httplib::Params query;
+  for (const auto& [k, v] : params) query.emplace(k, v);
+  return GetJson(client, server, path, query);
+}
+
+RemoteTuningOutcome RunRemoteTuning(const RemoteServer& server, json spec, const std::string& label,
+                                    TuneProgress& progress) {
   httplib::Client client = MakeClient(server);
   if (!label.empty()) spec["label"] = label;
   auto res = client.Post(ApiPath(server, "/api/tunings"), AuthHeaders(server), spec.dump(), "application/json");
-  if (!res) throw std::runtime_error(Unreachable(server, res.error()));
+  if (!res) ThrowUnreachable(server, res.error());
   if (res->status != 202) ThrowServerError(res->status, res->body, "submitting the tuning job");
-  const int64_t id = json::parse(res->body).at("id").get<int64_t>();
-  std::fprintf(stderr, "tune: job %lld on %s\n", static_cast<long long>(id), server.url.c_str());
+  const int64_t id = Field(json::parse(res->body, nullptr, false), "id", int64_t{0});
+  if (id <= 0) throw ApiError(ErrorCode::kUnavailable, "the server's answer names no job id", "--server");
+  progress.Message("tune: job " + std::to_string(id) + " on " + server.url);
 
   std::string final_state;
   EventParser parser;
@@ -128,46 +210,26 @@ RemoteTuningOutcome RunRemoteTuning(const RemoteServer& server, json spec, const
     auto stream = client.Get(path.c_str(), headers, [&](const char* data, size_t n) {
       parser.Feed(data, n, [&](const std::string& type, const std::string& payload) {
         ++last_event_id;
-        const json e = json::parse(payload, nullptr, false);
-        if (!e.is_object()) return;
-        if (type == "state") {
-          const std::string state = e.value("state", "");
-          std::fprintf(stderr, "tune: job %lld is %s\n", static_cast<long long>(id), state.c_str());
-          if (IsFinal(state)) final_state = state;
-        } else if (type == "baseline") {
-          std::fprintf(stderr, "tune: baseline (defaults) objective %.6g\n", e.value("objective", std::nan("")));
-        } else if (type == "evaluation" && e.contains("progress")) {
-          const json& p = e["progress"];
-          const long done = p.value("done", 0L), budget = p.value("budget", 0L);
-          if (budget > 0 && (done % std::max<long>(1, budget / 20) == 0 || done == budget)) {
-            std::fprintf(stderr, "tune: %ld/%ld evaluations, best %.6g, %.1f s, eta %.0f s\n", done, budget,
-                         p.value("best_objective", std::nan("")), p.value("elapsed_seconds", 0.0),
-                         p.value("eta_seconds", 0.0));
-          }
-        }
+        ShowEvent(type, json::parse(payload, nullptr, false), id, progress, final_state);
       });
       return true;
     });
     if (!stream && final_state.empty()) {
-      throw std::runtime_error("lost the server at " + server.url + " while following job " + std::to_string(id) +
+      throw ApiError(ErrorCode::kUnavailable, "lost the server at " + server.url + " while following job " + std::to_string(id) +
                                " (" + httplib::to_string(stream.error()) + "); the job is interrupted there and can "
-                               "be resumed with POST /api/tunings/" + std::to_string(id) + "/resume");
+                               "be resumed with POST /api/tunings/" + std::to_string(id) + "/resume",
+                     "--server");
     }
     if (stream && stream->status != 200) ThrowServerError(stream->status, stream->body, "following the job");
   }
   if (final_state.empty()) {
-    throw std::runtime_error("the event stream of job " + std::to_string(id) + " ended before the job did");
+    throw ApiError(ErrorCode::kUnavailable,
+                   "the event stream of job " + std::to_string(id) + " ended before the job did", "--server");
   }
 
-  const json job = GetJson(client, server, "/api/tunings/" + std::to_string(id));
-  RemoteTuningOutcome out;
-  out.status = job.value("status", final_state);
-  if (job.contains("error") && job["error"].is_string()) out.error = job["error"];
-  out.result = job.contains("result") && job["result"].is_object() ? job["result"] : json::object();
-  out.result["id"] = id;
-  if (!out.result.contains("best") && job.contains("best")) out.result["best"] = job["best"];
-  if (!out.result.contains("evaluations")) out.result["evaluations"] = job.value("evaluations", 0L);
-  if (!out.result.contains("seconds")) out.result["seconds"] = job.value("elapsed_s", 0.0);
+  RemoteTuningOutcome out = ReadOutcome(client, server, id, final_state);
+  const json reason = out.result.value("stop_reason", json());
+  progress.Finish(reason.is_string() ? reason.get<std::string>() : "");
   return out;
 }
 
@@ -181,8 +243,12 @@ std::optional<std::time_t> LatestJobTime(const RemoteServer& server, const std::
 int ReportRemoteOutcome(const RemoteTuningOutcome& outcome, bool as_json, std::optional<double> fail_if_worse_than) {
   const json& r = outcome.result;
   if (outcome.status != "done") {
-    std::fprintf(stderr, "tune: job %s ended %s%s%s\n", r.value("id", json()).dump().c_str(), outcome.status.c_str(),
-                 outcome.error.empty() ? "" : ": ", outcome.error.c_str());
+    // As a local job that fails: one line, the API's error body with --json.
+    Failure f;
+    f.code = outcome.status == "failed" ? ErrorCode::kInternal : ErrorCode::kUnavailable;
+    f.message = "job " + r.value("id", json()).dump() + " ended " + outcome.status +
+                (outcome.error.empty() ? "" : ": " + outcome.error);
+    ReportFailure("tune", f, as_json);
     return 1;
   }
   const bool has_best = r.contains("best") && r["best"].is_object() && r["best"].contains("objective");
@@ -190,8 +256,10 @@ int ReportRemoteOutcome(const RemoteTuningOutcome& outcome, bool as_json, std::o
   if (as_json) {
     std::cout << r.dump() << "\n";
   } else {
-    std::printf("job %s: %s evaluations in %.1f s\n", r["id"].dump().c_str(), r.value("evaluations", json()).dump().c_str(),
-                r.value("seconds", 0.0));
+    const json reason = r.value("stop_reason", json());
+    std::printf("job %s: %s evaluations in %.1f s%s\n", r["id"].dump().c_str(),
+                r.value("evaluations", json()).dump().c_str(), r.value("seconds", 0.0),
+                reason.is_string() ? (" (" + reason.get<std::string>() + ")").c_str() : "");
     if (r.contains("baseline") && r["baseline"].is_object()) {
       std::printf("  baseline (defaults) objective %.6g\n", r["baseline"].value("objective", std::nan("")));
     }

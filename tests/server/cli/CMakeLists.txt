@@ -1,3 +1,8 @@
+# The argument parser and its help (unit level).
+add_executable(cli_tests args_test.cpp)
+target_link_libraries(cli_tests PRIVATE vesseltune::cli GTest::gtest_main)
+gtest_discover_tests(cli_tests DISCOVERY_TIMEOUT 60)
+
 # The `vesseltune` binary as a user runs it.
 find_package(Python3 REQUIRED COMPONENTS Interpreter)
 add_test(NAME cli.simulate_and_catalog
@@ -8,3 +13,8 @@ add_test(NAME study.compare_and_reproduce_cli
          COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/study_cli_test.py $<TARGET_FILE:vesseltune>)
 add_test(NAME cli.tune_db_stores_best_runs
          COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/tune_db_test.py $<TARGET_FILE:vesseltune>)
+add_test(NAME cli.conventions
+         COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/conventions_test.py $<TARGET_FILE:vesseltune>)
+add_test(NAME cli.tune_progress_and_tunings
+         COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/tune_cli_test.py $<TARGET_FILE:vesseltune>)
+set_tests_properties(cli.tune_progress_and_tunings PROPERTIES TIMEOUT 600)
