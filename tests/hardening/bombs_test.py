@@ -17,7 +17,6 @@ import harness  # noqa: E402
 if len(sys.argv) > 1:
     harness.EXE = os.path.abspath(sys.argv.pop(1))
 
-LIMIT_MB = 100
 
 
 def gzip_of_zeros(size):
@@ -28,7 +27,7 @@ def gzip_of_zeros(size):
     return b"".join(out)
 
 
-class MemoryBombs(harness.HardeningCase):
+class MemoryBombs(harness.PeakMemoryCase):
     @classmethod
     def setUpClass(cls):
         cls.server = harness.Server("--access-log", "off")
@@ -41,20 +40,6 @@ class MemoryBombs(harness.HardeningCase):
     @classmethod
     def tearDownClass(cls):
         cls.server.close()
-
-    def setUp(self):
-        with open(f"/proc/{self.server.pid()}/clear_refs", "w") as f:
-            f.write("5")  # resets VmHWM to the current RSS
-        self.base_kb = self.server.memory_kb("VmRSS")
-
-    def tearDown(self):
-        self.assertTrue(self.server.alive(), self.server.stderr()[-2000:])
-
-    def assertPeakBounded(self):
-        rise_mb = (self.server.memory_kb("VmHWM") - self.base_kb) / 1024
-        print(f"{self.id()}: peak {rise_mb:.1f} MB above the start", file=sys.stderr)
-        if not harness.SANITIZED:
-            self.assertLess(rise_mb, LIMIT_MB)
 
     def test_many_ranges_on_an_api_response(self):
         ranges = ",".join(f"{i}-{i + 4_000_000}" for i in range(0, 20 * 10, 10))

@@ -7,6 +7,7 @@ import os
 import re
 import socket
 import subprocess
+import sys
 import tempfile
 import threading
 import time
@@ -171,6 +172,28 @@ class HardeningCase(unittest.TestCase):
         self.assertIn(err["code"], ERROR_CODES[r.status], body)
         self.assertIsInstance(err["message"], str)
         return err
+
+
+class PeakMemoryCase(HardeningCase):
+    """A case on one server (self.server) whose peak memory per test (VmHWM,
+    reset through /proc/PID/clear_refs) must rise less than LIMIT_MB above its
+    start; under a sanitizer only printed (ASan's quarantine dominates)."""
+
+    LIMIT_MB = 100
+
+    def setUp(self):
+        with open(f"/proc/{self.server.pid()}/clear_refs", "w") as f:
+            f.write("5")  # resets VmHWM to the current RSS
+        self.base_kb = self.server.memory_kb("VmRSS")
+
+    def tearDown(self):
+        self.assertTrue(self.server.alive(), self.server.stderr()[-2000:])
+
+    def assertPeakBounded(self):
+        rise_mb = (self.server.memory_kb("VmHWM") - self.base_kb) / 1024
+        print(f"{self.id()}: peak {rise_mb:.1f} MB above the start", file=sys.stderr)
+        if not SANITIZED:
+            self.assertLess(rise_mb, self.LIMIT_MB)
 
 
 def parallel(n, fn):

@@ -18,14 +18,13 @@ import harness  # noqa: E402
 if len(sys.argv) > 1:
     harness.EXE = os.path.abspath(sys.argv.pop(1))
 
-LIMIT_MB = 100
 STOP_S = 1.0
 # 200,000 steps: 65 MB stored, a 157 MB series answer and an 84 MB CSV.
 BIG_T = 2000
 SAMPLES = 200_001
 
 
-class Downloads(harness.HardeningCase):
+class Downloads(harness.PeakMemoryCase):
     @classmethod
     def setUpClass(cls):
         cls.server = harness.Server("--access-log", "off", "--max-downloads", "2")
@@ -37,20 +36,6 @@ class Downloads(harness.HardeningCase):
     @classmethod
     def tearDownClass(cls):
         cls.server.close()
-
-    def setUp(self):
-        with open(f"/proc/{self.server.pid()}/clear_refs", "w") as f:
-            f.write("5")  # resets VmHWM to the current RSS
-        self.base_kb = self.server.memory_kb("VmRSS")
-
-    def tearDown(self):
-        self.assertTrue(self.server.alive(), self.server.stderr()[-2000:])
-
-    def assertPeakBounded(self):
-        rise_mb = (self.server.memory_kb("VmHWM") - self.base_kb) / 1024
-        print(f"{self.id()}: peak {rise_mb:.1f} MB above the start", file=sys.stderr)
-        if not harness.SANITIZED:
-            self.assertLess(rise_mb, LIMIT_MB)
 
     def test_full_csv_and_series_stream_in_bounded_memory(self):
         csv = harness.download(self.server.port, f"/api/runs/{self.run_id}.csv")
