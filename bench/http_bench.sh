@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# HTTP API figures (issue 6), on loopback only, each wrk run bounded in time:
+# HTTP API figures (throughput and latency of the API routes), on loopback only, each wrk run bounded in time:
 #   1. GET /api/runs/{id}            64 connections, 20 s: req/s, p99, errors, server RSS before/after
 #   2. POST /api/runs                300 s paper-case1 run (tlc when registered), 2 connections, 10 s: runs/s
 #   3. GET /api/runs/{id}/series?max_points=2000, all channels: latency
