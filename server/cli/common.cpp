@@ -81,11 +81,7 @@ Scenario ScenarioFromValue(const std::string& value, const std::string& field) {
   if (value.size() > 5 && value.substr(value.size() - 5) == ".json") {
     return ScenarioFromJson(ReadJsonFile(value, field), "scenario");
   }
-  try {
-    return FindScenario(value);
-  } catch (const ConfigError& e) {
-    throw ConfigError(field, e.message());
-  }
+  return ResolveScenario(value, field);
 }
 
 Scenario ScenarioFromArgs(const Args& args) {

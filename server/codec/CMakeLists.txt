@@ -4,6 +4,9 @@ add_library(vesseltune_codec STATIC
   error_json.cpp error_json.h
   json_io.cpp json_io.h
   run_request.cpp run_request.h
+  scenario_codec.cpp scenario_codec.h
+  scenario_fields.cpp scenario_fields.h
+  scenario_schema.cpp scenario_schema.h
   tuning_json.cpp tuning_json.h
   tuning_request.cpp tuning_request.h)
 add_library(vesseltune::codec ALIAS vesseltune_codec)

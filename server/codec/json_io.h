@@ -7,6 +7,7 @@
 #include "engine/metrics.h"
 #include "engine/scenario.h"
 #include "engine/simulator.h"
+#include "server/codec/scenario_codec.h"
 
 namespace vt {
 
@@ -15,13 +16,7 @@ using nlohmann::json;
 json Vec3ToJson(const Vec3& v);
 json AxisToJson(const Axis3& a);
 
-json ScenarioToJson(const Scenario& s);
-/// A scenario from a name ("paper-case1") or an object. An object may name a
-/// "base" scenario (default "paper-case1") and override any of its fields;
-/// unknown fields are errors. `field` prefixes error paths.
-Scenario ScenarioFromJson(const json& j, const std::string& field = "scenario");
-/// Applies {"T":..,"h":..,"settle_time":..} style overrides (any scenario field).
-void ApplyScenarioOverrides(Scenario& s, const json& overrides, const std::string& field);
+// ScenarioToJson, ScenarioFromJson, ApplyScenarioOverrides: scenario_codec.h.
 
 json ParamSpecToJson(const ParamSpec& p);
 json ControllerInfoToJson(const ControllerInfo& info);
