@@ -28,7 +28,7 @@
 namespace db {
 
 /// The schema version this build writes (PRAGMA user_version).
-inline constexpr int kSchemaVersion = 3;
+inline constexpr int kSchemaVersion = 4;
 /// Used when neither --db nor VESSELTUNE_DB says otherwise.
 inline constexpr const char* kDefaultPath = "./data/vesseltune.db";
 

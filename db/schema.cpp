@@ -110,6 +110,17 @@ const char* const kMigrationV3 = R"sql(
 ALTER TABLE tuning_jobs ADD COLUMN owner TEXT NOT NULL DEFAULT '';
 )sql";
 
+// Version 4: user scenarios by name (db/scenario_rows.h). Runs keep their own
+// copy of the scenario as it ran, so no run refers to this table.
+const char* const kMigrationV4 = R"sql(
+CREATE TABLE scenarios (
+  name       TEXT    PRIMARY KEY,
+  spec_json  TEXT    NOT NULL,
+  created_at INTEGER NOT NULL,
+  updated_at INTEGER NOT NULL
+) WITHOUT ROWID;
+)sql";
+
 }  // namespace
 
 void Migrate(Connection& c) {
@@ -128,6 +139,9 @@ void Migrate(Connection& c) {
       [[fallthrough]];
     case 2:
       c.Exec(kMigrationV3);
+      [[fallthrough]];
+    case 3:
+      c.Exec(kMigrationV4);
       [[fallthrough]];
     default:
       break;

@@ -93,11 +93,11 @@ paths:
     get:
       operationId: listScenarios
       tags: [catalog]
-      summary: The built-in scenarios, in full
+      summary: The built-in scenarios, then the stored ones, in full
       security: []
       responses:
         "200":
-          description: Scenarios
+          description: Scenarios, each with builtin true (read-only) or false (stored)
           content:
             application/json:
               schema:
@@ -108,14 +108,50 @@ paths:
                   items: {type: array, items: {$ref: "#/components/schemas/Scenario"}}
         "400": {$ref: "#/components/responses/BadRequest"}
         "403": {$ref: "#/components/responses/Forbidden"}
+    post:
+      operationId: createScenario
+      tags: [catalog]
+      summary: Store a scenario under its name
+      description: |
+        The body is a scenario (GET /api/schemas/scenario.json): complete, or a
+        patch of a built-in or stored `base`. It must have a name of its own: 1
+        to 64 of [A-Za-z0-9._-], starting with a letter or digit, not a
+        built-in's (422 on scenario.name). Stored complete, so later changes of
+        its base do not change it.
+      requestBody:
+        required: true
+        content:
+          application/json:
+            schema: {$ref: "#/components/schemas/ScenarioInput"}
+      responses:
+        "201":
+          description: Stored; Location is its URL
+          headers:
+            Location: {schema: {type: string}, description: "/api/scenarios/{name}"}
+          content:
+            application/json:
+              schema: {$ref: "#/components/schemas/Scenario"}
+        "400": {$ref: "#/components/responses/BadRequest"}
+        "401": {$ref: "#/components/responses/Unauthorized"}
+        "403": {$ref: "#/components/responses/Forbidden"}
+        "409":
+          description: A stored scenario of that name exists (PUT replaces it)
+          content:
+            application/json:
+              schema: {$ref: "#/components/schemas/Error"}
+        "411": {$ref: "#/components/responses/LengthRequired"}
+        "413": {$ref: "#/components/responses/PayloadTooLarge"}
+        "415": {$ref: "#/components/responses/UnsupportedMediaType"}
+        "422": {$ref: "#/components/responses/InvalidField"}
+        "503": {$ref: "#/components/responses/Unavailable"}
   /api/scenarios/{name}:
+    parameters:
+      - {name: name, in: path, required: true, schema: {type: string}, example: paper-case1}
     get:
       operationId: getScenario
       tags: [catalog]
-      summary: One built-in scenario
+      summary: One built-in or stored scenario
       security: []
-      parameters:
-        - {name: name, in: path, required: true, schema: {type: string}, example: paper-case1}
       responses:
         "200":
           description: The scenario
@@ -124,6 +160,65 @@ paths:
               schema: {$ref: "#/components/schemas/Scenario"}
         "403": {$ref: "#/components/responses/Forbidden"}
         "404": {$ref: "#/components/responses/NotFound"}
+    put:
+      operationId: replaceScenario
+      tags: [catalog]
+      summary: Replace a stored scenario (runs made with it keep the scenario they ran)
+      requestBody:
+        required: true
+        content:
+          application/json:
+            schema: {$ref: "#/components/schemas/ScenarioInput"}
+      responses:
+        "200":
+          description: The scenario as now stored
+          content:
+            application/json:
+              schema: {$ref: "#/components/schemas/Scenario"}
+        "400": {$ref: "#/components/responses/BadRequest"}
+        "401": {$ref: "#/components/responses/Unauthorized"}
+        "403":
+          description: "A built-in scenario (read-only: error code forbidden, field name), or a Host/Origin refused"
+          content:
+            application/json:
+              schema: {$ref: "#/components/schemas/Error"}
+        "404": {$ref: "#/components/responses/NotFound"}
+        "411": {$ref: "#/components/responses/LengthRequired"}
+        "413": {$ref: "#/components/responses/PayloadTooLarge"}
+        "415": {$ref: "#/components/responses/UnsupportedMediaType"}
+        "422": {$ref: "#/components/responses/InvalidField"}
+        "503": {$ref: "#/components/responses/Unavailable"}
+    delete:
+      operationId: deleteScenario
+      tags: [catalog]
+      summary: Delete a stored scenario (runs made with it keep the scenario they ran)
+      responses:
+        "204": {description: Deleted}
+        "401": {$ref: "#/components/responses/Unauthorized"}
+        "403":
+          description: "A built-in scenario (read-only: error code forbidden, field name), or a Host/Origin refused"
+          content:
+            application/json:
+              schema: {$ref: "#/components/schemas/Error"}
+        "404": {$ref: "#/components/responses/NotFound"}
+        "503": {$ref: "#/components/responses/Unavailable"}
+  /api/schemas/scenario.json:
+    get:
+      operationId: getScenarioSchema
+      tags: [catalog]
+      summary: The JSON Schema (draft 2020-12) of a scenario object
+      description: |
+        Every field with title, description, default (examples when required),
+        minimum/maximum and its unit in x-unit; the reference a oneOf per kind
+        ($defs/reference). The server checks scenarios by the same table.
+      security: []
+      responses:
+        "200":
+          description: The schema
+          content:
+            application/schema+json:
+              schema: {type: object}
+        "403": {$ref: "#/components/responses/Forbidden"}
   /api/controllers:
     get:
       operationId: listControllers
@@ -688,21 +783,28 @@ components:
     Vessel:
       type: object
       additionalProperties: false
-      required: [name, m11, m22, m33, d11, d22, d23, d32, d33]
+      required: [name, m11, m22, m33, m23, m32, d11, d22, d23, d32, d33, d11q, d22q, d33q, length]
       properties:
         name: {type: string}
         m11: {type: number}
         m22: {type: number}
         m33: {type: number}
+        m23: {type: number}
+        m32: {type: number}
         d11: {type: number}
         d22: {type: number}
         d23: {type: number}
         d32: {type: number}
         d33: {type: number}
+        d11q: {type: number}
+        d22q: {type: number}
+        d33q: {type: number}
+        length: {type: number}
     Reference:
       type: object
+      description: "kind and that kind's fields only (GET /api/schemas/scenario.json, $defs/reference)"
       additionalProperties: false
-      required: [kind, radius, rate, x0, y0, psi0, speed]
+      required: [kind]
       properties:
         kind: {$ref: "#/components/schemas/ReferenceKind"}
         radius: {type: number}
@@ -711,6 +813,20 @@ components:
         y0: {type: number}
         psi0: {type: number}
         speed: {type: number}
+        smoothing: {type: number}
+        leg_length: {type: number}
+        spacing: {type: number}
+        legs: {type: integer}
+        waypoints:
+          type: array
+          items: {type: object, additionalProperties: false, required: [x, y], properties: {x: {type: number}, y: {type: number}}}
+        table:
+          type: array
+          items:
+            type: object
+            additionalProperties: false
+            required: [t, x, y, psi]
+            properties: {t: {type: number}, x: {type: number}, y: {type: number}, psi: {type: number}}
     ReferenceKind:
       type: string
       enum: [circle, line, point, lemniscate, waypoints, lawnmower, table]
@@ -732,18 +848,50 @@ components:
     Disturbance:
       type: object
       additionalProperties: false
-      required: [axes]
+      required: [axes, gauss_markov, waves, current]
       properties:
         axes: {type: array, minItems: 3, maxItems: 3, items: {$ref: "#/components/schemas/DisturbanceAxis"}}
+        gauss_markov:
+          type: object
+          additionalProperties: false
+          required: [sigma, time_constant, seed]
+          properties:
+            sigma: {$ref: "#/components/schemas/Axis3"}
+            time_constant: {$ref: "#/components/schemas/Axis3"}
+            seed: {type: integer}
+        waves:
+          type: object
+          additionalProperties: false
+          required: [hs, tp, gamma, components, gain, seed]
+          properties:
+            hs: {type: number}
+            tp: {type: number}
+            gamma: {type: number}
+            components: {type: integer}
+            gain: {$ref: "#/components/schemas/Axis3"}
+            seed: {type: integer}
+        current:
+          type: object
+          additionalProperties: false
+          required: [speed, direction]
+          properties:
+            speed: {type: number}
+            direction: {type: number}
     Scenario:
       type: object
       description: A scenario in full, as the server runs it
       additionalProperties: false
       required: [name, description, vessel, reference, disturbance, theta, eta0, nu0, tau_max, tau_min, T, h, settle_time]
       properties:
-        name: {type: string}
+        name: {type: string, description: "its own name, or <base>~<hash> for a changed base left unnamed"}
         description: {type: string}
+        modified: {type: boolean, description: "present (true) for a derived name"}
+        derived_from: {type: string, description: "the base of a derived name"}
+        builtin: {type: boolean, description: "in the /api/scenarios routes: a built-in (read-only) or a stored scenario"}
+        created_at: {type: string, description: "stored scenarios: when stored (ISO 8601)"}
+        updated_at: {type: string, description: "stored scenarios: when last replaced"}
         vessel: {$ref: "#/components/schemas/Vessel"}
+        controller_vessel: {$ref: "#/components/schemas/Vessel"}
         reference: {$ref: "#/components/schemas/Reference"}
         disturbance: {$ref: "#/components/schemas/Disturbance"}
         theta: {$ref: "#/components/schemas/Axis3"}
@@ -756,7 +904,7 @@ components:
         settle_time: {type: number, description: "(s) metrics after it are the settled ones"}
     ScenarioInput:
       type: object
-      description: "A scenario as input: an optional base (a built-in name, default paper-case1) and any field of Scenario to change; vessel and reference take any of their fields, disturbance a preset and/or axes."
+      description: "A scenario as input: complete (no base: name, vessel, reference, tau_max, tau_min, T and h required, the rest at its default) or a patch of the built-in or stored scenario named by base. Every field with its bounds and unit: the JSON Schema at GET /api/schemas/scenario.json (docs/scenarios.md). vessel and controller_vessel may also be a built-in vessel's name."
       additionalProperties: false
       properties:
         base: {type: string, example: paper-case2}
@@ -775,6 +923,15 @@ components:
             d23: {type: number}
             d32: {type: number}
             d33: {type: number}
+            m23: {type: number}
+            m32: {type: number}
+            d11q: {type: number}
+            d22q: {type: number}
+            d33q: {type: number}
+            length: {type: number}
+        controller_vessel: {type: object, nullable: true, description: "the controller's model; fields left out are the plant's"}
+        modified: {type: boolean}
+        derived_from: {type: string}
         reference:
           type: object
           additionalProperties: false
@@ -786,6 +943,12 @@ components:
             y0: {type: number}
             psi0: {type: number}
             speed: {type: number}
+            smoothing: {type: number}
+            leg_length: {type: number}
+            spacing: {type: number}
+            legs: {type: integer}
+            waypoints: {type: array, items: {type: object}}
+            table: {type: array, items: {type: object}}
         disturbance:
           type: object
           nullable: true
@@ -794,6 +957,9 @@ components:
           properties:
             preset: {type: string, enum: [none, paper-case1, paper-case2]}
             axes: {type: array, minItems: 3, maxItems: 3, items: {$ref: "#/components/schemas/DisturbanceAxisInput"}}
+            gauss_markov: {type: object}
+            waves: {type: object}
+            current: {type: object}
         theta: {$ref: "#/components/schemas/Axis3"}
         eta0: {$ref: "#/components/schemas/Axis3"}
         nu0: {$ref: "#/components/schemas/Axis3"}
@@ -802,6 +968,7 @@ components:
         T: {type: number}
         h: {type: number, exclusiveMinimum: true, minimum: 0}
         settle_time: {type: number}
+
     DisturbanceAxisInput:
       type: object
       additionalProperties: false

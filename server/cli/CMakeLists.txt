@@ -14,6 +14,7 @@ add_library(vesseltune_cli STATIC
   reproduce.cpp
   db.cpp
   runs.cpp
+  scenarios.cpp
   serve.cpp
   server_url.cpp server_url.h
   simulate.cpp

@@ -1,5 +1,5 @@
-// vesseltune scenarios / controllers: what can be run, as text or --json
-// ({"items": [...]}, the body of GET /api/scenarios and /api/controllers).
+// vesseltune controllers: what can be run, as text or --json ({"items":
+// [...]}, the body of GET /api/controllers). Scenarios: scenarios.cpp.
 #include <cstdio>
 #include <iostream>
 
@@ -11,20 +11,6 @@
 
 namespace vt {
 namespace {
-
-int RunScenarios(const Args& args) {
-  if (args.Has("json")) {
-    json items = json::array();
-    for (const std::string& name : ScenarioNames()) items.push_back(ScenarioToJson(FindScenario(name)));
-    std::cout << ItemList(items).dump(2) << "\n";
-    return 0;
-  }
-  for (const std::string& name : ScenarioNames()) {
-    const Scenario s = FindScenario(name);
-    std::printf("%-14s T=%g s h=%g s  %s\n", name.c_str(), s.T, s.h, s.description.c_str());
-  }
-  return 0;
-}
 
 int RunControllers(const Args& args) {
   if (args.Has("json")) {
@@ -44,17 +30,6 @@ int RunControllers(const Args& args) {
 }
 
 }  // namespace
-
-Command ScenariosCommand() {
-  return {"scenarios",
-          "list the built-in scenarios",
-          "scenarios [--json]",
-          "Lists the built-in scenarios.",
-          {{"json", false, false, "print the full scenarios as JSON: {\"items\": [...]}, as GET /api/scenarios"}},
-          {"vesseltune scenarios --json"},
-          false,
-          RunScenarios};
-}
 
 Command ControllersCommand() {
   return {"controllers",

@@ -8,6 +8,7 @@
 
 #include "db/database.h"
 #include "engine/config_error.h"
+#include "server/store/scenario_storage.h"
 
 namespace vt {
 
@@ -63,6 +64,18 @@ std::string TokenFromArgs(const Args& args) {
   if (args.Declares("token") && args.Has("token")) return args.Get("token");
   const char* env = std::getenv("VESSELTUNE_TOKEN");
   return env != nullptr ? env : "";
+}
+
+ScenarioLookup CliScenarioLookup(const Args& args, std::optional<db::Database>& holder) {
+  if (!args.Declares("db")) return nullptr;
+  const std::string path = DatabasePath(args);
+  return [path, &holder](const std::string& name) -> std::optional<Scenario> {
+    if (!holder) {
+      if (!std::filesystem::exists(path)) return std::nullopt;
+      holder.emplace(path);
+    }
+    return LoadStoredScenario(*holder, name);
+  };
 }
 
 json ReadJsonFile(const std::string& path, const std::string& field) {

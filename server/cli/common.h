@@ -3,9 +3,11 @@
 /// controller's parameters are given (simulate, compare, reproduce, tune),
 /// the token, the database path, ids and item lists.
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
+#include "db/database.h"
 #include "server/cli/args.h"
 #include "engine/controller.h"
 #include "engine/scenario.h"
@@ -28,6 +30,11 @@ ControllerConfig ControllerConfigFromArgs(const Args& args, const std::string& c
 
 /// The Bearer token: --token, else $VESSELTUNE_TOKEN, else none ("").
 std::string TokenFromArgs(const Args& args);
+
+/// Stored scenario names for a command with --db: a lookup that opens the
+/// command's database file in `holder` when a name is not a built-in (only if
+/// the file exists: a name never creates a database). Null without --db.
+ScenarioLookup CliScenarioLookup(const Args& args, std::optional<db::Database>& holder);
 
 /// Reads a whole file as JSON; ConfigError(field) when missing or malformed.
 json ReadJsonFile(const std::string& path, const std::string& field);

@@ -7,6 +7,7 @@
 
 #include "engine/config_error.h"
 #include "server/cli/commands.h"
+#include "server/cli/common.h"
 #include "server/cli/failure.h"
 #include "server/codec/json_io.h"
 
@@ -75,6 +76,9 @@ int Run(int argc, char** argv, bool as_json) {
     std::cout << vt::HelpText(*c);
     return 2;
   }
+  // Scenario names resolve to the built-ins, then to the database's stored scenarios.
+  std::optional<db::Database> database;
+  vt::ScopedScenarioLookup scenarios(vt::CliScenarioLookup(args, database));
   return c->run(args);
 }
 

@@ -188,6 +188,17 @@ json GetServerJson(const RemoteServer& server, const std::string& path,
   return GetJson(client, server, path, query);
 }
 
+json SendServerJson(const RemoteServer& server, const std::string& method, const std::string& path,
+                    const json* body, int expected) {
+  httplib::Client client = MakeClient(server);
+  auto res = method == "DELETE" ? client.Delete(ApiPath(server, path), AuthHeaders(server))
+                                : client.Post(ApiPath(server, path), AuthHeaders(server), body ? body->dump() : "{}",
+                                              "application/json");
+  if (!res) ThrowUnreachable(server, res.error());
+  if (res->status != expected) ThrowServerError(res->status, res->body, method + " " + path);
+  return res->body.empty() ? json() : json::parse(res->body, nullptr, false);
+}
+
 RemoteTuningOutcome RunRemoteTuning(const RemoteServer& server, json spec, const std::string& label,
                                     TuneProgress& progress) {
   httplib::Client client = MakeClient(server);

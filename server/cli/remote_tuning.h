@@ -40,6 +40,11 @@ RemoteTuningOutcome RunRemoteTuning(const RemoteServer& server, nlohmann::json s
 nlohmann::json GetServerJson(const RemoteServer& server, const std::string& path,
                              const std::vector<std::pair<std::string, std::string>>& params = {});
 
+/// POST (body) or DELETE (no body) `path` on the server; the answer as JSON
+/// (null for 204) when its status is `expected`, else the errors as above.
+nlohmann::json SendServerJson(const RemoteServer& server, const std::string& method, const std::string& path,
+                              const nlohmann::json* body, int expected);
+
 /// When the latest job with `label` was submitted (nullopt: none yet).
 std::optional<std::time_t> LatestJobTime(const RemoteServer& server, const std::string& label);
 

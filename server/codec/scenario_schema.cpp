@@ -16,7 +16,7 @@ oj Ref(const char* def) { return {{"$ref", std::string("#/$defs/") + def}}; }
 /// A number's keywords: type, bounds, unit.
 template <class T>
 oj ScalarSchema(const Field<T>& f) {
-  oj s = {{"type", f.type == Type::kNumber ? "number" : "integer"}};
+  oj s = {{"type", f.type == Type::kInteger ? "integer" : "number"}};
   s[f.exclusive_min ? "exclusiveMinimum" : "minimum"] = f.min;
   s["maximum"] = f.max;
   return s;

@@ -18,6 +18,7 @@
 #include "server/http/errors.h"
 #include "server/http/request.h"
 #include "server/jobs/job_error.h"
+#include "server/store/scenario_storage.h"
 
 namespace vt {
 namespace {
@@ -63,6 +64,9 @@ ErrorCode JobErrorCode(JobError::Kind kind) {
 void Dispatch(ApiContext& ctx, const Route& route, const Request& req, Response& res) {
   t_trace.route = route.pattern;
   try {
+    // Scenario names anywhere in the request resolve to built-ins, then to
+    // this server's stored scenarios (opened only when a name needs it).
+    ScopedScenarioLookup scenarios(StoredScenarioLookup([&ctx]() -> db::Database& { return ctx.db.Get(); }));
     route.handler(ctx, req, res);
   } catch (const ApiError& e) {
     SendError(res, e.code(), e.what(), e.field());
@@ -189,6 +193,7 @@ void ApiServer::RegisterRoutes() {
     else if (method == "POST") http_->Post(r.regex, handler);
     else if (method == "PATCH") http_->Patch(r.regex, handler);
     else if (method == "DELETE") http_->Delete(r.regex, handler);
+    else if (method == "PUT") http_->Put(r.regex, handler);
     if (!methods_by_regex.count(r.regex)) regex_order.push_back(r.regex);
     methods_by_regex[r.regex].insert(method);
   }
@@ -202,7 +207,7 @@ void ApiServer::RegisterRoutes() {
     if (!have.count("POST")) http_->Post(regex, not_allowed);
     if (!have.count("DELETE")) http_->Delete(regex, not_allowed);
     if (!have.count("PATCH")) http_->Patch(regex, not_allowed);
-    http_->Put(regex, not_allowed);
+    if (!have.count("PUT")) http_->Put(regex, not_allowed);
   }
   const Route* fallback = &routes_.fallback;
   http_->Get(fallback->regex, [ctx, fallback](const Request& req, Response& res) { Dispatch(*ctx, *fallback, req, res); });

@@ -160,6 +160,7 @@ std::string RequestOf(const uint8_t* data, size_t size) {
   if (entry == "compare") return JsonRequest("POST", "/api/compare", bytes);
   if (entry == "tuning") return JsonRequest("POST", "/api/tunings", bytes);
   if (entry == "patch") return JsonRequest("PATCH", "/api/runs/1", bytes);
+  if (entry == "stored_scenario") return JsonRequest("POST", "/api/scenarios", bytes);
   if (entry == "scenario") {
     return JsonRequest("POST", "/api/runs", R"({"controller":"pid","scenario":)" + bytes + "}");
   }

@@ -20,6 +20,10 @@ void HandleStatic(ApiContext& ctx, const Request& req, Response& res);
 // scenarios.cpp
 void HandleListScenarios(ApiContext& ctx, const Request& req, Response& res);
 void HandleGetScenario(ApiContext& ctx, const Request& req, Response& res);
+void HandleCreateScenario(ApiContext& ctx, const Request& req, Response& res);
+void HandleReplaceScenario(ApiContext& ctx, const Request& req, Response& res);
+void HandleDeleteScenario(ApiContext& ctx, const Request& req, Response& res);
+void HandleScenarioSchema(ApiContext& ctx, const Request& req, Response& res);
 
 // catalog.cpp
 void HandleListControllers(ApiContext& ctx, const Request& req, Response& res);

@@ -18,3 +18,7 @@ add_test(NAME cli.conventions
 add_test(NAME cli.tune_progress_and_tunings
          COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/tune_cli_test.py $<TARGET_FILE:vesseltune>)
 set_tests_properties(cli.tune_progress_and_tunings PROPERTIES TIMEOUT 600)
+add_test(NAME scenarios.docs_examples
+         COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/scenarios_test.py $<TARGET_FILE:vesseltune>
+                 ${CMAKE_SOURCE_DIR}/docs/scenarios.md)
+set_tests_properties(scenarios.docs_examples PROPERTIES TIMEOUT 300)
