@@ -929,7 +929,7 @@ components:
             d22q: {type: number}
             d33q: {type: number}
             length: {type: number}
-        controller_vessel: {type: object, nullable: true, description: "the controller's model; fields left out are the plant's"}
+        controller_vessel: {type: object, nullable: true, additionalProperties: true, description: "the controller's model; fields left out are the plant's"}
         modified: {type: boolean}
         derived_from: {type: string}
         reference:
@@ -947,8 +947,8 @@ components:
             leg_length: {type: number}
             spacing: {type: number}
             legs: {type: integer}
-            waypoints: {type: array, items: {type: object}}
-            table: {type: array, items: {type: object}}
+            waypoints: {type: array, items: {type: object, additionalProperties: true}}
+            table: {type: array, items: {type: object, additionalProperties: true}}
         disturbance:
           type: object
           nullable: true
@@ -957,9 +957,9 @@ components:
           properties:
             preset: {type: string, enum: [none, paper-case1, paper-case2]}
             axes: {type: array, minItems: 3, maxItems: 3, items: {$ref: "#/components/schemas/DisturbanceAxisInput"}}
-            gauss_markov: {type: object}
-            waves: {type: object}
-            current: {type: object}
+            gauss_markov: {type: object, additionalProperties: true}
+            waves: {type: object, additionalProperties: true}
+            current: {type: object, additionalProperties: true}
         theta: {$ref: "#/components/schemas/Axis3"}
         eta0: {$ref: "#/components/schemas/Axis3"}
         nu0: {$ref: "#/components/schemas/Axis3"}

@@ -71,10 +71,18 @@ export interface paths {
             path?: never;
             cookie?: never;
         };
-        /** The built-in scenarios, in full */
+        /** The built-in scenarios, then the stored ones, in full */
         get: operations["listScenarios"];
         put?: never;
-        post?: never;
+        /**
+         * Store a scenario under its name
+         * @description The body is a scenario (GET /api/schemas/scenario.json): complete, or a
+         *     patch of a built-in or stored `base`. It must have a name of its own: 1
+         *     to 64 of [A-Za-z0-9._-], starting with a letter or digit, not a
+         *     built-in's (422 on scenario.name). Stored complete, so later changes of
+         *     its base do not change it.
+         */
+        post: operations["createScenario"];
         delete?: never;
         options?: never;
         head?: never;
@@ -85,11 +93,38 @@ export interface paths {
         parameters: {
             query?: never;
             header?: never;
+            path: {
+                /** @example paper-case1 */
+                name: string;
+            };
+            cookie?: never;
+        };
+        /** One built-in or stored scenario */
+        get: operations["getScenario"];
+        /** Replace a stored scenario (runs made with it keep the scenario they ran) */
+        put: operations["replaceScenario"];
+        post?: never;
+        /** Delete a stored scenario (runs made with it keep the scenario they ran) */
+        delete: operations["deleteScenario"];
+        options?: never;
+        head?: never;
+        patch?: never;
+        trace?: never;
+    };
+    "/api/schemas/scenario.json": {
+        parameters: {
+            query?: never;
+            header?: never;
             path?: never;
             cookie?: never;
         };
-        /** One built-in scenario */
-        get: operations["getScenario"];
+        /**
+         * The JSON Schema (draft 2020-12) of a scenario object
+         * @description Every field with title, description, default (examples when required),
+         *     minimum/maximum and its unit in x-unit; the reference a oneOf per kind
+         *     ($defs/reference). The server checks scenarios by the same table.
+         */
+        get: operations["getScenarioSchema"];
         put?: never;
         post?: never;
         delete?: never;
@@ -438,20 +473,41 @@ export interface components {
             m11: number;
             m22: number;
             m33: number;
+            m23: number;
+            m32: number;
             d11: number;
             d22: number;
             d23: number;
             d32: number;
             d33: number;
+            d11q: number;
+            d22q: number;
+            d33q: number;
+            length: number;
         };
+        /** @description kind and that kind's fields only (GET /api/schemas/scenario.json, $defs/reference) */
         Reference: {
             kind: components["schemas"]["ReferenceKind"];
-            radius: number;
-            rate: number;
-            x0: number;
-            y0: number;
-            psi0: number;
-            speed: number;
+            radius?: number;
+            rate?: number;
+            x0?: number;
+            y0?: number;
+            psi0?: number;
+            speed?: number;
+            smoothing?: number;
+            leg_length?: number;
+            spacing?: number;
+            legs?: number;
+            waypoints?: {
+                x: number;
+                y: number;
+            }[];
+            table?: {
+                t: number;
+                x: number;
+                y: number;
+                psi: number;
+            }[];
         };
         /** @enum {string} */
         ReferenceKind: "circle" | "line" | "point" | "lemniscate" | "waypoints" | "lawnmower" | "table";
@@ -466,12 +522,41 @@ export interface components {
         };
         Disturbance: {
             axes: components["schemas"]["DisturbanceAxis"][];
+            gauss_markov: {
+                sigma: components["schemas"]["Axis3"];
+                time_constant: components["schemas"]["Axis3"];
+                seed: number;
+            };
+            waves: {
+                hs: number;
+                tp: number;
+                gamma: number;
+                components: number;
+                gain: components["schemas"]["Axis3"];
+                seed: number;
+            };
+            current: {
+                speed: number;
+                direction: number;
+            };
         };
         /** @description A scenario in full, as the server runs it */
         Scenario: {
+            /** @description its own name, or <base>~<hash> for a changed base left unnamed */
             name: string;
             description: string;
+            /** @description present (true) for a derived name */
+            modified?: boolean;
+            /** @description the base of a derived name */
+            derived_from?: string;
+            /** @description in the /api/scenarios routes: a built-in (read-only) or a stored scenario */
+            builtin?: boolean;
+            /** @description stored scenarios: when stored (ISO 8601) */
+            created_at?: string;
+            /** @description stored scenarios: when last replaced */
+            updated_at?: string;
             vessel: components["schemas"]["Vessel"];
+            controller_vessel?: components["schemas"]["Vessel"];
             reference: components["schemas"]["Reference"];
             disturbance: components["schemas"]["Disturbance"];
             theta: components["schemas"]["Axis3"];
@@ -486,7 +571,7 @@ export interface components {
             /** @description (s) metrics after it are the settled ones */
             settle_time: number;
         };
-        /** @description A scenario as input: an optional base (a built-in name, default paper-case1) and any field of Scenario to change; vessel and reference take any of their fields, disturbance a preset and/or axes. */
+        /** @description A scenario as input: complete (no base: name, vessel, reference, tau_max, tau_min, T and h required, the rest at its default) or a patch of the built-in or stored scenario named by base. Every field with its bounds and unit: the JSON Schema at GET /api/schemas/scenario.json (docs/scenarios.md). vessel and controller_vessel may also be a built-in vessel's name. */
         ScenarioInput: {
             /** @example paper-case2 */
             base?: string;
@@ -502,7 +587,19 @@ export interface components {
                 d23?: number;
                 d32?: number;
                 d33?: number;
+                m23?: number;
+                m32?: number;
+                d11q?: number;
+                d22q?: number;
+                d33q?: number;
+                length?: number;
             };
+            /** @description the controller's model; fields left out are the plant's */
+            controller_vessel?: {
+                [key: string]: unknown;
+            } | null;
+            modified?: boolean;
+            derived_from?: string;
             reference?: {
                 kind?: components["schemas"]["ReferenceKind"];
                 radius?: number;
@@ -511,12 +608,31 @@ export interface components {
                 y0?: number;
                 psi0?: number;
                 speed?: number;
+                smoothing?: number;
+                leg_length?: number;
+                spacing?: number;
+                legs?: number;
+                waypoints?: {
+                    [key: string]: unknown;
+                }[];
+                table?: {
+                    [key: string]: unknown;
+                }[];
             };
             /** @description null is no disturbance; a preset, then axes replacing all three axes */
             disturbance?: {
                 /** @enum {string} */
                 preset?: "none" | "paper-case1" | "paper-case2";
                 axes?: components["schemas"]["DisturbanceAxisInput"][];
+                gauss_markov?: {
+                    [key: string]: unknown;
+                };
+                waves?: {
+                    [key: string]: unknown;
+                };
+                current?: {
+                    [key: string]: unknown;
+                };
             } | null;
             theta?: components["schemas"]["Axis3"];
             eta0?: components["schemas"]["Axis3"];
@@ -1097,7 +1213,7 @@ export interface operations {
         };
         requestBody?: never;
         responses: {
-            /** @description Scenarios */
+            /** @description Scenarios, each with builtin true (read-only) or false (stored) */
             200: {
                 headers: {
                     [name: string]: unknown;
@@ -1110,6 +1226,49 @@ export interface operations {
             };
             400: components["responses"]["BadRequest"];
             403: components["responses"]["Forbidden"];
+        };
+    };
+    createScenario: {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        requestBody: {
+            content: {
+                "application/json": components["schemas"]["ScenarioInput"];
+            };
+        };
+        responses: {
+            /** @description Stored; Location is its URL */
+            201: {
+                headers: {
+                    /** @description /api/scenarios/{name} */
+                    Location?: string;
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["Scenario"];
+                };
+            };
+            400: components["responses"]["BadRequest"];
+            401: components["responses"]["Unauthorized"];
+            403: components["responses"]["Forbidden"];
+            /** @description A stored scenario of that name exists (PUT replaces it) */
+            409: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["Error"];
+                };
+            };
+            411: components["responses"]["LengthRequired"];
+            413: components["responses"]["PayloadTooLarge"];
+            415: components["responses"]["UnsupportedMediaType"];
+            422: components["responses"]["InvalidField"];
+            503: components["responses"]["Unavailable"];
         };
     };
     getScenario: {
@@ -1135,6 +1294,104 @@ export interface operations {
             };
             403: components["responses"]["Forbidden"];
             404: components["responses"]["NotFound"];
+        };
+    };
+    replaceScenario: {
+        parameters: {
+            query?: never;
+            header?: never;
+            path: {
+                /** @example paper-case1 */
+                name: string;
+            };
+            cookie?: never;
+        };
+        requestBody: {
+            content: {
+                "application/json": components["schemas"]["ScenarioInput"];
+            };
+        };
+        responses: {
+            /** @description The scenario as now stored */
+            200: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["Scenario"];
+                };
+            };
+            400: components["responses"]["BadRequest"];
+            401: components["responses"]["Unauthorized"];
+            /** @description A built-in scenario (read-only: error code forbidden, field name), or a Host/Origin refused */
+            403: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["Error"];
+                };
+            };
+            404: components["responses"]["NotFound"];
+            411: components["responses"]["LengthRequired"];
+            413: components["responses"]["PayloadTooLarge"];
+            415: components["responses"]["UnsupportedMediaType"];
+            422: components["responses"]["InvalidField"];
+            503: components["responses"]["Unavailable"];
+        };
+    };
+    deleteScenario: {
+        parameters: {
+            query?: never;
+            header?: never;
+            path: {
+                /** @example paper-case1 */
+                name: string;
+            };
+            cookie?: never;
+        };
+        requestBody?: never;
+        responses: {
+            /** @description Deleted */
+            204: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content?: never;
+            };
+            401: components["responses"]["Unauthorized"];
+            /** @description A built-in scenario (read-only: error code forbidden, field name), or a Host/Origin refused */
+            403: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["Error"];
+                };
+            };
+            404: components["responses"]["NotFound"];
+            503: components["responses"]["Unavailable"];
+        };
+    };
+    getScenarioSchema: {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        requestBody?: never;
+        responses: {
+            /** @description The schema */
+            200: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/schema+json": Record<string, never>;
+                };
+            };
+            403: components["responses"]["Forbidden"];
         };
     };
     listControllers: {
