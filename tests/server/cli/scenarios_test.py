@@ -193,7 +193,7 @@ class Scenarios(unittest.TestCase):
                 item = prop.get("items", prop)
                 if "minimum" not in item and "exclusiveMinimum" not in item:
                     continue
-                name = prefix.replace("reference(", "reference.").split("(")[0] + key
+                name = re.sub(r"\(.*?\)", "", prefix) + key  # reference(line).speed -> reference.speed
                 row = rows.get(prefix + key) or rows.get(name)
                 self.assertIsNotNone(row, "no row for %s%s in docs/scenarios.md" % (prefix, key))
                 unit, default, bounds = row[0], row[1], row[2]
