@@ -193,6 +193,12 @@ TEST(Scenarios, AUsersBoatIsCreatedRunComparedAndTunedOverThreeSeedsByName) {
   EXPECT_EQ(run["scenario_spec"]["vessel"]["m11"], 60.0);
   EXPECT_EQ(run["status"], "done");
   EXPECT_EQ(run["samples"], 401);
+  // The model error is what the controller was given: without it the run differs.
+  r = client->Post("/api/runs", json({{"scenario", "boat-survey"}, {"controller", "tlc"},
+                                      {"overrides", {{"controller_vessel", nullptr}}}}).dump(), kJson);
+  ASSERT_EQ(r->status, 201) << r->body;
+  EXPECT_NE(Body(r)["scenario"], "boat-survey") << "without the model error it is another scenario";
+  EXPECT_NE(Body(r)["metrics"]["itae_sum"], run["metrics"]["itae_sum"]);
 
   // Compare by name.
   r = client->Post("/api/compare",
