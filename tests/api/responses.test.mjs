@@ -51,7 +51,18 @@ async function service() {
   await call('GET', '/api/openapi.yaml', 200);
   await call('GET', '/api/health?verbose=1', 200);  // unknown query parameters of parameterless reads are ignored
   await call('DELETE', '/api/health', 405, { headers: auth });
-  await call('POST', '/api/scenarios', 405, { body: {}, headers: auth });
+  await call('POST', '/api/controllers', 405, { body: {}, headers: auth });
+  await call('POST', '/api/scenarios', 422, { body: {}, headers: auth });
+  await call('GET', '/api/schemas/scenario.json', 200);
+  const mine = { base: 'calm', name: 'contract-mine', theta: [1, 1, 1] };
+  await call('POST', '/api/scenarios', 201, { body: mine, headers: auth });
+  await call('POST', '/api/scenarios', 409, { body: mine, headers: auth });
+  await call('GET', '/api/scenarios/contract-mine', 200);
+  await call('PUT', '/api/scenarios/contract-mine', 200, { body: { ...mine, T: 10 }, headers: auth });
+  await call('PUT', '/api/scenarios/calm', 403, { body: mine, headers: auth });
+  await call('DELETE', '/api/scenarios/calm', 403, { headers: auth });
+  await call('DELETE', '/api/scenarios/contract-mine', 204, { headers: auth });
+  await call('DELETE', '/api/scenarios/contract-mine', 404, { headers: auth });
   await call('OPTIONS', '/api/runs', 403);
   await call('GET', '/api/nothing-here', 404);
   await call('GET', '/api/health', 403, { headers: { Host: 'evil.example' } });

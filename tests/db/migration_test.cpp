@@ -29,7 +29,7 @@ std::vector<std::string> Tables(db::Connection& c) {
 }
 
 const std::vector<std::string> kCurrentTables = {"comparison_runs", "comparisons", "evaluations", "run_series",
-                                                 "run_tags",        "runs",        "tuning_jobs"};
+                                                 "run_tags",        "runs",        "scenarios",  "tuning_jobs"};
 
 TEST(Migration, AnEmptyFileGetsTheCurrentSchemaWithWalAndForeignKeys) {
   TempDir dir;
