@@ -1,6 +1,7 @@
 # JSON <-> engine and tuning types, and the CSV export of a record.
 add_library(vesseltune_codec STATIC
   csv_export.cpp csv_export.h
+  ensemble_json.cpp ensemble_json.h
   error_json.cpp error_json.h
   json_io.cpp json_io.h
   run_request.cpp run_request.h

@@ -2,8 +2,10 @@
 
 #include <cmath>
 #include <limits>
+#include <tuple>
 
 #include "engine/config_error.h"
+#include "server/codec/ensemble_json.h"
 
 namespace vt {
 namespace {
@@ -62,6 +64,29 @@ ParameterRange RangeFromJson(const json& j, const std::string& field) {
   return r;
 }
 
+std::array<double, 3> WeightsFromJson(const json& j, const std::string& field) {
+  if (!j.is_array() || j.size() != 3) throw ConfigError(field, "must be an array of 3 numbers (x, y, psi)");
+  std::array<double, 3> w{};
+  for (size_t i = 0; i < 3; ++i) w[i] = NumberFromJson(j[i], field + "[" + std::to_string(i) + "]");
+  return w;
+}
+
+ObjectiveTerm TermFromJson(const json& j, const std::string& field) {
+  RequireObject(j, field);
+  if (!j.contains("metric")) throw ConfigError(field + ".metric", "is required");
+  ObjectiveTerm t;
+  for (const auto& [key, value] : j.items()) {
+    const std::string f = field + "." + key;
+    if (key == "metric")
+      t.metric = StringField(value, f);
+    else if (key == "weights")
+      t.weights = WeightsFromJson(value, f);
+    else
+      throw ConfigError(f, "unknown field (known: metric, weights)");
+  }
+  return t;
+}
+
 ObjectiveSpec ObjectiveFromJson(const json& j, const std::string& field) {
   RequireObject(j, field);
   ObjectiveSpec o;
@@ -70,8 +95,7 @@ ObjectiveSpec ObjectiveFromJson(const json& j, const std::string& field) {
     if (key == "metric") {
       o.metric = StringField(value, f);
     } else if (key == "weights") {
-      if (!value.is_array() || value.size() != 3) throw ConfigError(f, "must be an array of 3 numbers (x, y, psi)");
-      for (size_t i = 0; i < 3; ++i) o.weights[i] = NumberFromJson(value[i], f + "[" + std::to_string(i) + "]");
+      o.weights = WeightsFromJson(value, f);
     } else if (key == "aggregate") {
       const std::string a = StringField(value, f);
       if (a == "sum")
@@ -84,6 +108,13 @@ ObjectiveSpec ObjectiveFromJson(const json& j, const std::string& field) {
       o.effort_weight = NumberFromJson(value, f);
     } else if (key == "saturation_weight") {
       o.saturation_weight = NumberFromJson(value, f);
+    } else if (key == "tv_weight") {
+      o.tv_weight = NumberFromJson(value, f);
+    } else if (key == "scenario_weights") {
+      if (!value.is_array()) throw ConfigError(f, "must be an array of numbers, one per plain scenario");
+      for (size_t i = 0; i < value.size(); ++i) {
+        o.scenario_weights.push_back(NumberFromJson(value[i], f + "[" + std::to_string(i) + "]"));
+      }
     } else {
       throw ConfigError(f, "unknown field");
     }
@@ -126,7 +157,38 @@ ParamMap ParamsFromStored(const json& j) {
 
 }  // namespace
 
-TuningSpec TuningSpecFromJson(const json& j) {
+namespace {
+
+/// Where each plain scenario and each ensemble sat in the JSON `scenarios`
+/// array, so that the spec's errors ("ensembles[1].vary") name the JSON path.
+struct EntryPositions {
+  std::vector<size_t> scenarios, ensembles;
+};
+
+TuningSpec ParseSpec(const json& j, EntryPositions* positions);
+
+/// "scenarios[i]..." / "ensembles[k]..." of the spec as the JSON entry's path.
+std::string JsonPath(const std::string& field, const EntryPositions& p) {
+  for (const auto& [prefix, list, suffix] :
+       {std::tuple{"scenarios[", &p.scenarios, ""}, std::tuple{"ensembles[", &p.ensembles, ".ensemble"}}) {
+    const std::string pre = prefix;
+    if (field.rfind(pre, 0) != 0) continue;
+    const size_t close = field.find(']');
+    if (close == std::string::npos) return field;
+    const size_t index = std::stoul(field.substr(pre.size(), close - pre.size()));
+    if (index >= list->size()) return field;
+    return "scenarios[" + std::to_string((*list)[index]) + "]" + suffix + field.substr(close + 1);
+  }
+  return field;
+}
+
+}  // namespace
+
+TuningSpec TuningSpecFromJson(const json& j) { return ParseSpec(j, nullptr); }
+
+namespace {
+
+TuningSpec ParseSpec(const json& j, EntryPositions* positions) {
   RequireObject(j, "spec");
   TuningSpec spec;
   if (!j.contains("controller")) throw ConfigError("controller", "is required");
@@ -138,6 +200,13 @@ TuningSpec TuningSpecFromJson(const json& j) {
       if (!value.is_array()) throw ConfigError(key, "must be an array of scenario names or objects");
       for (size_t i = 0; i < value.size(); ++i) {
         const std::string f = "scenarios[" + std::to_string(i) + "]";
+        if (value[i].is_object() && value[i].contains("ensemble")) {
+          if (value[i].size() != 1) throw ConfigError(f, "an ensemble entry has the one field \"ensemble\"");
+          spec.ensembles.push_back(EnsembleFromJson(value[i]["ensemble"], f + ".ensemble"));
+          if (positions) positions->ensembles.push_back(i);
+          continue;
+        }
+        if (positions) positions->scenarios.push_back(i);
         try {
           spec.scenarios.push_back(ScenarioFromJson(value[i], f));
         } catch (const ConfigError& e) {
@@ -153,6 +222,11 @@ TuningSpec TuningSpecFromJson(const json& j) {
       spec.fixed = ParamsFromJson(value, "fixed");
     } else if (key == "objective") {
       spec.objective = ObjectiveFromJson(value, key);
+    } else if (key == "objectives") {
+      if (!value.is_array()) throw ConfigError(key, "must be an array of {metric, weights}");
+      for (size_t i = 0; i < value.size(); ++i) {
+        spec.objectives.push_back(TermFromJson(value[i], "objectives[" + std::to_string(i) + "]"));
+      }
     } else if (key == "constraints") {
       if (!value.is_array()) throw ConfigError(key, "must be an array of strings");
       for (size_t i = 0; i < value.size(); ++i) {
@@ -179,11 +253,27 @@ TuningSpec TuningSpecFromJson(const json& j) {
   return spec;
 }
 
-ResolvedTuning ResolvedTuningFromJson(const json& j) { return ResolveTuning(TuningSpecFromJson(j)); }
+}  // namespace
+
+ResolvedTuning ResolvedTuningFromJson(const json& j) {
+  EntryPositions positions;
+  TuningSpec spec = ParseSpec(j, &positions);
+  try {
+    return ResolveTuning(std::move(spec));
+  } catch (const ConfigError& e) {
+    throw ConfigError(JsonPath(e.field(), positions), e.message());
+  }
+}
 
 json TuningSpecToJson(const TuningSpec& spec) {
   json scenarios = json::array();
   for (const Scenario& s : spec.scenarios) scenarios.push_back(ScenarioSpecToJson(s));
+  // The ensembles follow the plain scenarios, as they are evaluated.
+  for (const ScenarioEnsemble& e : spec.ensembles) scenarios.push_back({{"ensemble", EnsembleToJson(e)}});
+  json objectives = json::array();
+  for (const ObjectiveTerm& t : spec.objectives) {
+    objectives.push_back({{"metric", t.metric}, {"weights", AxisToJson(t.weights)}});
+  }
   json parameters = json::array();
   for (const ParameterRange& r : spec.parameters) {
     json p = {{"name", r.name}};
@@ -203,7 +293,10 @@ json TuningSpecToJson(const TuningSpec& spec) {
         {"weights", AxisToJson(o.weights)},
         {"aggregate", o.aggregate == Aggregate::kMax ? "max" : "sum"},
         {"effort_weight", o.effort_weight},
-        {"saturation_weight", o.saturation_weight}}},
+        {"saturation_weight", o.saturation_weight},
+        {"tv_weight", o.tv_weight},
+        {"scenario_weights", o.scenario_weights}}},
+      {"objectives", objectives},
       {"constraints", spec.constraints},
       {"algorithm", AlgorithmName(spec.algorithm)},
       {"local_refine", spec.local_refine},
@@ -273,11 +366,19 @@ json ProgressToJson(const TuningProgress& p) {
 json TuningResultToJson(const TuningResult& r, const json& id) {
   json best = nullptr;
   if (r.best) best = {{"objective", r.best->objective}, {"params", ParamsToJson(r.best_params)}};
+  json ensembles = json::array();
+  for (size_t k = 0; k < r.ensembles.size(); ++k) ensembles.push_back(EnsembleReportToJson(r.ensembles[k], k));
+  json pareto = json::array();
+  for (const ParetoPoint& p : r.pareto) {
+    pareto.push_back({{"index", p.index}, {"params", ParamsToJson(p.params)}, {"objectives", p.objectives}});
+  }
   return {{"best", best},
           {"baseline", {{"objective", r.baseline.objective}}},
           {"evaluations", r.evaluations},
           {"seconds", r.seconds},
-          {"id", id}};
+          {"id", id},
+          {"ensembles", ensembles},
+          {"pareto", pareto}};
 }
 
 }  // namespace vt

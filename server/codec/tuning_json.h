@@ -4,7 +4,8 @@
 ///   {"controller":"tlc", "scenarios":["paper-case1", {...}],
 ///    "parameters":[{"name":"omega_11","min":..,"max":..,"scale":"log"|"linear"}],
 ///    "fixed":{...}, "objective":{"metric":"itae","weights":[1,1,1],"aggregate":"sum"|"max",
-///    "effort_weight":0,"saturation_weight":0}, "constraints":["kinetic_bandwidth_ratio>=3"],
+///    "effort_weight":0,"saturation_weight":0,"tv_weight":0,"scenario_weights":[..]},
+///    "objectives":[{"metric":"itae"},{"metric":"effort"}], "constraints":["kinetic_bandwidth_ratio>=3"],
 ///    "algorithm":"auto", "local_refine":true, "max_evals":N, "max_seconds":S, "seed":K,
 ///    "threads":P, "keep_runs":"best"|"all"|"none"}
 /// Errors are ConfigError naming the field ("objective.weights", "parameters[2].min").
@@ -33,8 +34,10 @@ EvaluationRecord EvaluationFromJson(const json& j);
 json ProgressToJson(const TuningProgress& p);
 
 /// `vesseltune tune --json`: {"best":{"objective":..,"params":{..}},
-/// "baseline":{"objective":..}, "evaluations":N, "seconds":S, "id":..} (id null
-/// when nothing was stored; best null when no evaluation ran).
+/// "baseline":{"objective":..}, "evaluations":N, "seconds":S, "id":..,
+/// "ensembles":[EnsembleReportToJson..], "pareto":[{index, params, objectives}]}
+/// (id null when nothing was stored; best null when no evaluation ran; pareto
+/// empty unless the job is multi-objective).
 json TuningResultToJson(const TuningResult& r, const json& id);
 
 }  // namespace vt

@@ -30,6 +30,7 @@ json TuningJobToJson(const db::JobRow& job) {
   const auto time_or_null = [](const std::optional<int64_t>& ms) { return ms ? json(db::FormatTimeMs(*ms)) : json(); };
   double elapsed = 0.0;
   if (job.started_at_ms) elapsed = static_cast<double>(job.finished_at_ms.value_or(NowMs()) - *job.started_at_ms) / 1e3;
+  const json result = ParsedOrNull(job.result_json);
   return {{"id", job.id},
           {"label", job.label},
           {"status", std::string(db::ToString(job.status))},
@@ -42,7 +43,11 @@ json TuningJobToJson(const db::JobRow& job) {
           {"elapsed_s", elapsed},
           {"evaluations", job.evaluations},
           {"best", best},
-          {"result", ParsedOrNull(job.result_json)},
+          {"result", result},
+          // The result's ensemble reports and Pareto front beside the rest, so a
+          // job view reads them without digging ([] until the job has them).
+          {"ensembles", result.is_object() && result.contains("ensembles") ? result["ensembles"] : json::array()},
+          {"pareto", result.is_object() && result.contains("pareto") ? result["pareto"] : json::array()},
           {"links",
            {{"self", self}, {"evaluations", self + "/evaluations"}, {"events", self + "/events"},
             {"cancel", self + "/cancel"}, {"resume", self + "/resume"}}}};

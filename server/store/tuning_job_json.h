@@ -8,7 +8,7 @@
 namespace vt {
 
 /// {id, label, status, error, spec, created_at, started_at, finished_at,
-/// updated_at, elapsed_s, evaluations, best, result, links}; elapsed_s of a
+/// updated_at, elapsed_s, evaluations, best, result, ensembles, pareto, links}; elapsed_s of a
 /// job still running counts to now.
 json TuningJobToJson(const db::JobRow& job);
 

@@ -46,5 +46,6 @@ void HandleListEvaluations(ApiContext& ctx, const Request& req, Response& res);
 void HandleTuningEvents(ApiContext& ctx, const Request& req, Response& res);
 void HandleCancelTuning(ApiContext& ctx, const Request& req, Response& res);
 void HandleResumeTuning(ApiContext& ctx, const Request& req, Response& res);
+void HandleGetEnsembleSample(ApiContext& ctx, const Request& req, Response& res);
 
 }  // namespace vt

@@ -30,6 +30,8 @@ RouteTable ApiRoutes() {
           {"GET",    "/api/tunings/{id}/events",       R"(/api/tunings/([^/]+)/events)",          HandleTuningEvents},
           {"POST",   "/api/tunings/{id}/cancel",       R"(/api/tunings/([^/]+)/cancel)",          HandleCancelTuning},
           {"POST",   "/api/tunings/{id}/resume",       R"(/api/tunings/([^/]+)/resume)",          HandleResumeTuning},
+          {"GET",    "/api/tunings/{id}/ensembles/{k}/samples/{i}",
+                     R"(/api/tunings/([^/]+)/ensembles/([^/]+)/samples/([^/]+))",                   HandleGetEnsembleSample},
       },
       {"GET", "static", R"(/.*)", HandleStatic},
   };

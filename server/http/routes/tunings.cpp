@@ -1,5 +1,7 @@
 // Tuning jobs: start and resume (on the worker pool, server/jobs/tuning_job.h), cancel,
 // listing, state, evaluations, and live events from the job pool.
+#include <charconv>
+
 #include "db/errors.h"
 #include "engine/config_error.h"
 #include "engine/scenario.h"
@@ -11,6 +13,7 @@
 #include "server/store/tuning_job_json.h"
 #include "server/codec/tuning_json.h"
 #include "server/codec/tuning_request.h"
+#include "tuning/ensemble.h"
 
 namespace vt {
 namespace {
@@ -19,6 +22,17 @@ db::JobRow RequireJob(ApiContext& ctx, int64_t id) {
   auto job = ctx.db.Get().GetJob(id);
   if (!job) throw ApiError(ErrorCode::kNotFound, "no tuning job " + std::to_string(id));
   return *job;
+}
+
+/// The n-th path match as an index in [0, count), else 404 naming it.
+int PathIndex(const Request& req, size_t n, const std::string& what, long count) {
+  const std::string text = req.matches.size() > n ? std::string(req.matches[n]) : "";
+  long v = -1;
+  const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), v);
+  if (ec != std::errc() || end != text.data() + text.size() || text.empty() || v < 0 || v >= count) {
+    throw ApiError(ErrorCode::kNotFound, "no " + what + " '" + text + "' (there are " + std::to_string(count) + ")");
+  }
+  return static_cast<int>(v);
 }
 
 }  // namespace
@@ -108,6 +122,22 @@ void HandleResumeTuning(ApiContext& ctx, const Request& req, Response& res) {
   const int64_t id = PathId(req, "tuning job");
   ResumeTuningJob({ctx.db, ctx.jobs}, id);
   SendJson(res, TuningJobToJson(RequireJob(ctx, id)), 202);
+}
+
+void HandleGetEnsembleSample(ApiContext& ctx, const Request& req, Response& res) {
+  RequireKnownParams(req, {"held_out"});
+  const db::JobRow job = RequireJob(ctx, PathId(req, "tuning job"));
+  // The stored spec is what the job ran: its ensembles draw the same samples.
+  const TuningSpec spec = TuningSpecFromJson(json::parse(job.spec_json));
+  const int k = PathIndex(req, 2, "ensemble", static_cast<long>(spec.ensembles.size()));
+  ScenarioEnsemble e = spec.ensembles[k];
+  const std::string held_out = req.has_param("held_out") ? req.get_param_value("held_out") : "false";
+  if (held_out != "true" && held_out != "false") {
+    throw ConfigError("held_out", "must be true or false, got '" + held_out + "'");
+  }
+  if (held_out == "true") e = HeldOut(e);
+  const int i = PathIndex(req, 3, "sample", e.samples);
+  SendJson(res, ScenarioToJson(DrawSample(e, i)));
 }
 
 }  // namespace vt
