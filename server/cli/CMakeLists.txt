@@ -16,6 +16,7 @@ add_library(vesseltune_cli STATIC
   runs.cpp
   serve.cpp
   server_url.cpp server_url.h
+  scenario_sample.cpp
   simulate.cpp
   tune.cpp
   tune_progress.cpp tune_progress.h

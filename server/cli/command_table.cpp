@@ -7,6 +7,7 @@ const std::vector<Command>& CommandTable() {
       SimulateCommand(), ScenariosCommand(), ControllersCommand(), CompareCommand(), ReproduceCommand(),
       RunsCommand(),     TuneCommand(),      TuningsCommand(),    ServeCommand(),   HealthCommand(),
       NightlyCommand(),  DbCommand(),        VersionCommand(),
+      ScenarioSampleCommand(),
   };
   return table;
 }

@@ -11,6 +11,7 @@ namespace vt {
 
 Command SimulateCommand();
 Command ScenariosCommand();
+Command ScenarioSampleCommand();
 Command ControllersCommand();
 Command CompareCommand();
 Command ReproduceCommand();

@@ -29,6 +29,19 @@ const vt::Command* FindCommand(const std::string& name) {
   return nullptr;
 }
 
+/// A command of two words ("scenarios sample") wins over the first word alone;
+/// `words` says how many argv entries the name took.
+const vt::Command* FindCommandAt(int argc, char** argv, int* words) {
+  if (argc > 2) {
+    if (const vt::Command* c = FindCommand(std::string(argv[1]) + " " + argv[2])) {
+      *words = 2;
+      return c;
+    }
+  }
+  *words = 1;
+  return FindCommand(argv[1]);
+}
+
 bool AsksForHelp(int argc, char** argv) {
   for (int i = 2; i < argc; ++i) {
     const std::string a = argv[i];
@@ -42,7 +55,9 @@ bool AsksForHelp(int argc, char** argv) {
 int RunHelp(int argc, char** argv, bool as_json) {
   std::string name;
   for (int i = 2; i < argc; ++i) {
-    if (std::string(argv[i]) != "--json") name = argv[i];
+    if (std::string(argv[i]) == "--json") continue;
+    if (!name.empty()) name += ' ';
+    name += argv[i];
   }
   if (!name.empty()) {
     const vt::Command* c = FindCommand(name);
@@ -63,13 +78,14 @@ int RunHelp(int argc, char** argv, bool as_json) {
 int Run(int argc, char** argv, bool as_json) {
   const std::string first = argv[1];
   if (first == "--help" || first == "-h" || first == "help") return RunHelp(argc, argv, as_json);
-  const vt::Command* c = FindCommand(first == "--version" ? "version" : first);
+  int words = 1;
+  const vt::Command* c = first == "--version" ? FindCommand("version") : FindCommandAt(argc, argv, &words);
   if (c == nullptr) throw vt::ConfigError("COMMAND", "unknown command '" + first + "' (see vesseltune --help)");
   if (AsksForHelp(argc, argv)) {
     std::cout << (as_json ? vt::HelpJson(*c).dump(2) + "\n" : vt::HelpText(*c));
     return 0;
   }
-  const vt::Args args(argc, argv, 2, c->options);
+  const vt::Args args(argc, argv, 1 + words, c->options);
   if (c->needs_action && args.positional().empty()) {
     if (as_json) throw vt::ConfigError("ACTION", "vesseltune " + c->name + " needs an action (see --help)");
     std::cout << vt::HelpText(*c);
@@ -86,7 +102,8 @@ int main(int argc, char** argv) {
     return 2;
   }
   const bool as_json = vt::WantsJson(argc, argv);
-  const vt::Command* c = FindCommand(argv[1]);
+  int words = 1;
+  const vt::Command* c = FindCommandAt(argc, argv, &words);
   try {
     return Run(argc, argv, as_json);
   } catch (...) {
