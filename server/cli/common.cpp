@@ -99,13 +99,16 @@ Scenario ScenarioFromArgs(const Args& args) {
   try {
     ValidateScenario(s);
   } catch (const ConfigError& e) {
-    if (e.field() == "T" || e.field() == "h") throw ConfigError("--" + e.field(), e.message());
-    throw;
+    // A value the flag set is the flag's fault; any other is the scenario's field.
+    if ((e.field() == "T" || e.field() == "h") && args.Declares(e.field()) && args.Has(e.field())) {
+      throw ConfigError("--" + e.field(), e.message());
+    }
+    throw ConfigError("scenario." + e.field(), e.message());
   }
   return s;
 }
 
-ControllerConfig ControllerConfigFromArgs(const Args& args, const std::string& controller) {
+ControllerConfig ControllerConfigFromArgs(const Args& args, const std::string& controller, bool require_entry) {
   ControllerConfig config;
   config.name = controller;
   if (args.Declares("params") && args.Has("params")) {
@@ -114,6 +117,12 @@ ControllerConfig ControllerConfigFromArgs(const Args& args, const std::string& c
     // file does not name keeps its defaults (compare/reproduce run several).
     const bool keyed = j.is_object() && !j.empty() &&
                        std::all_of(j.begin(), j.end(), [](const json& v) { return v.is_object(); });
+    if (keyed && require_entry && !j.contains(controller)) {
+      std::string names;
+      for (const auto& [name, v] : j.items()) names += (names.empty() ? "" : ", ") + name;
+      throw ConfigError("--params", "the file is keyed by controller (" + names + ") and has no entry for '" +
+                                        controller + "'");
+    }
     if (keyed) j = j.contains(controller) ? j[controller] : json::object();
     if (j.is_object() && j.contains("tau_table")) {
       config.tau_table = TauTableFromJson(j["tau_table"], "tau_table");

@@ -23,8 +23,10 @@ Scenario ScenarioFromArgs(const Args& args);
 Scenario ScenarioFromValue(const std::string& value, const std::string& field);
 /// Parameters for `controller`: the --params file, then each --param.
 /// The file may be {"name": value} or {"controller_name": {...}} keyed by controller
-/// (every value an object); a controller a keyed file does not name keeps its defaults.
-ControllerConfig ControllerConfigFromArgs(const Args& args, const std::string& controller);
+/// (every value an object). A controller a keyed file does not name is an
+/// error with `require_entry` (simulate: the one chosen controller), else keeps
+/// its defaults (compare and reproduce run several with one file).
+ControllerConfig ControllerConfigFromArgs(const Args& args, const std::string& controller, bool require_entry = false);
 
 /// The Bearer token: --token, else $VESSELTUNE_TOKEN, else none ("").
 std::string TokenFromArgs(const Args& args);

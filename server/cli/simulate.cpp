@@ -36,7 +36,8 @@ void PrintAxisRow(const char* label, const Axis3& a) {
 int Run(const Args& args) {
   const Scenario scenario = ScenarioFromArgs(args);
   if (!args.Has("controller")) throw ConfigError("--controller", "is required (see vesseltune controllers)");
-  const ControllerConfig config = ControllerConfigFromArgs(args, args.Get("controller"));
+  // A keyed --params file (tune --save-params writes one) must name this controller.
+  const ControllerConfig config = ControllerConfigFromArgs(args, args.Get("controller"), true);
   auto controller = MakeController(config);
 
   SimOptions options;

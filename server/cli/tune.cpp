@@ -8,6 +8,7 @@
 #include <atomic>
 #include <cstdio>
 #include <cstdlib>
+#include <fstream>
 #include <iostream>
 #include <memory>
 #include <optional>
@@ -29,6 +30,12 @@ std::atomic<bool> g_interrupted{false};
 
 extern "C" void OnSignal(int) { g_interrupted.store(true); }
 
+std::string AlgorithmList() {
+  std::string list;
+  for (const auto& [algorithm, name] : AlgorithmNames()) list += (list.empty() ? "" : ", ") + name;
+  return list;
+}
+
 std::vector<OptionSpec> TuneOptions() {
   return {
       {"spec", true, false, "tuning spec JSON file: any body POST /api/tunings takes (label included)", "",
@@ -37,11 +44,19 @@ std::vector<OptionSpec> TuneOptions() {
       {"scenario", true, true, "scenario name or scenario JSON file (instead of --spec)", "", "without --spec"},
       {"max-evals", true, false, "evaluation budget", "the spec's, else 200"},
       {"max-seconds", true, false, "time limit in seconds (0: none)", "the spec's, else 0"},
-      {"algorithm", true, false,
-       "GN_DIRECT_L, GN_CRS2_LM, GN_ISRES, GN_ESCH, LN_BOBYQA, LN_NELDERMEAD, LN_SBPLX, LN_COBYLA, auto",
-       "the spec's, else auto"},
+      {"algorithm", true, false, AlgorithmList(), "the spec's, else auto"},
       {"seed", true, false, "seed of the stochastic algorithms", "the spec's, else 1"},
       {"threads", true, false, "threads running the scenarios of a candidate", "the spec's, else 1"},
+      {"metric", true, false, "objective.metric: itae, itae_vs_filtered, iae, ise, max_error_after_settle",
+       "the spec's, else itae"},
+      {"weights", true, false, "objective.weights: three axis weights X,Y,PSI", "the spec's, else 1,1,1"},
+      {"aggregate", true, false, "objective.aggregate over the scenarios: sum or max", "the spec's, else sum"},
+      {"tv-weight", true, false, "objective.tv_weight: weight of the total variation of tau (chattering)",
+       "the spec's, else 0"},
+      {"fixed", true, true, "hold parameter K at V, never searched (K=V; added to the spec's fixed)"},
+      {"constraint", true, true, "a constraint such as omega_21/omega_11>=3 (added to the spec's constraints)"},
+      {"save-params", true, false,
+       "write the best parameters to this file, keyed by controller ({\"tlc\": {...}}), as simulate --params reads"},
       {"db", true, false, "store the job and every evaluation in this database (created if missing)"},
       {"label", true, false, "job label in the database or on the server", "the spec's label, else \"cli\""},
       {"resume", true, false, "continue the interrupted job with this id (needs --db)"},
@@ -50,6 +65,72 @@ std::vector<OptionSpec> TuneOptions() {
       {"server", true, false, "run the job on this vesseltune server (URL) instead of here, and follow it"},
       {"token", true, false, "Bearer token for --server", "$VESSELTUNE_TOKEN"},
   };
+}
+
+/// "K=V" of --fixed, V a number.
+std::pair<std::string, double> FixedValue(const std::string& kv) {
+  const auto eq = kv.find('=');
+  if (eq == std::string::npos || eq == 0) throw ConfigError("--fixed", "expected K=V, got '" + kv + "'");
+  try {
+    return {kv.substr(0, eq), ParseNumber(kv.substr(eq + 1), "--fixed")};
+  } catch (const ConfigError& e) {
+    throw ConfigError("--fixed", "'" + kv + "': " + e.message());
+  }
+}
+
+/// "X,Y,PSI" of --weights.
+json WeightsValue(const std::string& text) {
+  json w = json::array();
+  size_t start = 0;
+  for (;;) {
+    const size_t comma = text.find(',', start);
+    w.push_back(ParseNumber(text.substr(start, comma - start), "--weights"));
+    if (comma == std::string::npos) break;
+    start = comma + 1;
+  }
+  if (w.size() != 3) throw ConfigError("--weights", "expected three weights X,Y,PSI, got '" + text + "'");
+  return w;
+}
+
+/// The objective flags over the spec's objective (a field the flags set is
+/// reported as the flag when it is wrong).
+void ApplyObjectiveFlags(const Args& args, json& j) {
+  const bool any = args.Has("metric") || args.Has("weights") || args.Has("aggregate") || args.Has("tv-weight");
+  if (!any) return;
+  if (!j.contains("objective")) j["objective"] = json::object();
+  if (!j["objective"].is_object()) return;  // the parser names the spec's field
+  json& o = j["objective"];
+  if (args.Has("metric")) o["metric"] = args.Get("metric");
+  if (args.Has("weights")) o["weights"] = WeightsValue(args.Get("weights"));
+  if (args.Has("aggregate")) o["aggregate"] = args.Get("aggregate");
+  if (args.Has("tv-weight")) o["tv_weight"] = args.GetNumber("tv-weight", 0.0);
+}
+
+/// The flag that set a field of the spec, if a flag did ("" otherwise).
+std::string FlagOf(const Args& args, const std::string& field, size_t spec_constraints) {
+  const std::pair<const char*, const char*> prefixes[] = {
+      {"objective.metric", "metric"},       {"objective.weights", "weights"}, {"objective.aggregate", "aggregate"},
+      {"objective.tv_weight", "tv-weight"}, {"max_evals", "max-evals"},       {"max_seconds", "max-seconds"},
+      {"seed", "seed"},                     {"threads", "threads"},           {"algorithm", "algorithm"},
+      {"label", "label"}};
+  for (const auto& [prefix, flag] : prefixes) {
+    if (field.rfind(prefix, 0) == 0 && args.Has(flag)) return std::string("--") + flag;
+  }
+  if (field.rfind("fixed.", 0) == 0 && args.Has("fixed")) {
+    for (const std::string& kv : args.GetAll("fixed")) {
+      if (FixedValue(kv).first == field.substr(6)) return "--fixed";
+    }
+  }
+  // --scenario FILE: the file's field is the scenario's ("scenario.vessel.m11").
+  if (field.rfind("scenarios[", 0) == 0 && !args.Has("spec") && args.GetAll("scenario").size() == 1) {
+    const size_t close = field.find(']');
+    if (close != std::string::npos) return "scenario" + field.substr(close + 1);
+  }
+  if (field.rfind("constraints[", 0) == 0 && args.Has("constraint")) {
+    const size_t index = std::strtoul(field.c_str() + 12, nullptr, 10);
+    if (index >= spec_constraints) return "--constraint";
+  }
+  return "";
 }
 
 /// The request (label and spec) from --spec or the flags, with the flag
@@ -78,17 +159,40 @@ TuningRequest RequestFromArgs(const Args& args) {
   if (args.Has("algorithm")) j["algorithm"] = args.Get("algorithm");
   if (args.Has("label")) j["label"] = args.Get("label");
   if (!j.contains("label") || j["label"].is_null()) j["label"] = "cli";
+  ApplyObjectiveFlags(args, j);
+  if (args.Has("fixed")) {
+    if (!j.contains("fixed")) j["fixed"] = json::object();
+    for (const std::string& kv : args.GetAll("fixed")) {
+      const auto [key, value] = FixedValue(kv);
+      if (j["fixed"].is_object()) j["fixed"][key] = value;
+    }
+  }
+  const size_t spec_constraints = j.contains("constraints") && j["constraints"].is_array() ? j["constraints"].size() : 0;
+  if (args.Has("constraint")) {
+    if (!j.contains("constraints")) j["constraints"] = json::array();
+    for (const std::string& c : args.GetAll("constraint")) {
+      if (j["constraints"].is_array()) j["constraints"].push_back(c);
+    }
+  }
   try {
     return TuningRequestFromJson(j);
   } catch (const ConfigError& e) {
-    for (const auto& [flag, key] : numeric) {
-      if (e.field() == key && args.Has(flag)) throw ConfigError("--" + flag, e.message());
-    }
-    for (const char* flag : {"algorithm", "label"}) {
-      if (e.field() == flag && args.Has(flag)) throw ConfigError(std::string("--") + flag, e.message());
-    }
+    const std::string flag = FlagOf(args, e.field(), spec_constraints);
+    if (flag == "--fixed") throw ConfigError(flag, e.field().substr(6) + ": " + e.message());
+    if (!flag.empty()) throw ConfigError(flag, e.message());
     throw;
   }
+}
+
+/// tune --save-params FILE: the best parameters keyed by the controller, the
+/// keyed form simulate --params (and compare, reproduce) read.
+void SaveParams(const Args& args, const std::string& controller, const json& best_params) {
+  if (!args.Has("save-params")) return;
+  if (!best_params.is_object()) throw std::runtime_error("tune: no best parameters to save (no evaluation ran)");
+  const std::string path = args.Get("save-params");
+  std::ofstream out(path);
+  out << json{{controller, best_params}}.dump(2) << "\n";
+  if (!out.flush()) throw ConfigError("--save-params", "cannot write '" + path + "'");
 }
 
 /// The job's reports on stderr (the job itself stores what there is to store).
@@ -129,13 +233,19 @@ int RunOnServer(const Args& args, TuneProgress& progress) {
   const RemoteServer server{args.Get("server"), TokenFromArgs(args)};
   const TuningRequest request = RequestFromArgs(args);  // validated here first: errors name the flag or field
   const RemoteTuningOutcome outcome = RunRemoteTuning(server, TuningSpecToJson(request.tuning.spec), request.label, progress);
-  return ReportRemoteOutcome(outcome, args.Has("json"), Threshold(args));
+  const int status = ReportRemoteOutcome(outcome, args.Has("json"), Threshold(args));
+  if (outcome.status == "done") {
+    const json& best = outcome.result.value("best", json());
+    SaveParams(args, request.tuning.spec.controller, best.is_object() ? best.value("params", json()) : json());
+  }
+  return status;
 }
 
 /// tune --resume ID --db PATH: the interrupted job claimed again, with its stored spec.
 void PrepareResume(const Args& args, std::unique_ptr<db::Database>& database, TuningJobRun& run) {
   if (!args.Has("db")) throw ConfigError("--resume", "needs --db PATH (the database holding the job)");
-  for (const char* flag : {"spec", "controller", "scenario", "max-evals", "max-seconds", "algorithm", "seed"}) {
+  for (const char* flag : {"spec", "controller", "scenario", "max-evals", "max-seconds", "algorithm", "seed", "metric",
+                           "weights", "aggregate", "tv-weight", "fixed", "constraint"}) {
     if (args.Has(flag)) throw ConfigError(std::string("--") + flag, "a resumed job keeps its stored spec");
   }
   database = std::make_unique<db::Database>(ExistingDatabasePath(args));
@@ -208,6 +318,13 @@ int Run(const Args& args) {
     return 130;
   }
   progress.Finish(result.stop_reason);
+  if (result.best) {
+    json params = json::object();
+    for (const auto& [k, v] : result.best_params) params[k] = v;
+    SaveParams(args, run.tuning.spec.controller, params);
+  } else {
+    SaveParams(args, run.tuning.spec.controller, json());
+  }
   if (args.Has("json")) {
     // The job's result as stored and as GET /api/tunings/{id} (and so
     // tune --server --json) returns it.
@@ -227,7 +344,7 @@ int Run(const Args& args) {
 
 Command TuneCommand() {
   return {"tune",
-          "auto-tune a controller's parameters with NLopt (nightly jobs)",
+          "auto-tune a controller's parameters with NLopt or pagmo2 (nightly jobs)",
           "tune --spec FILE | --controller NAME --scenario NAME... [options]",
           "Tunes a controller's parameters over one or more scenarios (docs/tuning.md). Progress on stderr:\n"
           "a bar on a terminal, lines otherwise; the result on stdout. Exit 0 on success, 2 for bad input,\n"
@@ -236,7 +353,9 @@ Command TuneCommand() {
           TuneOptions(),
           {"vesseltune tune --controller pid --scenario paper-case1 --max-evals 40 --json",
            "vesseltune tune --spec web/tuning/tlc.json --db data/vesseltune.db",
-           "vesseltune tune --spec web/tuning/pid.json --server http://127.0.0.1:8080"},
+           "vesseltune tune --spec web/tuning/pid.json --server http://127.0.0.1:8080",
+           "vesseltune tune --controller tlc --scenario paper-case2 --metric iae --tv-weight 0.01 --fixed lag_comp=1 "
+           "--save-params tlc.json"},
           false,
           Run};
 }
