@@ -520,6 +520,28 @@ paths:
         "403": {$ref: "#/components/responses/Forbidden"}
         "404": {$ref: "#/components/responses/NotFound"}
         "409": {$ref: "#/components/responses/Conflict"}
+  /api/tunings/{id}/ensembles/{k}/samples/{i}:
+    get:
+      operationId: getTuningEnsembleSample
+      tags: [tunings]
+      summary: Sample i of the job's ensemble k as a scenario, drawn as the job drew it (to run it, e.g. the worst sample)
+      description: k counts the spec's ensemble entries from 0 (the index of the job's `ensembles`), i the samples from 0. The answer is a scenario POST /api/runs takes.
+      security: []
+      parameters:
+        - {$ref: "#/components/parameters/Id"}
+        - {name: k, in: path, required: true, schema: {type: integer, minimum: 0}}
+        - {name: i, in: path, required: true, schema: {type: integer, minimum: 0}}
+        - {name: held_out, in: query, description: "true: the held-out ensemble's sample (same vary, the held-out seed)", schema: {type: string, enum: ["true", "false"]}}
+      responses:
+        "200":
+          description: The drawn scenario
+          content:
+            application/json:
+              schema: {$ref: "#/components/schemas/Scenario"}
+        "400": {$ref: "#/components/responses/BadRequest"}
+        "403": {$ref: "#/components/responses/Forbidden"}
+        "404": {$ref: "#/components/responses/NotFound"}
+        "422": {$ref: "#/components/responses/InvalidField"}
   /api/tunings/{id}/resume:
     post:
       operationId: resumeTuning
@@ -1024,7 +1046,13 @@ components:
       properties:
         label: {$ref: "#/components/schemas/Label"}
         controller: {type: string, example: pid}
-        scenarios: {type: array, minItems: 1, items: {$ref: "#/components/schemas/ScenarioChoice"}}
+        scenarios:
+          type: array
+          minItems: 1
+          items:
+            anyOf:
+              - {$ref: "#/components/schemas/ScenarioChoice"}
+              - {$ref: "#/components/schemas/EnsembleEntryInput"}
         parameters:
           type: array
           description: the tuned parameters (default every tunable one), a name or a range
@@ -1049,6 +1077,12 @@ components:
             aggregate: {type: string, enum: [sum, max]}
             effort_weight: {type: number}
             saturation_weight: {type: number}
+            tv_weight: {type: number, description: weight of the total variation of tau (chattering)}
+            scenario_weights: {type: array, items: {type: number}, description: "one per plain (non-ensemble) scenario, in order"}
+        objectives:
+          type: array
+          description: pagmo:nsga2 and pagmo:moead only, 2 to 8 terms
+          items: {$ref: "#/components/schemas/ObjectiveTerm"}
         constraints: {type: array, items: {type: string}, example: ["max_error_after_settle[0] < 0.5"]}
         algorithm: {$ref: "#/components/schemas/Algorithm"}
         local_refine: {type: boolean}
@@ -1067,10 +1101,15 @@ components:
         scenarios:
           type: array
           items:
-            description: a built-in scenario's name, or the scenario in full when it differs from every built-in one
+            description: a built-in scenario's name, or the scenario in full when it differs from every built-in one, or an ensemble (after the plain scenarios)
             oneOf:
               - {type: string}
               - {$ref: "#/components/schemas/Scenario"}
+              - type: object
+                additionalProperties: false
+                required: [ensemble]
+                properties:
+                  ensemble: {$ref: "#/components/schemas/Ensemble"}
         parameters:
           type: array
           items:
@@ -1093,6 +1132,9 @@ components:
             aggregate: {type: string, enum: [sum, max]}
             effort_weight: {type: number}
             saturation_weight: {type: number}
+            tv_weight: {type: number}
+            scenario_weights: {type: array, items: {type: number}}
+        objectives: {type: array, items: {$ref: "#/components/schemas/ObjectiveTerm"}}
         constraints: {type: array, items: {type: string}}
         algorithm: {$ref: "#/components/schemas/Algorithm"}
         local_refine: {type: boolean}
@@ -1107,7 +1149,7 @@ components:
     Job:
       type: object
       additionalProperties: false
-      required: [id, label, status, error, spec, created_at, started_at, finished_at, updated_at, elapsed_s, evaluations, best, result, links]
+      required: [id, label, status, error, spec, created_at, started_at, finished_at, updated_at, elapsed_s, evaluations, best, result, ensembles, pareto, links]
       properties:
         id: {type: integer}
         label: {type: string}
@@ -1131,6 +1173,8 @@ components:
             index: {type: integer, nullable: true}
             run_id: {type: integer, nullable: true}
         result: {$ref: "#/components/schemas/JobResult"}
+        ensembles: {type: array, items: {$ref: "#/components/schemas/EnsembleReport"}, description: "the result's ensembles ([] until the job has them)"}
+        pareto: {type: array, items: {$ref: "#/components/schemas/ParetoPoint"}, description: "the result's Pareto front ([] unless multi-objective)"}
         links:
           type: object
           additionalProperties: false
@@ -1162,6 +1206,129 @@ components:
         id: {type: integer, nullable: true}
         stop_reason: {type: string}
         best_runs: {type: array, items: {type: integer}, description: "run ids kept for keep_runs best, one per scenario"}
+        ensembles: {type: array, items: {$ref: "#/components/schemas/EnsembleReport"}, description: one per ensemble of the spec}
+        pareto: {type: array, items: {$ref: "#/components/schemas/ParetoPoint"}, description: "multi-objective jobs: the non-dominated feasible evaluations, by index; else []"}
+    ObjectiveTerm:
+      type: object
+      additionalProperties: false
+      required: [metric]
+      properties:
+        metric: {type: string, enum: [itae, itae_vs_filtered, iae, ise, max_error_after_settle, effort, saturation]}
+        weights: {$ref: "#/components/schemas/Axis3"}
+    Distribution:
+      type: object
+      description: exactly one of these (x the base value, U uniform, N standard normal)
+      additionalProperties: false
+      minProperties: 1
+      maxProperties: 1
+      properties:
+        rel_uniform: {type: number, minimum: 0, maximum: 1, description: "x (1 + U(-a, a))"}
+        rel_normal: {type: number, minimum: 0, maximum: 1, description: "x (1 + s N)"}
+        add_uniform: {type: number, minimum: 0, description: "x + U(-a, a)"}
+        normal: {type: number, minimum: 0, description: "x + s N"}
+        uniform: {type: array, items: {type: number}, minItems: 2, maxItems: 2, description: "U(lo, hi)"}
+    EnsembleVary:
+      type: object
+      description: "quantity -> distribution; quantities: vessel.m11 .. vessel.d33, theta, eta0, nu0, tau_max, tau_min, tau_limits, disturbance.amplitude, disturbance.phase, disturbance.constant"
+      additionalProperties: {$ref: "#/components/schemas/Distribution"}
+    EnsembleAggregate:
+      type: string
+      enum: [mean, max, cvar, quantile]
+    EnsembleInput:
+      type: object
+      description: A scenario ensemble (docs/tuning.md)
+      additionalProperties: false
+      required: [base]
+      properties:
+        base: {$ref: "#/components/schemas/ScenarioChoice"}
+        samples: {type: integer, minimum: 1, maximum: 4096}
+        seed: {type: integer, minimum: 0}
+        vary: {$ref: "#/components/schemas/EnsembleVary"}
+        aggregate: {$ref: "#/components/schemas/EnsembleAggregate"}
+        alpha: {type: number, description: "cvar: the worst fraction averaged"}
+        q: {type: number, minimum: 0, maximum: 1, description: "quantile: which one"}
+        held_out_seed: {type: integer, minimum: 0, nullable: true, description: "default seed + 1"}
+    EnsembleEntryInput:
+      type: object
+      additionalProperties: false
+      required: [ensemble]
+      properties:
+        ensemble: {$ref: "#/components/schemas/EnsembleInput"}
+    Ensemble:
+      type: object
+      additionalProperties: false
+      required: [base, samples, seed, vary, aggregate, alpha, q, held_out_seed]
+      properties:
+        base:
+          oneOf:
+            - {type: string}
+            - {$ref: "#/components/schemas/Scenario"}
+        samples: {type: integer}
+        seed: {type: integer}
+        vary: {$ref: "#/components/schemas/EnsembleVary"}
+        aggregate: {$ref: "#/components/schemas/EnsembleAggregate"}
+        alpha: {type: number}
+        q: {type: number}
+        held_out_seed: {type: integer}
+    Spread:
+      type: object
+      additionalProperties: false
+      required: [min, median, p90, max]
+      properties:
+        min: {type: number}
+        median: {type: number}
+        p90: {type: number}
+        max: {type: number}
+    AxisSpread:
+      type: object
+      additionalProperties: false
+      required: [axis, min, median, p90, max]
+      properties:
+        axis: {type: string, enum: [x, y, psi]}
+        min: {type: number}
+        median: {type: number}
+        p90: {type: number}
+        max: {type: number}
+    EnsembleDistribution:
+      type: object
+      additionalProperties: false
+      required: [axes, cost, worst_index, aggregate, diverged]
+      properties:
+        axes: {type: array, minItems: 3, maxItems: 3, items: {$ref: "#/components/schemas/AxisSpread"}, description: "the objective's metric per axis"}
+        cost: {$ref: "#/components/schemas/Spread"}
+        worst_index: {type: integer, description: the sample with the highest cost}
+        aggregate: {type: number, description: the ensemble's aggregate of the sample costs}
+        diverged: {type: boolean}
+    EnsembleReport:
+      type: object
+      additionalProperties: false
+      required: [index, base, samples, seed, held_out_seed, metric, best, baseline, held_out]
+      properties:
+        index: {type: integer, description: "k of /api/tunings/{id}/ensembles/{k}/samples/{i}"}
+        base: {type: string}
+        samples: {type: integer}
+        seed: {type: integer}
+        held_out_seed: {type: integer}
+        metric: {type: string}
+        best: {$ref: "#/components/schemas/EnsembleDistribution"}
+        baseline: {$ref: "#/components/schemas/EnsembleDistribution"}
+        held_out:
+          type: object
+          nullable: true
+          description: null when the job was cancelled before the held-out runs
+          additionalProperties: false
+          required: [best, baseline]
+          properties:
+            best: {$ref: "#/components/schemas/EnsembleDistribution"}
+            baseline: {$ref: "#/components/schemas/EnsembleDistribution"}
+    ParetoPoint:
+      type: object
+      additionalProperties: false
+      required: [index, params, objectives]
+      properties:
+        index: {type: integer, description: the evaluation}
+        params: {$ref: "#/components/schemas/ParamValues"}
+        objectives: {type: array, items: {type: number}, description: "the spec's objectives, in order"}
     ScenarioOutcome:
       type: object
       additionalProperties: false

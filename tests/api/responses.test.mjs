@@ -195,6 +195,27 @@ async function tunings() {
   await write('POST', '/api/tunings/999999/cancel', 404);
   await write('POST', '/api/tunings/999999/resume', 404);
   await call('POST', `/api/tunings/${job.id}/cancel`, 401);
+  // An ensemble entry and a multi-objective algorithm: the result's ensembles and Pareto front, and a drawn sample.
+  const robust = (await write('POST', '/api/tunings', 202, {
+    controller: 'pid', algorithm: 'pagmo:nsga2', max_evals: 16, threads: 2,
+    objectives: [{ metric: 'itae' }, { metric: 'effort' }, { metric: 'saturation' }],
+    objective: { tv_weight: 0.001 },
+    scenarios: [{ ensemble: { base: { base: 'paper-case2', T: 10 }, samples: 3, seed: 7, aggregate: 'cvar', alpha: 0.5,
+      vary: { 'vessel.m11': { rel_uniform: 0.2 }, 'disturbance.phase': { uniform: [0, 6.28] } } } }] })).json;
+  const done = await waitForStatus(robust.id, ['done']);
+  if (done.ensembles.length !== 1 || done.pareto.length < 1 || done.result.ensembles.length !== 1) {
+    violations.push(`job ${robust.id}: expected 1 ensemble report and a Pareto front, got ${JSON.stringify(done).slice(0, 300)}`);
+  }
+  const worst = done.ensembles[0].best.worst_index;
+  await call('GET', `/api/tunings/${robust.id}/ensembles/0/samples/${worst}`, 200);
+  await call('GET', `/api/tunings/${robust.id}/ensembles/0/samples/2?held_out=true`, 200);
+  await call('GET', `/api/tunings/${robust.id}/ensembles/0/samples/2?held_out=maybe`, 422);
+  await call('GET', `/api/tunings/${robust.id}/ensembles/0/samples/2?other=1`, 400);
+  await call('GET', `/api/tunings/${robust.id}/ensembles/0/samples/3`, 404);
+  await call('GET', `/api/tunings/${robust.id}/ensembles/1/samples/0`, 404);
+  await call('GET', `/api/tunings/${job.id}/ensembles/0/samples/0`, 404);
+  await call('GET', '/api/tunings/999999/ensembles/0/samples/0', 404);
+  await write('POST', '/api/tunings', 422, { controller: 'pid', scenarios: [{ ensemble: { base: 'paper-case2', vary: { theta: { normal: -1 } } } }] });
   await write('POST', '/api/tunings', 422, { controller: 'pid' });
   await write('POST', '/api/tunings', 422, { controller: 'pid', scenarios: ['paper-case1'], max_evals: 0 });
   await write('POST', '/api/tunings', 422, { controller: 'pid', scenarios: ['paper-case1'], algorithm: 'GUESS' });

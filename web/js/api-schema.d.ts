@@ -359,6 +359,26 @@ export interface paths {
         patch?: never;
         trace?: never;
     };
+    "/api/tunings/{id}/ensembles/{k}/samples/{i}": {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        /**
+         * Sample i of the job's ensemble k as a scenario, drawn as the job drew it (to run it, e.g. the worst sample)
+         * @description k counts the spec's ensemble entries from 0 (the index of the job's `ensembles`), i the samples from 0. The answer is a scenario POST /api/runs takes.
+         */
+        get: operations["getTuningEnsembleSample"];
+        put?: never;
+        post?: never;
+        delete?: never;
+        options?: never;
+        head?: never;
+        patch?: never;
+        trace?: never;
+    };
     "/api/tunings/{id}/resume": {
         parameters: {
             query?: never;
@@ -688,7 +708,7 @@ export interface components {
             label?: components["schemas"]["Label"];
             /** @example pid */
             controller: string;
-            scenarios: components["schemas"]["ScenarioChoice"][];
+            scenarios: (components["schemas"]["ScenarioChoice"] | components["schemas"]["EnsembleEntryInput"])[];
             /** @description the tuned parameters (default every tunable one), a name or a range */
             parameters?: (string | {
                 name: string;
@@ -704,7 +724,13 @@ export interface components {
                 aggregate?: "sum" | "max";
                 effort_weight?: number;
                 saturation_weight?: number;
+                /** @description weight of the total variation of tau (chattering) */
+                tv_weight?: number;
+                /** @description one per plain (non-ensemble) scenario, in order */
+                scenario_weights?: number[];
             };
+            /** @description pagmo:nsga2 and pagmo:moead only, 2 to 8 terms */
+            objectives?: components["schemas"]["ObjectiveTerm"][];
             /**
              * @example [
              *       "max_error_after_settle[0] < 0.5"
@@ -722,7 +748,9 @@ export interface components {
         /** @description The spec as the job runs it (every default filled in) */
         TuningSpec: {
             controller: string;
-            scenarios: (string | components["schemas"]["Scenario"])[];
+            scenarios: (string | components["schemas"]["Scenario"] | {
+                ensemble: components["schemas"]["Ensemble"];
+            })[];
             parameters: {
                 name: string;
                 min?: number;
@@ -737,7 +765,10 @@ export interface components {
                 aggregate: "sum" | "max";
                 effort_weight: number;
                 saturation_weight: number;
+                tv_weight?: number;
+                scenario_weights?: number[];
             };
+            objectives?: components["schemas"]["ObjectiveTerm"][];
             constraints: string[];
             algorithm: components["schemas"]["Algorithm"];
             local_refine: boolean;
@@ -773,6 +804,10 @@ export interface components {
                 run_id: number | null;
             } | null;
             result: components["schemas"]["JobResult"];
+            /** @description the result's ensembles ([] until the job has them) */
+            ensembles: components["schemas"]["EnsembleReport"][];
+            /** @description the result's Pareto front ([] unless multi-objective) */
+            pareto: components["schemas"]["ParetoPoint"][];
             links: {
                 self: string;
                 evaluations: string;
@@ -794,7 +829,109 @@ export interface components {
             stop_reason?: string;
             /** @description run ids kept for keep_runs best, one per scenario */
             best_runs?: number[];
+            /** @description one per ensemble of the spec */
+            ensembles?: components["schemas"]["EnsembleReport"][];
+            /** @description multi-objective jobs: the non-dominated feasible evaluations, by index; else [] */
+            pareto?: components["schemas"]["ParetoPoint"][];
         } | null;
+        ObjectiveTerm: {
+            /** @enum {string} */
+            metric: "itae" | "itae_vs_filtered" | "iae" | "ise" | "max_error_after_settle" | "effort" | "saturation";
+            weights?: components["schemas"]["Axis3"];
+        };
+        /** @description exactly one of these (x the base value, U uniform, N standard normal) */
+        Distribution: {
+            /** @description x (1 + U(-a, a)) */
+            rel_uniform?: number;
+            /** @description x (1 + s N) */
+            rel_normal?: number;
+            /** @description x + U(-a, a) */
+            add_uniform?: number;
+            /** @description x + s N */
+            normal?: number;
+            /** @description U(lo, hi) */
+            uniform?: number[];
+        };
+        /** @description quantity -> distribution; quantities: vessel.m11 .. vessel.d33, theta, eta0, nu0, tau_max, tau_min, tau_limits, disturbance.amplitude, disturbance.phase, disturbance.constant */
+        EnsembleVary: {
+            [key: string]: components["schemas"]["Distribution"];
+        };
+        /** @enum {string} */
+        EnsembleAggregate: "mean" | "max" | "cvar" | "quantile";
+        /** @description A scenario ensemble (docs/tuning.md) */
+        EnsembleInput: {
+            base: components["schemas"]["ScenarioChoice"];
+            samples?: number;
+            seed?: number;
+            vary?: components["schemas"]["EnsembleVary"];
+            aggregate?: components["schemas"]["EnsembleAggregate"];
+            /** @description cvar: the worst fraction averaged */
+            alpha?: number;
+            /** @description quantile: which one */
+            q?: number;
+            /** @description default seed + 1 */
+            held_out_seed?: number | null;
+        };
+        EnsembleEntryInput: {
+            ensemble: components["schemas"]["EnsembleInput"];
+        };
+        Ensemble: {
+            base: string | components["schemas"]["Scenario"];
+            samples: number;
+            seed: number;
+            vary: components["schemas"]["EnsembleVary"];
+            aggregate: components["schemas"]["EnsembleAggregate"];
+            alpha: number;
+            q: number;
+            held_out_seed: number;
+        };
+        Spread: {
+            min: number;
+            median: number;
+            p90: number;
+            max: number;
+        };
+        AxisSpread: {
+            /** @enum {string} */
+            axis: "x" | "y" | "psi";
+            min: number;
+            median: number;
+            p90: number;
+            max: number;
+        };
+        EnsembleDistribution: {
+            /** @description the objective's metric per axis */
+            axes: components["schemas"]["AxisSpread"][];
+            cost: components["schemas"]["Spread"];
+            /** @description the sample with the highest cost */
+            worst_index: number;
+            /** @description the ensemble's aggregate of the sample costs */
+            aggregate: number;
+            diverged: boolean;
+        };
+        EnsembleReport: {
+            /** @description k of /api/tunings/{id}/ensembles/{k}/samples/{i} */
+            index: number;
+            base: string;
+            samples: number;
+            seed: number;
+            held_out_seed: number;
+            metric: string;
+            best: components["schemas"]["EnsembleDistribution"];
+            baseline: components["schemas"]["EnsembleDistribution"];
+            /** @description null when the job was cancelled before the held-out runs */
+            held_out: {
+                best: components["schemas"]["EnsembleDistribution"];
+                baseline: components["schemas"]["EnsembleDistribution"];
+            } | null;
+        };
+        ParetoPoint: {
+            /** @description the evaluation */
+            index: number;
+            params: components["schemas"]["ParamValues"];
+            /** @description the spec's objectives, in order */
+            objectives: number[];
+        };
         ScenarioOutcome: {
             scenario: string;
             cost: number | null;
@@ -1664,6 +1801,38 @@ export interface operations {
             403: components["responses"]["Forbidden"];
             404: components["responses"]["NotFound"];
             409: components["responses"]["Conflict"];
+        };
+    };
+    getTuningEnsembleSample: {
+        parameters: {
+            query?: {
+                /** @description true: the held-out ensemble's sample (same vary, the held-out seed) */
+                held_out?: "true" | "false";
+            };
+            header?: never;
+            path: {
+                /** @description a positive integer id (anything else names nothing: 404) */
+                id: components["parameters"]["Id"];
+                k: number;
+                i: number;
+            };
+            cookie?: never;
+        };
+        requestBody?: never;
+        responses: {
+            /** @description The drawn scenario */
+            200: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["Scenario"];
+                };
+            };
+            400: components["responses"]["BadRequest"];
+            403: components["responses"]["Forbidden"];
+            404: components["responses"]["NotFound"];
+            422: components["responses"]["InvalidField"];
         };
     };
     resumeTuning: {

@@ -109,7 +109,21 @@ export function baselineOf(job) {
 
 /** @param {api.TuningSpec | undefined} spec */
 function scenarioNames(spec) {
-  return (spec?.scenarios || []).map((s) => (typeof s === 'string' ? s : s.name));
+  return (spec?.scenarios || []).map((s) => {
+    if (typeof s === 'string') return s;
+    if ('ensemble' in s) return `ensemble of ${entryScenarioName(s.ensemble.base)}`;
+    return s.name;
+  });
+}
+
+/** A scenario entry's name: a built-in's name or the scenario object's. */
+function entryScenarioName(s) {
+  return typeof s === 'string' ? s : s.name;
+}
+
+/** A runnable scenario of a spec entry: an ensemble entry runs its base. */
+function runnableScenario(entry) {
+  return typeof entry !== 'string' && 'ensemble' in entry ? entry.ensemble.base : entry;
 }
 
 function duration(seconds) {
@@ -572,7 +586,7 @@ export function mount(main, query) {
 
   /** Runs `params` (plus the job's fixed values) on the job's first scenario and opens the run. */
   async function openPoint(params, what, button) {
-    const first = job.spec?.scenarios?.[0] ?? 'paper-case1';
+    const first = runnableScenario(job.spec?.scenarios?.[0] ?? 'paper-case1');
     const work = async () => {
       try {
         const run = await api.createRun({
