@@ -766,6 +766,7 @@ components:
         name: {type: string}
         description: {type: string}
         vessel: {$ref: "#/components/schemas/Vessel"}
+        controller_vessel: {$ref: "#/components/schemas/Vessel", description: "the controller's model when it differs from the plant's vessel (an ensemble sample's perturbed plant); absent: the vessel"}
         reference: {$ref: "#/components/schemas/Reference"}
         disturbance: {$ref: "#/components/schemas/Disturbance"}
         theta: {$ref: "#/components/schemas/Axis3"}
@@ -786,6 +787,20 @@ components:
         description: {type: string}
         vessel:
           type: object
+          additionalProperties: false
+          properties:
+            name: {type: string}
+            m11: {type: number}
+            m22: {type: number}
+            m33: {type: number}
+            d11: {type: number}
+            d22: {type: number}
+            d23: {type: number}
+            d32: {type: number}
+            d33: {type: number}
+        controller_vessel:
+          type: object
+          description: the controller's model (any fields; the rest from the vessel)
           additionalProperties: false
           properties:
             name: {type: string}

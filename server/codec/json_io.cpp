@@ -128,7 +128,21 @@ double NumberFromJson(const json& j, const std::string& field) {
 json Vec3ToJson(const Vec3& v) { return json::array({v(0), v(1), v(2)}); }
 json AxisToJson(const Axis3& a) { return json::array({a[0], a[1], a[2]}); }
 
+static json ScenarioFieldsToJson(const Scenario& s);
+
+static json VesselToJson(const VesselParams& v) {
+  return {{"name", v.name}, {"m11", v.m11}, {"m22", v.m22}, {"m33", v.m33}, {"d11", v.d11},
+          {"d22", v.d22},   {"d23", v.d23}, {"d32", v.d32}, {"d33", v.d33}};
+}
+
 json ScenarioToJson(const Scenario& s) {
+  json j = ScenarioFieldsToJson(s);
+  // The controller's own model only when it differs from the plant's (an ensemble sample's perturbed plant).
+  if (s.controller_vessel) j["controller_vessel"] = VesselToJson(*s.controller_vessel);
+  return j;
+}
+
+static json ScenarioFieldsToJson(const Scenario& s) {
   const VesselParams& v = s.vessel;
   const ReferenceSpec& r = s.reference;
   return {
@@ -158,6 +172,11 @@ void ApplyScenarioOverrides(Scenario& s, const json& j, const std::string& field
     if (key == "name") s.name = StringFromJson(value, f);
     else if (key == "description") s.description = StringFromJson(value, f);
     else if (key == "vessel") VesselFromJson(s.vessel, value, f);
+    else if (key == "controller_vessel") {
+      VesselParams model = s.controller_vessel.value_or(s.vessel);
+      VesselFromJson(model, value, f);
+      s.controller_vessel = model;
+    }
     else if (key == "reference") ReferenceFromJson(s.reference, value, f);
     else if (key == "disturbance") s.disturbance = DisturbanceFromJson(value, f);
     else if (key == "theta") s.theta = Vec3FromJson(value, f);

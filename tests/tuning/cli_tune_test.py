@@ -27,13 +27,15 @@ def run(*args):
 r = run("--controller", "pid", "--scenario", "paper-case1", "--max-evals", "40", "--json")
 check(r.returncode == 0, "tune exits 0", r.stderr[-500:])
 out = json.loads(r.stdout)
-# The original keys, plus the two the stored result (and so tune --server --json) has: stop_reason, best_runs.
-check(set(out) == {"best", "baseline", "evaluations", "seconds", "id", "stop_reason", "best_runs"},
+# The original keys, plus those the stored result (and so tune --server --json) has: stop_reason, best_runs,
+# ensembles and pareto (empty for one plain scenario and one objective).
+check(set(out) == {"best", "baseline", "evaluations", "seconds", "id", "stop_reason", "best_runs", "ensembles", "pareto"},
       "--json has the issue's keys and the stored result's: %s" % sorted(out))
 check(set(out["best"]) == {"objective", "params"} and "objective" in out["baseline"] and
       out["baseline"]["objective"] > 0, "best/baseline shape")
 check(out["stop_reason"] in ("budget", "converged") and out["best_runs"] == [], "stop reason; no runs stored without --db")
 check(out["evaluations"] == 40 and out["id"] is None, "40 evaluations, no id without --db")
+check(out["ensembles"] == [] and out["pareto"] == [], "no ensembles, no Pareto front")
 print("     measured: best %.6g vs defaults %.6g" % (out["best"]["objective"], out["baseline"]["objective"]))
 check(out["best"]["objective"] < out["baseline"]["objective"], "best improves on the defaults")
 check(re.search(r"tune: 40/40 evaluations, best", r.stderr) is not None, "progress on stderr")

@@ -492,6 +492,8 @@ export interface components {
             name: string;
             description: string;
             vessel: components["schemas"]["Vessel"];
+            /** @description the controller's model when it differs from the plant's vessel (an ensemble sample's perturbed plant); absent: the vessel */
+            controller_vessel?: components["schemas"]["Vessel"];
             reference: components["schemas"]["Reference"];
             disturbance: components["schemas"]["Disturbance"];
             theta: components["schemas"]["Axis3"];
@@ -513,6 +515,18 @@ export interface components {
             name?: string;
             description?: string;
             vessel?: {
+                name?: string;
+                m11?: number;
+                m22?: number;
+                m33?: number;
+                d11?: number;
+                d22?: number;
+                d23?: number;
+                d32?: number;
+                d33?: number;
+            };
+            /** @description the controller's model (any fields; the rest from the vessel) */
+            controller_vessel?: {
                 name?: string;
                 m11?: number;
                 m22?: number;

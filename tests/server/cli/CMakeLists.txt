@@ -18,3 +18,6 @@ add_test(NAME cli.conventions
 add_test(NAME cli.tune_progress_and_tunings
          COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/tune_cli_test.py $<TARGET_FILE:vesseltune>)
 set_tests_properties(cli.tune_progress_and_tunings PROPERTIES TIMEOUT 600)
+add_test(NAME cli.tune_ensembles_pareto_and_objective_flags
+         COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/tune_json_test.py $<TARGET_FILE:vesseltune>)
+set_tests_properties(cli.tune_ensembles_pareto_and_objective_flags PROPERTIES TIMEOUT 900)
