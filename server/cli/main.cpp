@@ -2,6 +2,7 @@
 // (commands.h); main parses each command's options from its table, answers
 // -h/--help and --version, and reports every error as one line on stderr (the
 // API's JSON error body with --json) with a non-zero exit status.
+#include <algorithm>
 #include <iostream>
 #include <string>
 
@@ -17,7 +18,7 @@ void PrintTopUsage(std::ostream& out) {
          "       vesseltune --version | --help\n\ncommands:\n";
   for (const auto& c : vt::CommandTable()) {
     std::string left = "  " + c.name;
-    left.resize(16, ' ');
+    left.resize(std::max<size_t>(16, left.size() + 1), ' ');
     out << left << c.summary << "\n";
   }
 }

@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include <functional>
+
 #include "engine/config_error.h"
 
 namespace vt {
@@ -144,7 +146,123 @@ TEST(TuningJson, ResultHasTheIssueShape) {
   r.seconds = 1.25;
   const json j = TuningResultToJson(r, 7);
   EXPECT_EQ(j, json::parse(R"({"best":{"objective":2.5,"params":{"kp_1":3.0}},"baseline":{"objective":10.0},
-                               "evaluations":40,"seconds":1.25,"id":7})"));
+                               "evaluations":40,"seconds":1.25,"id":7,"ensembles":[],"pareto":[]})"));
+}
+
+json RobustSpec() {
+  return json::parse(R"({
+    "controller": "pid", "algorithm": "pagmo:nsga2", "max_evals": 40,
+    "scenarios": ["calm",
+                  {"ensemble": {"base": "paper-case2", "samples": 5, "seed": 7, "aggregate": "quantile", "q": 0.75,
+                                "vary": {"vessel.m11": {"rel_uniform": 0.2}, "eta0": {"normal": 0.5},
+                                         "disturbance.phase": {"uniform": [0, 6.28]}}}},
+                  {"base": "paper-case1", "T": 20}],
+    "objective": {"tv_weight": 0.01, "scenario_weights": [2, 0.5]},
+    "objectives": [{"metric": "itae"}, {"metric": "effort"}, {"metric": "saturation", "weights": [1, 1, 2]}]})");
+}
+
+TEST(TuningJson, ParsesEnsemblesObjectivesAndTheObjectiveTerms) {
+  const TuningSpec s = TuningSpecFromJson(RobustSpec());
+  ASSERT_EQ(s.scenarios.size(), 2u);
+  ASSERT_EQ(s.ensembles.size(), 1u);
+  const ScenarioEnsemble& e = s.ensembles[0];
+  EXPECT_EQ(e.base.name, "paper-case2");
+  EXPECT_EQ(e.samples, 5);
+  EXPECT_EQ(e.seed, 7u);
+  EXPECT_EQ(e.aggregate, EnsembleAggregate::kQuantile);
+  EXPECT_EQ(e.q, 0.75);
+  EXPECT_EQ(e.vary.at("vessel.m11").kind, DistributionKind::kRelUniform);
+  EXPECT_EQ(e.vary.at("vessel.m11").a, 0.2);
+  EXPECT_EQ(e.vary.at("disturbance.phase").kind, DistributionKind::kUniform);
+  EXPECT_EQ(e.vary.at("disturbance.phase").b, 6.28);
+  EXPECT_EQ(e.vary.at("eta0").kind, DistributionKind::kNormal);
+  EXPECT_EQ(s.objective.tv_weight, 0.01);
+  EXPECT_EQ(s.objective.scenario_weights, (std::vector<double>{2, 0.5}));
+  ASSERT_EQ(s.objectives.size(), 3u);
+  EXPECT_EQ(s.objectives[2].metric, "saturation");
+  EXPECT_EQ(s.objectives[2].weights[2], 2.0);
+  EXPECT_EQ(s.algorithm, Algorithm::kPagmoNsga2);
+  EXPECT_NO_THROW(ResolvedTuningFromJson(RobustSpec()));
+}
+
+TEST(TuningJson, PrintsEnsemblesBackAfterThePlainScenarios) {
+  const json printed = TuningSpecToJson(TuningSpecFromJson(RobustSpec()));
+  ASSERT_EQ(printed["scenarios"].size(), 3u);
+  const json& e = printed["scenarios"][2]["ensemble"];
+  EXPECT_EQ(e["base"], "paper-case2");
+  EXPECT_EQ(e["held_out_seed"], 8);  // the effective one: seed + 1
+  EXPECT_EQ(e["vary"]["disturbance.phase"], json::parse(R"({"uniform": [0, 6.28]})"));
+  EXPECT_EQ(printed["objective"]["tv_weight"], 0.01);
+  EXPECT_EQ(printed["objectives"][1], json::parse(R"({"metric": "effort", "weights": [1, 1, 1]})"));
+  EXPECT_EQ(TuningSpecToJson(TuningSpecFromJson(printed)), printed);
+  // The same samples after the round trip, as a resumed job needs.
+  const TuningSpec a = TuningSpecFromJson(RobustSpec()), b = TuningSpecFromJson(printed);
+  for (int i = 0; i < 5; ++i) {
+    EXPECT_EQ(ScenarioToJson(DrawSample(a.ensembles[0], i)), ScenarioToJson(DrawSample(b.ensembles[0], i)));
+  }
+}
+
+std::string RobustFieldOf(const std::function<void(json&)>& change) {
+  json j = RobustSpec();
+  change(j);
+  try {
+    ResolvedTuningFromJson(j);
+  } catch (const ConfigError& e) {
+    return e.field();
+  }
+  return "(accepted)";
+}
+
+TEST(TuningJson, EnsembleErrorsNameTheirJsonPath) {
+  auto vary = [](const char* key, json d) { return [=](json& j) { j["scenarios"][1]["ensemble"]["vary"][key] = d; }; };
+  EXPECT_EQ(RobustFieldOf(vary("vessel.m11", {{"rel_uniform", 1.5}})), "scenarios[1].ensemble.vary.vessel.m11.rel_uniform");
+  EXPECT_EQ(RobustFieldOf(vary("vessel.m11", {{"rel_uniform", 0.1}, {"normal", 1}})), "scenarios[1].ensemble.vary.vessel.m11");
+  EXPECT_EQ(RobustFieldOf(vary("theta", {{"uniform", {2, 1}}})), "scenarios[1].ensemble.vary.theta.uniform[1]");
+  EXPECT_EQ(RobustFieldOf(vary("mass", {{"normal", 1}})), "scenarios[1].ensemble.vary.mass");
+  EXPECT_EQ(RobustFieldOf([](json& j) { j["scenarios"][1]["ensemble"]["aggregate"] = "median"; }),
+            "scenarios[1].ensemble.aggregate");
+  EXPECT_EQ(RobustFieldOf([](json& j) { j["scenarios"][1]["ensemble"]["seed"] = -1; }), "scenarios[1].ensemble.seed");
+  EXPECT_EQ(RobustFieldOf([](json& j) { j["scenarios"][1]["ensemble"]["held_out_seed"] = 7; }),
+            "scenarios[1].ensemble.held_out_seed");
+  EXPECT_EQ(RobustFieldOf([](json& j) { j["scenarios"][1]["ensemble"]["alpha"] = 0; }), "scenarios[1].ensemble.alpha");
+  EXPECT_EQ(RobustFieldOf([](json& j) { j["scenarios"][1]["ensemble"]["base"] = "nowhere"; }),
+            "scenarios[1].ensemble.base");
+  EXPECT_EQ(RobustFieldOf([](json& j) { j["scenarios"][1]["extra"] = 1; }), "scenarios[1]");
+  // A plain scenario after the ensemble is named by its own position, not its index among the plain ones.
+  EXPECT_EQ(RobustFieldOf([](json& j) { j["scenarios"][2]["h"] = -1; }), "scenarios[2].h");
+  EXPECT_EQ(RobustFieldOf([](json& j) { j["objectives"][1]["metric"] = "speed"; }), "objectives[1].metric");
+  EXPECT_EQ(RobustFieldOf([](json& j) { j["objectives"][1]["weight"] = 1; }), "objectives[1].weight");
+  EXPECT_EQ(RobustFieldOf([](json& j) { j["objective"]["scenario_weights"] = {1}; }), "objective.scenario_weights");
+  EXPECT_EQ(RobustFieldOf([](json& j) { j["objective"]["tv_weight"] = -1; }), "objective.tv_weight");
+  EXPECT_EQ(RobustFieldOf([](json& j) { j["algorithm"] = "pagmo:cmaes"; }), "objectives");
+}
+
+TEST(TuningJson, ResultCarriesEnsemblesAndTheParetoFront) {
+  TuningResult r;
+  EnsembleReport e;
+  e.base = "paper-case2";
+  e.samples = 64;
+  e.seed = 7;
+  e.held_out_seed = 8;
+  e.metric = "itae";
+  e.best.axes[1] = {1, 2, 3, 4};
+  e.best.cost = {5, 6, 7, 8};
+  e.best.worst_index = 12;
+  e.best.aggregate = 7.5;
+  r.ensembles = {e};
+  r.pareto = {{3, {{"kp_1", 2.0}}, {1.5, 20.0}}};
+  const json j = TuningResultToJson(r, nullptr);
+  const json& x = j["ensembles"][0];
+  EXPECT_EQ(x["index"], 0);
+  EXPECT_EQ(x["held_out"], nullptr);
+  EXPECT_EQ(x["best"]["axes"][1], json::parse(R"({"axis":"y","min":1.0,"median":2.0,"p90":3.0,"max":4.0})"));
+  EXPECT_EQ(x["best"]["cost"], json::parse(R"({"min":5.0,"median":6.0,"p90":7.0,"max":8.0})"));
+  EXPECT_EQ(x["best"]["worst_index"], 12);
+  EXPECT_EQ(x["best"]["aggregate"], 7.5);
+  EXPECT_EQ(x["best"]["diverged"], false);
+  EXPECT_EQ(j["pareto"], json::parse(R"([{"index":3,"params":{"kp_1":2.0},"objectives":[1.5,20.0]}])"));
+  r.ensembles[0].has_held_out = true;
+  EXPECT_TRUE(TuningResultToJson(r, nullptr)["ensembles"][0]["held_out"].contains("baseline"));
 }
 
 }  // namespace
