@@ -766,7 +766,7 @@ components:
         name: {type: string}
         description: {type: string}
         vessel: {$ref: "#/components/schemas/Vessel"}
-        controller_vessel: {$ref: "#/components/schemas/Vessel", description: "the controller's model when it differs from the plant's vessel (an ensemble sample's perturbed plant); absent: the vessel"}
+        controller_vessel: {$ref: "#/components/schemas/Vessel"}
         reference: {$ref: "#/components/schemas/Reference"}
         disturbance: {$ref: "#/components/schemas/Disturbance"}
         theta: {$ref: "#/components/schemas/Axis3"}

@@ -101,6 +101,7 @@ class Scenario(TypedDict, total=False):
     name: str
     description: str
     vessel: "Vessel"
+    controller_vessel: "Vessel"
     reference: "Reference"
     disturbance: "Disturbance"
     theta: "Axis3"
@@ -119,6 +120,7 @@ class ScenarioInput(TypedDict, total=False):
     name: str
     description: str
     vessel: Dict[str, Any]
+    controller_vessel: Dict[str, Any]
     reference: Dict[str, Any]
     disturbance: Optional[Dict[str, Any]]
     theta: "Axis3"
@@ -249,10 +251,11 @@ class TuningRequest(TypedDict, total=False):
     """The tuner's spec (docs/tuning.md) and the job's label (required: controller, scenarios)"""
     label: "Label"
     controller: str
-    scenarios: List["ScenarioChoice"]
+    scenarios: List[Any]
     parameters: List[Union[str, Dict[str, Any]]]
     fixed: "ParamInputs"
     objective: Dict[str, Any]
+    objectives: List["ObjectiveTerm"]
     constraints: List[str]
     algorithm: "Algorithm"
     local_refine: bool
@@ -266,10 +269,11 @@ class TuningRequest(TypedDict, total=False):
 class TuningSpec(TypedDict, total=False):
     """The spec as the job runs it (every default filled in) (required: algorithm, constraints, controller, fixed, keep_runs, local_refine, max_evals, max_seconds, objective, parameters, scenarios, seed, threads)"""
     controller: str
-    scenarios: List[Union[str, "Scenario"]]
+    scenarios: List[Union[str, "Scenario", Dict[str, Any]]]
     parameters: List[Dict[str, Any]]
     fixed: "ParamValues"
     objective: Dict[str, Any]
+    objectives: List["ObjectiveTerm"]
     constraints: List[str]
     algorithm: "Algorithm"
     local_refine: bool
@@ -282,7 +286,7 @@ JobStatus = str
 
 
 class Job(TypedDict, total=False):
-    """Job (required: best, created_at, elapsed_s, error, evaluations, finished_at, id, label, links, result, spec, started_at, status, updated_at)"""
+    """Job (required: best, created_at, elapsed_s, ensembles, error, evaluations, finished_at, id, label, links, pareto, result, spec, started_at, status, updated_at)"""
     id: int
     label: str
     status: "JobStatus"
@@ -296,6 +300,8 @@ class Job(TypedDict, total=False):
     evaluations: int
     best: Optional[Dict[str, Any]]
     result: "JobResult"
+    ensembles: List["EnsembleReport"]
+    pareto: List["ParetoPoint"]
     links: Dict[str, Any]
 
 
@@ -308,6 +314,100 @@ class JobResult(TypedDict, total=False):
     id: Optional[int]
     stop_reason: str
     best_runs: List[int]
+    ensembles: List["EnsembleReport"]
+    pareto: List["ParetoPoint"]
+
+
+class ObjectiveTerm(TypedDict, total=False):
+    """ObjectiveTerm (required: metric)"""
+    metric: str
+    weights: "Axis3"
+
+
+class Distribution(TypedDict, total=False):
+    """exactly one of these (x the base value, U uniform, N standard normal)"""
+    rel_uniform: float
+    rel_normal: float
+    add_uniform: float
+    normal: float
+    uniform: List[float]
+EnsembleVary = Dict[str, "Distribution"]
+EnsembleAggregate = str
+
+
+class EnsembleInput(TypedDict, total=False):
+    """A scenario ensemble (docs/tuning.md) (required: base)"""
+    base: "ScenarioChoice"
+    samples: int
+    seed: int
+    vary: "EnsembleVary"
+    aggregate: "EnsembleAggregate"
+    alpha: float
+    q: float
+    held_out_seed: Optional[int]
+
+
+class EnsembleEntryInput(TypedDict, total=False):
+    """EnsembleEntryInput (required: ensemble)"""
+    ensemble: "EnsembleInput"
+
+
+class Ensemble(TypedDict, total=False):
+    """Ensemble (required: aggregate, alpha, base, held_out_seed, q, samples, seed, vary)"""
+    base: Union[str, "Scenario"]
+    samples: int
+    seed: int
+    vary: "EnsembleVary"
+    aggregate: "EnsembleAggregate"
+    alpha: float
+    q: float
+    held_out_seed: int
+
+
+class Spread(TypedDict, total=False):
+    """Spread (required: max, median, min, p90)"""
+    min: float
+    median: float
+    p90: float
+    max: float
+
+
+class AxisSpread(TypedDict, total=False):
+    """AxisSpread (required: axis, max, median, min, p90)"""
+    axis: str
+    min: float
+    median: float
+    p90: float
+    max: float
+
+
+class EnsembleDistribution(TypedDict, total=False):
+    """EnsembleDistribution (required: aggregate, axes, cost, diverged, worst_index)"""
+    axes: List["AxisSpread"]
+    cost: "Spread"
+    worst_index: int
+    aggregate: float
+    diverged: bool
+
+
+class EnsembleReport(TypedDict, total=False):
+    """EnsembleReport (required: base, baseline, best, held_out, held_out_seed, index, metric, samples, seed)"""
+    index: int
+    base: str
+    samples: int
+    seed: int
+    held_out_seed: int
+    metric: str
+    best: "EnsembleDistribution"
+    baseline: "EnsembleDistribution"
+    held_out: Optional[Dict[str, Any]]
+
+
+class ParetoPoint(TypedDict, total=False):
+    """ParetoPoint (required: index, objectives, params)"""
+    index: int
+    params: "ParamValues"
+    objectives: List[float]
 
 
 class ScenarioOutcome(TypedDict, total=False):
@@ -533,6 +633,10 @@ class Client:
     def cancel_tuning(self, id: int) -> CancelAnswer:
         """POST /api/tunings/{id}/cancel: Cancel a queued, running or interrupted job"""
         return self._call("POST", f"/api/tunings/{id}/cancel", None, {})
+
+    def get_tuning_ensemble_sample(self, k: int, i: int, id: int, *, held_out: Optional[str] = None) -> Scenario:
+        """GET /api/tunings/{id}/ensembles/{k}/samples/{i}: Sample i of the job's ensemble k as a scenario, drawn as the job drew it (to run it, e.g. the worst sample)"""
+        return self._call("GET", f"/api/tunings/{id}/ensembles/{k}/samples/{i}", None, {"held_out": held_out})
 
     def resume_tuning(self, id: int) -> Job:
         """POST /api/tunings/{id}/resume: Resume an interrupted job from its stored evaluations"""

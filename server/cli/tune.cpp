@@ -287,6 +287,18 @@ void PrintSummary(const TuningSpec& spec, const TuningResult& result, std::optio
     std::printf("  best objective %.6g at evaluation %ld\n", result.best->objective, result.best->index);
     for (const auto& [k, v] : result.best_params) std::printf("    %s = %.10g\n", k.c_str(), v);
   }
+  for (size_t k = 0; k < result.ensembles.size(); ++k) {
+    const EnsembleReport& e = result.ensembles[k];
+    std::printf("  ensemble %zu (%s, %d samples, seed %llu): worst cost %.6g (sample %d), defaults %.6g (sample %d)\n", k,
+                e.base.c_str(), e.samples, static_cast<unsigned long long>(e.seed), e.best.cost.max,
+                e.best.worst_index, e.baseline.cost.max, e.baseline.worst_index);
+    if (e.has_held_out) {
+      std::printf("    held out (seed %llu): worst cost %.6g, defaults %.6g\n",
+                  static_cast<unsigned long long>(e.held_out_seed), e.held_out_best.cost.max,
+                  e.held_out_baseline.cost.max);
+    }
+  }
+  if (!result.pareto.empty()) std::printf("  Pareto front: %zu points (--json lists them)\n", result.pareto.size());
   if (job_id) std::printf("  job %lld\n", static_cast<long long>(*job_id));
 }
 

@@ -492,7 +492,6 @@ export interface components {
             name: string;
             description: string;
             vessel: components["schemas"]["Vessel"];
-            /** @description the controller's model when it differs from the plant's vessel (an ensemble sample's perturbed plant); absent: the vessel */
             controller_vessel?: components["schemas"]["Vessel"];
             reference: components["schemas"]["Reference"];
             disturbance: components["schemas"]["Disturbance"];
