@@ -41,7 +41,8 @@ std::vector<OptionSpec> TuneOptions() {
       {"spec", true, false, "tuning spec JSON file: any body POST /api/tunings takes (label included)", "",
        "unless --controller and --scenario"},
       {"controller", true, false, "controller to tune (instead of --spec)", "", "without --spec"},
-      {"scenario", true, true, "scenario name or scenario JSON file (instead of --spec)", "", "without --spec"},
+      {"scenario", true, true, "scenario name, scenario JSON file or ensemble JSON file (instead of --spec)", "",
+       "without --spec"},
       {"max-evals", true, false, "evaluation budget", "the spec's, else 200"},
       {"max-seconds", true, false, "time limit in seconds (0: none)", "the spec's, else 0"},
       {"algorithm", true, false, AlgorithmList(), "the spec's, else auto"},
@@ -133,6 +134,17 @@ std::string FlagOf(const Args& args, const std::string& field, size_t spec_const
   return "";
 }
 
+/// A --scenario value as a spec entry: a name, a scenario file, or an
+/// ensemble file ({"ensemble": {...}}, passed on for the spec's parser).
+json ScenarioEntryFromValue(const std::string& value) {
+  const bool file = value.size() > 5 && value.compare(value.size() - 5, 5, ".json") == 0;
+  if (file) {
+    const json j = ReadJsonFile(value, "--scenario");
+    if (j.is_object() && j.contains("ensemble")) return j;
+  }
+  return ScenarioToJson(ScenarioFromValue(value, "--scenario"));
+}
+
 /// The request (label and spec) from --spec or the flags, with the flag
 /// overrides applied, parsed as POST /api/tunings parses its body.
 TuningRequest RequestFromArgs(const Args& args) {
@@ -148,8 +160,7 @@ TuningRequest RequestFromArgs(const Args& args) {
     if (!args.Has("scenario")) throw ConfigError("--scenario", "is required at least once (or --spec FILE.json)");
     j["controller"] = args.Get("controller");
     j["scenarios"] = json::array();
-    for (const std::string& s : args.GetAll("scenario"))
-      j["scenarios"].push_back(ScenarioToJson(ScenarioFromValue(s, "--scenario")));
+    for (const std::string& s : args.GetAll("scenario")) j["scenarios"].push_back(ScenarioEntryFromValue(s));
   }
   const std::vector<std::pair<std::string, std::string>> numeric = {
       {"max-evals", "max_evals"}, {"max-seconds", "max_seconds"}, {"seed", "seed"}, {"threads", "threads"}};

@@ -217,6 +217,18 @@ class TuneJson(unittest.TestCase):
             self.assertEqual(held, json.loads(run("scenarios", "sample", ens_file, "--index", "0", "--held-out").stdout))
             # The stored spec prints the ensemble back in full (effective held-out seed included).
             self.assertEqual(job["spec"]["scenarios"][0]["ensemble"]["held_out_seed"], 8)
+            # tune --server with an ensemble file as --scenario and --save-params: the same keys as locally.
+            saved = self.path("remote.json")
+            r = run("tune", "--server", server.url, "--controller", "pid", "--scenario", ens_file, "--max-evals", "6",
+                    "--algorithm", "pagmo:cmaes", "--save-params", saved, "--json")
+            self.assertEqual(r.returncode, 0, r.stderr[-800:])
+            remote = json.loads(r.stdout)
+            local = json.loads(run("tune", "--controller", "pid", "--scenario", ens_file, "--max-evals", "6",
+                                   "--algorithm", "pagmo:cmaes", "--json").stdout)
+            self.assertEqual(remote["best"], local["best"])
+            self.assertEqual(remote["ensembles"], local["ensembles"])
+            with open(saved) as f:
+                self.assertEqual(json.load(f), {"pid": remote["best"]["params"]})
         finally:
             server.stop()
 
