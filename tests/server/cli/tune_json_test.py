@@ -232,6 +232,37 @@ class TuneJson(unittest.TestCase):
         finally:
             server.stop()
 
+    def test_a_cancelled_pagmo_job_keeps_its_evaluations(self):
+        server = Server(EXE, self.path("cancel.db"))
+        try:
+            spec = {"controller": "pid", "algorithm": "pagmo:sade", "max_evals": 5000, "threads": 2,
+                    "scenarios": [{"ensemble": {"base": {"base": "paper-case1", "T": 20}, "samples": 4,
+                                                "vary": {"theta": {"rel_uniform": 0.3}}}}]}
+            status, job = server.post("/api/tunings", spec)
+            self.assertEqual(status, 202, job)
+            url = "/api/tunings/%d" % job["id"]
+            for _ in range(600):
+                if server.get(url)["evaluations"] >= 20:
+                    break
+                time.sleep(0.1)
+            status, answer = server.post(url + "/cancel", {})
+            self.assertEqual(status, 202, answer)
+            for _ in range(600):
+                job = server.get(url)
+                if job["status"] not in ("queued", "running"):
+                    break
+                time.sleep(0.1)
+            self.assertEqual(job["status"], "cancelled")
+            n = job["evaluations"]
+            self.assertTrue(20 <= n < 5000, n)
+            items = server.get(url + "/evaluations?limit=1000")["items"]
+            self.assertEqual([e["index"] for e in items], list(range(n)), "every counted evaluation stored once")
+            # Cancelled before the held-out runs: the report is there, its held-out part null.
+            self.assertEqual(len(job["ensembles"]), 1)
+            self.assertIsNone(job["ensembles"][0]["held_out"])
+        finally:
+            server.stop()
+
     def test_ensemble_errors_name_the_full_path(self):
         cases = [
             ({"vessel.m11": {"rel_uniform": 2}}, "scenarios[2].ensemble.vary.vessel.m11.rel_uniform"),
