@@ -4,10 +4,10 @@ namespace vt {
 
 const std::vector<Command>& CommandTable() {
   static const std::vector<Command> table = {
-      SimulateCommand(), ScenariosCommand(), ControllersCommand(), CompareCommand(), ReproduceCommand(),
+      SimulateCommand(), ScenariosCommand(), ScenarioSampleCommand(), ControllersCommand(), CompareCommand(),
+      ReproduceCommand(),
       RunsCommand(),     TuneCommand(),      TuningsCommand(),    ServeCommand(),   HealthCommand(),
       NightlyCommand(),  DbCommand(),        VersionCommand(),
-      ScenarioSampleCommand(),
   };
   return table;
 }
