@@ -238,6 +238,23 @@ TEST(Scenarios, AUsersBoatIsCreatedRunComparedAndTunedOverThreeSeedsByName) {
   }
   EXPECT_EQ(names.size(), 3u) << "each seed is a scenario of its own name";
   EXPECT_TRUE(std::isfinite(job["best"]["objective"].get<double>()));
+
+  // An ensemble entry resolves the stored name as its base too.
+  const json ensemble_spec = {
+      {"controller", "pid"},
+      {"scenarios", {{{"ensemble", {{"base", "boat-survey"}, {"samples", 3}, {"seed", 5},
+                                    {"vary", {{"vessel.m11", {{"rel_uniform", 0.1}}}}}}}}}},
+      {"parameters", {{{"name", "kp_1"}, {"min", 1.0}, {"max", 400.0}}}},
+      {"algorithm", "LN_BOBYQA"},
+      {"max_evals", 4},
+      {"seed", 1}};
+  r = client->Post("/api/tunings", ensemble_spec.dump(), kJson);
+  ASSERT_EQ(r->status, 202) << r->body;
+  const json ensemble_job = WaitForJob(*client, Body(r)["links"]["self"]);
+  ASSERT_EQ(ensemble_job["status"], "done") << ensemble_job.dump();
+  const json& base = ensemble_job["spec"]["scenarios"][0]["ensemble"]["base"];
+  EXPECT_EQ(base["name"], "boat-survey") << "stored whole, not by a name that may change";
+  EXPECT_EQ(base["controller_vessel"]["m11"], 72.0);
 }
 
 }  // namespace
