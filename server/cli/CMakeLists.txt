@@ -18,6 +18,7 @@ add_library(vesseltune_cli STATIC
   server_url.cpp server_url.h
   scenario_sample.cpp
   simulate.cpp
+  tune_spec_flags.cpp tune_spec_flags.h
   tune.cpp
   tune_progress.cpp tune_progress.h
   tunings.cpp
