@@ -38,7 +38,7 @@ int Run(const Args& args) {
   if (!args.Has("controller")) throw ConfigError("--controller", "is required (see vesseltune controllers)");
   // A keyed --params file (tune --save-params writes one) must name this controller.
   const ControllerConfig config = ControllerConfigFromArgs(args, args.Get("controller"), true);
-  auto controller = MakeController(config);
+  auto controller = MakeController(config, scenario);
 
   SimOptions options;
   const long every = args.GetInteger("record-every", 1);

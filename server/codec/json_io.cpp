@@ -109,8 +109,7 @@ Metrics MetricsFromJson(const json& j) {
 }
 
 json SimulationSummaryToJson(const Scenario& s, const ControllerConfig& c, const SimResult& r) {
-  const ControllerInfo& info = FindController(c.name);
-  const ParamValues values = ParamValues::Resolve(info.schema, c.params);
+  const ParamValues values = ResolveParams(c, s);  // the defaults derived for this scenario
   return {
       {"scenario", s.name},
       {"controller", c.name},

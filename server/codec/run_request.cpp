@@ -93,7 +93,7 @@ RunRequest ParseRunRequest(const json& body, long max_steps) {
   r.controller.name = body["controller"].get<std::string>();
   r.controller.params = ParamsFromJson(body.value("params", json()), "params");
   r.controller.tau_table = TauTableFromJson(body.value("tau_table", json()), "tau_table");
-  MakeController(r.controller);  // validates the name and every parameter against the schema
+  MakeController(r.controller, r.scenario);  // validates the name and every parameter against the schema for this scenario
   r.tags = TagsFromJson(body.value("tags", json()), "tags");
   r.label = LabelFromJson(body.value("label", json()), "label");
   r.sim.record_every = RecordEveryFromJson(body.value("record_every", json()), "record_every");

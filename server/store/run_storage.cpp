@@ -6,9 +6,9 @@
 namespace vt {
 namespace {
 
-json ParamsToJson(const ControllerConfig& config) {
-  const ControllerInfo& info = FindController(config.name);
-  json params = ParamValues::Resolve(info.schema, config.params).values();
+// Every parameter as the run used it: the defaults derived for its scenario, then the config's values.
+json ParamsToJson(const ControllerConfig& config, const Scenario& scenario) {
+  json params = ResolveParams(config, scenario).values();
   if (!config.tau_table.empty()) {
     json table = json::array();
     for (const TauSample& s : config.tau_table) table.push_back({s.t, s.tau(0), s.tau(1), s.tau(2)});
@@ -34,7 +34,7 @@ db::NewRun MakeNewRun(const Scenario& scenario, const ControllerConfig& config, 
   run.scenario = scenario.name;
   run.scenario_json = ScenarioToJson(scenario).dump();
   run.controller = config.name;
-  run.params_json = ParamsToJson(config).dump();
+  run.params_json = ParamsToJson(config, scenario).dump();
   run.engine_version = EngineVersion();
   run.status = result.metrics.diverged ? "diverged" : "done";
   run.metrics_json = MetricsToJson(result.metrics).dump();

@@ -17,7 +17,7 @@ std::vector<StudyRun> RunStudy(const std::vector<StudyJob>& jobs, const SimOptio
   std::vector<StudyRun> runs(jobs.size());
   for (size_t i = 0; i < jobs.size(); ++i) {
     ValidateScenario(jobs[i].scenario);
-    controllers.push_back(MakeController(jobs[i].config));
+    controllers.push_back(MakeController(jobs[i].config, jobs[i].scenario));
     runs[i].scenario = jobs[i].scenario;
     runs[i].config = jobs[i].config;
   }

@@ -57,7 +57,7 @@ json ComparisonJson(db::Database& database, const db::ComparisonRow& row) {
 }
 
 /// The controllers of the body, each validated (a field naming the entry that is wrong).
-std::vector<ControllerConfig> ControllersFromBody(const json& body) {
+std::vector<ControllerConfig> ControllersFromBody(const json& body, const Scenario& scenario) {
   if (!body.contains("controllers")) throw ConfigError("controllers", "is required (an array of controller names)");
   const json& names = body["controllers"];
   if (!names.is_array() || names.empty() || names.size() > kMaxControllers) {
@@ -81,7 +81,7 @@ std::vector<ControllerConfig> ControllersFromBody(const json& body) {
     }
     c.params = ParamsFromJson(params.value(c.name, json()), "params." + c.name);
     try {
-      MakeController(c);
+      MakeController(c, scenario);
     } catch (const ConfigError& e) {
       // "params.kp" from the registry becomes "params.pid.kp": the field as written.
       const std::string field = e.field().rfind("params.", 0) == 0 ? "params." + c.name + e.field().substr(6) : e.field();
@@ -102,7 +102,7 @@ void HandleCompare(ApiContext& ctx, const Request& req, Response& res) {
   RequireKnownKeys(body, {"scenario", "controllers", "params", "overrides", "tags", "label", "record_every"});
   const Scenario scenario = ScenarioFromRequest(body, ctx.options.max_steps);
   std::vector<StudyJob> jobs;
-  for (ControllerConfig& c : ControllersFromBody(body)) jobs.push_back({scenario, std::move(c)});
+  for (ControllerConfig& c : ControllersFromBody(body, scenario)) jobs.push_back({scenario, std::move(c)});
   SimOptions sim;
   sim.record_every = RecordEveryFromJson(body.value("record_every", json()), "record_every");
   const std::vector<std::string> tags = TagsFromJson(body.value("tags", json()), "tags");

@@ -48,4 +48,18 @@ with tempfile.TemporaryDirectory() as tmp:
                        timeout=300)
     expect(r.returncode == 0, "keep_runs none exits 0")
     expect(sqlite3.connect(db2).execute("SELECT count(*) FROM runs").fetchone()[0] == 0, "keep_runs none stores no run")
+
+    # A heavier vessel: its pid gains (and their bounds) follow its masses, and
+    # the best run is stored with those gains, not refused against CyberShip II's bounds.
+    db3 = os.path.join(tmp, "heavy.db")
+    heavy = os.path.join(tmp, "heavy.json")
+    with open(heavy, "w") as f:
+        json.dump({"base": "calm", "name": "heavy", "vessel": {"m11": 300, "m22": 400, "m33": 30}, "T": 20}, f)
+    r = subprocess.run([BIN, "tune", "--controller", "pid", "--scenario", heavy, "--max-evals", "4", "--db", db3,
+                        "--json"], capture_output=True, text=True, timeout=300)
+    expect(r.returncode == 0, "tune --db on a heavier vessel exits 0: " + r.stderr[-400:])
+    best = json.loads(r.stdout)["best"]["params"]
+    stored = json.loads(sqlite3.connect(db3).execute("SELECT params_json FROM runs").fetchone()[0])
+    expect(all(stored[k] == v for k, v in best.items()), "the stored best run has the best's gains: %s" % stored)
+    expect(stored["kd_1"] > 10000, "its surge kd is past CyberShip II's bound: %s" % stored["kd_1"])
 print("tune --db stores the best runs")

@@ -9,6 +9,7 @@
 #include <thread>
 
 #include "db/database.h"
+#include "engine/controller_registry.h"
 #include "engine/scenario.h"
 #include "server/codec/tuning_json.h"
 #include "test_server.h"
@@ -127,6 +128,33 @@ TEST(Api, CreateRunReturns201WithTheStoredRun) {
   ExpectRunShape(again);
   EXPECT_EQ(again["metrics"], run["metrics"]);
   EXPECT_EQ(again["scenario_spec"]["T"], 10.0);
+}
+
+// A run on another vessel uses the defaults derived for that vessel (its model's
+// masses, its length's time scale), as the engine's default-gain rule says, not
+// CyberShip II's; and gains within that vessel's bounds are accepted.
+TEST(Api, ARunOnAnotherVesselUsesTheDefaultsDerivedForIt) {
+  TestServer server;
+  auto client = server.Client();
+  const Scenario otter = FindScenario("otter-lemniscate");
+  const ParamValues derived = ResolveParams(ControllerConfig{"pid", {}, {}}, otter);
+  const ParamValues study = ParamValues::Resolve(FindController("pid").schema, {});
+  ASSERT_NE(derived.Get("kd_1"), study.Get("kd_1"));
+
+  const json body = {{"scenario", "otter-lemniscate"}, {"controller", "pid"}, {"overrides", {{"T", 5.0}}}};
+  auto r = client->Post("/api/runs", body.dump(), kJson);
+  ASSERT_TRUE(r);
+  ASSERT_EQ(r->status, 201) << r->body;
+  const json run = Body(r);
+  EXPECT_DOUBLE_EQ(run["params"]["kd_1"].get<double>(), derived.Get("kd_1"));
+  EXPECT_DOUBLE_EQ(run["params"]["kp_2"].get<double>(), derived.Get("kp_2"));
+
+  // The same run compared: the table's pid is the derived one too.
+  const json cmp_body = {{"scenario", "otter-lemniscate"}, {"controllers", {"pid"}}, {"overrides", {{"T", 5.0}}}};
+  auto c = client->Post("/api/compare", cmp_body.dump(), kJson);
+  ASSERT_TRUE(c);
+  ASSERT_EQ(c->status, 201) << c->body;
+  EXPECT_EQ(Body(c)["table"][0]["metrics"]["itae"], run["metrics"]["itae"]);
 }
 
 TEST(Api, ListRunsFiltersSortsAndPaginates) {
