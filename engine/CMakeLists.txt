@@ -7,3 +7,6 @@ add_library(vesseltune::engine ALIAS vesseltune_engine)
 target_include_directories(vesseltune_engine PUBLIC ${CMAKE_SOURCE_DIR})
 target_link_libraries(vesseltune_engine PUBLIC Eigen3::Eigen)
 target_compile_definitions(vesseltune_engine PUBLIC EIGEN_MPL2_ONLY)
+# The step loop's sqrt, fabs and friends inline without a branch to set errno
+# (nothing in the engine reads errno; the results are the same IEEE values).
+target_compile_options(vesseltune_engine PRIVATE -fno-math-errno)

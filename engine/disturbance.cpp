@@ -115,7 +115,7 @@ void DisturbanceGenerator::AddHarmonic(int axis, double omega, double sin_amp, d
 }
 
 DisturbanceGenerator::DisturbanceGenerator(const DisturbanceSpec& spec, double h, double horizon)
-    : half_step_(0.5 * h) {
+    : step_(h) {
   for (int i = 0; i < 3; ++i) {
     constant_(i) = spec.axes[i].constant;
     for (const Harmonic& hm : spec.axes[i].harmonics) AddHarmonic(i, hm.omega, hm.sin_amp, hm.cos_amp, h);
@@ -149,6 +149,7 @@ DisturbanceGenerator::DisturbanceGenerator(const DisturbanceSpec& spec, double h
     for (size_t k = 1; k < n; ++k) x[k] = a * x[k - 1] + b * Normal(gm.seed, i, k);
     knot_step_[i] = dt;
   }
+  phases_.resize(frequencies_.size());
 }
 
 Vec3 DisturbanceGenerator::GaussMarkov(double t) const {
@@ -169,22 +170,43 @@ Vec3 DisturbanceGenerator::At(double t) const {
   return b + GaussMarkov(t);
 }
 
+// Inlined: called once per frequency per step, the call would cost as much as the body.
+[[gnu::always_inline]] inline DisturbanceGenerator::Phase DisturbanceGenerator::AddStages(const Frequency& f, Phase at, StageDisturbance& b) {
+  const double s = at.s, c = at.c;
+  const double s_mid = s * f.cos_half + c * f.sin_half, c_mid = c * f.cos_half - s * f.sin_half;
+  const double s_end = s * f.cos_full + c * f.sin_full, c_end = c * f.cos_full - s * f.sin_full;
+  b.start += s * f.sin_amp + c * f.cos_amp;
+  b.mid += s_mid * f.sin_amp + c_mid * f.cos_amp;
+  b.end += s_end * f.sin_amp + c_end * f.cos_amp;
+  return {s_end, c_end};
+}
+
+void DisturbanceGenerator::AddGaussMarkov(double t, StageDisturbance& b) const {
+  if (knot_step_[0] + knot_step_[1] + knot_step_[2] > 0.0) {
+    b.start += GaussMarkov(t);
+    b.mid += GaussMarkov(t + 0.5 * step_);
+    b.end += GaussMarkov(t + step_);
+  }
+}
+
 StageDisturbance DisturbanceGenerator::Stages(double t) const {
   StageDisturbance b{constant_, constant_, constant_};
-  for (const Frequency& f : frequencies_) {
-    const double s = std::sin(f.omega * t), c = std::cos(f.omega * t);
-    const double s_mid = s * f.cos_half + c * f.sin_half, c_mid = c * f.cos_half - s * f.sin_half;
-    const double s_end = s * f.cos_full + c * f.sin_full, c_end = c * f.cos_full - s * f.sin_full;
-    b.start += s * f.sin_amp + c * f.cos_amp;
-    b.mid += s_mid * f.sin_amp + c_mid * f.cos_amp;
-    b.end += s_end * f.sin_amp + c_end * f.cos_amp;
+  for (const Frequency& f : frequencies_) AddStages(f, {std::sin(f.omega * t), std::cos(f.omega * t)}, b);
+  AddGaussMarkov(t, b);
+  return b;
+}
+
+StageDisturbance DisturbanceGenerator::StagesAtStep(long k) {
+  const double t = static_cast<double>(k) * step_;
+  const bool anchor = k != next_step_ || k % kReanchorSteps == 0;
+  StageDisturbance b{constant_, constant_, constant_};
+  for (size_t i = 0; i < frequencies_.size(); ++i) {
+    const Frequency& f = frequencies_[i];
+    if (anchor) phases_[i] = {std::sin(f.omega * t), std::cos(f.omega * t)};
+    phases_[i] = AddStages(f, phases_[i], b);
   }
-  if (knot_step_[0] + knot_step_[1] + knot_step_[2] > 0.0) {
-    const double h = 2.0 * half_step_;
-    b.start += GaussMarkov(t);
-    b.mid += GaussMarkov(t + 0.5 * h);
-    b.end += GaussMarkov(t + h);
-  }
+  next_step_ = k + 1;
+  AddGaussMarkov(t, b);
   return b;
 }
 

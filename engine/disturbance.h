@@ -95,11 +95,29 @@ class DisturbanceGenerator {
  public:
   DisturbanceGenerator(const DisturbanceSpec& spec, double h, double horizon = 0.0);
   StageDisturbance Stages(double t) const;
+  /// Stages(k h) for the steps k = 0, 1, 2, ... of a run, called in that order:
+  /// sin/cos(omega t_k) of every harmonic is the last call's end stage
+  /// (the rotation by omega h, no sincos), re-anchored by a direct sin/cos at
+  /// every k that is a multiple of kReanchorSteps and at any k out of order, so
+  /// the rounding of the rotations cannot accumulate beyond that many steps
+  /// (the error against direct sin/cos is measured in
+  /// tests/engine/disturbance_recurrence_test.cpp, docs/model.md).
+  StageDisturbance StagesAtStep(long k);
   /// b(t) at any time.
   Vec3 At(double t) const;
 
+  static constexpr long kReanchorSteps = 1024;
+
  private:
   Vec3 GaussMarkov(double t) const;
+  struct Frequency;
+  struct Phase {
+    double s, c;  ///< sin and cos of omega t
+  };
+  /// Adds one frequency's terms at t, t + h/2, t + h to b from its phase at t;
+  /// returns its phase at t + h.
+  static Phase AddStages(const Frequency& f, Phase at, StageDisturbance& b);
+  void AddGaussMarkov(double t, StageDisturbance& b) const;
 
   struct Frequency {
     double omega;
@@ -107,9 +125,11 @@ class DisturbanceGenerator {
     Vec3 sin_amp{Vec3::Zero()}, cos_amp{Vec3::Zero()};
   };
   void AddHarmonic(int axis, double omega, double sin_amp, double cos_amp, double h);
-  double half_step_;
+  double step_;
   Vec3 constant_{Vec3::Zero()};
   std::vector<Frequency> frequencies_;
+  std::vector<Phase> phases_;   ///< per frequency, at the step StagesAtStep expects next
+  long next_step_{-1};
   std::array<double, 3> knot_step_{};                ///< Gauss-Markov knot spacing per axis (s)
   std::array<std::vector<double>, 3> knots_;         ///< Gauss-Markov values on the knots
 };

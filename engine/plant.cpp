@@ -31,9 +31,13 @@ Vec3 CurrentAcceleration(const Plant& plant, double psi, const Vec3& nu) {
 }
 
 PlantState CalcDerivatives(const Plant& plant, const PlantState& x, const Vec3& tau, const Vec3& b) {
+  return CalcDerivatives(plant, x, std::cos(x(2)), std::sin(x(2)), tau, b);
+}
+
+PlantState CalcDerivatives(const Plant& plant, const PlantState& x, double c, double s, const Vec3& tau,
+                           const Vec3& b) {
   const VesselParams& v = plant.vessel;
   const Vec3 nu = x.tail<3>();
-  const double c = std::cos(x(2)), s = std::sin(x(2));
   PlantState xdot;
   xdot(0) = c * nu(0) - s * nu(1);
   xdot(1) = s * nu(0) + c * nu(1);

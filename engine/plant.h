@@ -32,5 +32,9 @@ Vec3 CurrentAcceleration(const Plant& plant, double psi, const Vec3& nu);
 
 /// xdot = f(x, tau, b): b is passed in so that callers can evaluate b(t) once per stage time.
 PlantState CalcDerivatives(const Plant& plant, const PlantState& x, const Vec3& tau, const Vec3& b);
+/// The same with cos psi and sin psi of x given (the simulator's RK4 stages
+/// share one sincos, heading_rotation.h).
+PlantState CalcDerivatives(const Plant& plant, const PlantState& x, double cos_psi, double sin_psi, const Vec3& tau,
+                           const Vec3& b);
 
 }  // namespace vt

@@ -1,6 +1,14 @@
 #include "record.h"
 
+#include <algorithm>
+
 namespace vt {
+namespace {
+
+constexpr size_t kLineDoubles = 64 / sizeof(double);
+constexpr size_t kPageDoubles = 4096 / sizeof(double);
+
+}  // namespace
 
 const std::array<std::string_view, kChannelCount>& ChannelNames() {
   static const std::array<std::string_view, kChannelCount> names = {
@@ -12,11 +20,33 @@ const std::array<std::string_view, kChannelCount>& ChannelNames() {
   return names;
 }
 
+size_t RecordStride(size_t n) {
+  if (n < kPageDoubles) return (n + kLineDoubles - 1) / kLineDoubles * kLineDoubles;
+  return (n + kPageDoubles - 1) / kPageDoubles * kPageDoubles + kLineDoubles;
+}
+
 void Record::Allocate(size_t n) {
-  // Each channel sized in place (no copies of a prototype vector).
-  channels.resize(kChannelCount);
-  for (auto& c : channels) c.assign(n, 0.0);
+  stride_ = RecordStride(n);
+  const size_t doubles = stride_ * kChannelCount;
+  if (buffer_.capacity() < doubles) buffer_ = PooledBuffer(doubles);
   samples = n;
+}
+
+void Record::Truncate(size_t n) { samples = std::min(samples, n); }
+
+Record::Record(const Record& other) : samples(other.samples) {
+  if (other.stride_ == 0) return;
+  stride_ = other.stride_;
+  buffer_ = PooledBuffer(stride_ * kChannelCount);
+  for (int c = 0; c < kChannelCount; ++c) {
+    const auto from = other[static_cast<Channel>(c)];
+    std::copy(from.begin(), from.end(), data(static_cast<Channel>(c)));
+  }
+}
+
+Record& Record::operator=(const Record& other) {
+  if (this != &other) *this = Record(other);
+  return *this;
 }
 
 }  // namespace vt

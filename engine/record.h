@@ -1,9 +1,15 @@
 #pragma once
-/// The run's time series in structure-of-arrays form: one contiguous vector per
-/// channel, sized before the step loop so recording never allocates.
+/// The run's time series in structure-of-arrays form: every channel a
+/// contiguous array, all of them in one block from the thread's record pool
+/// (record_pool.h), sized before the step loop so recording never allocates.
+/// The channels are staggered by one cache line modulo the page size: arrays
+/// at the same page offset would map to the same L1 set and evict each other
+/// when a sample writes all 41 of them.
 #include <array>
+#include <span>
 #include <string_view>
-#include <vector>
+
+#include "record_pool.h"
 
 namespace vt {
 
@@ -30,12 +36,40 @@ enum Channel : int {
 /// Names as used by the API, CSV headers and storage ("t", "x", "tau1", ...).
 const std::array<std::string_view, kChannelCount>& ChannelNames();
 
-struct Record {
-  std::vector<std::vector<double>> channels;  ///< [channel][sample]
+class Record {
+ public:
+  Record() = default;
+  Record(Record&&) noexcept = default;
+  Record& operator=(Record&&) noexcept = default;
+  /// A deep copy (its own block).
+  Record(const Record& other);
+  Record& operator=(const Record& other);
+
+  /// Room for n samples per channel, samples = n. The values are unspecified
+  /// until written (a reused block keeps an earlier run's): the simulator
+  /// writes every channel of every sample it keeps.
+  void Allocate(size_t n);
+  /// Keeps the first n <= samples samples (a run that ended early).
+  void Truncate(size_t n);
+
+  std::span<const double> operator[](Channel c) const { return {data(c), samples}; }
+  std::span<double> Mutable(Channel c) { return {data(c), samples}; }
+  /// Doubles between the starts of two consecutive channels.
+  size_t stride() const { return stride_; }
+
   size_t samples{0};
 
-  void Allocate(size_t n);
-  const std::vector<double>& operator[](Channel c) const { return channels[c]; }
+ private:
+  double* data(Channel c) const { return buffer_.data() + static_cast<size_t>(c) * stride_; }
+
+  PooledBuffer buffer_;
+  size_t stride_{0};
 };
+
+/// The channel stride for n samples: n rounded up to whole pages, plus one
+/// cache line, so channel c starts at c cache lines past a page boundary
+/// (41 channels, 64 lines per page: no two share an L1 set). Small records,
+/// under a page per channel, are packed at cache-line granularity.
+size_t RecordStride(size_t n);
 
 }  // namespace vt

@@ -4,14 +4,22 @@
 #include <cmath>
 
 #include "config_error.h"
+#include "heading_rotation.h"
 #include "rk4.h"
 
 namespace vt {
 namespace {
 
-void Store(Record& rec, size_t i, Channel first, const Vec3& v) {
-  for (int a = 0; a < 3; ++a) rec.channels[first + a][i] = v(a);
-}
+/// Writes one sample of a record: `sample` points at channel 0's value of the
+/// sample, the same sample of channel c is `stride` doubles further per channel.
+struct SampleWriter {
+  double* sample;
+  size_t stride;
+  void Put(Channel c, double v) const { sample[static_cast<size_t>(c) * stride] = v; }
+  void Put(Channel first, const Vec3& v) const {
+    for (int a = 0; a < 3; ++a) sample[static_cast<size_t>(first + a) * stride] = v(a);
+  }
+};
 
 }  // namespace
 
@@ -46,6 +54,8 @@ SimResult Simulate(const Scenario& scenario, Controller& controller, const SimOp
   SimResult result;
   const size_t every = static_cast<size_t>(options.record_every);
   if (options.record) result.record.Allocate(static_cast<size_t>(n_steps) / every + 1);
+  double* const record_base = result.record.Mutable(kT).data();
+  const size_t record_stride = result.record.stride();
 
   PlantState x;
   x << scenario.eta0, scenario.nu0;
@@ -61,7 +71,7 @@ SimResult Simulate(const Scenario& scenario, Controller& controller, const SimOp
   controller.Reset(ctx);
 
   const ReferenceGenerator reference(scenario.reference);
-  const DisturbanceGenerator disturbance(scenario.disturbance, h, scenario.T);
+  DisturbanceGenerator disturbance(scenario.disturbance, h, scenario.T);
   MetricsAccumulator acc(scenario.settle_time);
   size_t recorded = 0;
 
@@ -76,7 +86,7 @@ SimResult Simulate(const Scenario& scenario, Controller& controller, const SimOp
     in.eta = x.head<3>();
     in.nu = x.tail<3>();
     in.ref = reference.At(t);
-    const StageDisturbance b = disturbance.Stages(t);
+    const StageDisturbance b = disturbance.StagesAtStep(k);
 
     const Vec3 tau_o = controller.Output(in);
     std::array<bool, 3> saturated{};
@@ -86,28 +96,27 @@ SimResult Simulate(const Scenario& scenario, Controller& controller, const SimOp
     acc.AddSample(t, TrackingError(in.ref.eta, in.eta), TrackingError(tel.eta_d_filtered, in.eta));
 
     if (options.record && static_cast<size_t>(k) % every == 0) {
-      Record& rec = result.record;
-      const size_t i = recorded++;
-      rec.channels[kT][i] = t;
-      Store(rec, i, kX, in.eta);
-      Store(rec, i, kXd, in.ref.eta);
-      Store(rec, i, kXf, tel.eta_d_filtered);
-      Store(rec, i, kU, in.nu);
-      Store(rec, i, kUc, tel.nu_command);
-      Store(rec, i, kTauO1, tau_o);
-      Store(rec, i, kTau1, tau);
+      const SampleWriter w{record_base + recorded++, record_stride};
+      w.Put(kT, t);
+      w.Put(kX, in.eta);
+      w.Put(kXd, in.ref.eta);
+      w.Put(kXf, tel.eta_d_filtered);
+      w.Put(kU, in.nu);
+      w.Put(kUc, tel.nu_command);
+      w.Put(kTauO1, tau_o);
+      w.Put(kTau1, tau);
       // The true lumped disturbance the controller faces: M^-1 b, plus the current's effect when there is one.
       if (has_current) {
-        Store(rec, i, kD1, m_inv * b.start + CurrentAcceleration(plant, in.eta(2), in.nu));
+        w.Put(kD1, m_inv * b.start + CurrentAcceleration(plant, in.eta(2), in.nu));
       } else {
-        Store(rec, i, kD1, m_inv * b.start);
+        w.Put(kD1, m_inv * b.start);
       }
-      Store(rec, i, kDhat1, tel.disturbance_estimate);
-      Store(rec, i, kXi1, UnmodeledDynamics(plant, in.nu));
-      Store(rec, i, kXihat1, tel.unmodeled_estimate);
-      Store(rec, i, kZeta1, tel.zeta);
-      rec.channels[kPhiHat][i] = tel.phi_hat;
-      Store(rec, i, kOmegaHat1, tel.omega_hat);
+      w.Put(kDhat1, tel.disturbance_estimate);
+      w.Put(kXi1, UnmodeledDynamics(plant, in.nu));
+      w.Put(kXihat1, tel.unmodeled_estimate);
+      w.Put(kZeta1, tel.zeta);
+      w.Put(kPhiHat, tel.phi_hat);
+      w.Put(kOmegaHat1, tel.omega_hat);
     }
 
     controller.Advance(in, tau);
@@ -115,11 +124,16 @@ SimResult Simulate(const Scenario& scenario, Controller& controller, const SimOp
     acc.AddInput(tau, saturated, h);
 
     // Rk4Step asks for the stage times t, t + h/2, t + h computed exactly as here.
+    // One sincos of psi for the four stages: each stage's heading is psi plus a
+    // small angle (h/2 r or h r), rotated to (heading_rotation.h).
     const double t_mid = t + 0.5 * h;
+    const double psi = x(2);
+    const CosSin at_psi{std::cos(psi), std::sin(psi)};
     x = Rk4Step(
         [&](double ts, const PlantState& xs) {
           const Vec3& bs = ts == t ? b.start : (ts == t_mid ? b.mid : b.end);
-          return CalcDerivatives(plant, xs, tau, bs);
+          const CosSin cs = RotateHeading(at_psi, psi, xs(2));
+          return CalcDerivatives(plant, xs, cs.c, cs.s, tau, bs);
         },
         t, x, h);
 
@@ -133,10 +147,7 @@ SimResult Simulate(const Scenario& scenario, Controller& controller, const SimOp
   }
 
   acc.Finish();
-  if (options.record && recorded < result.record.samples) {
-    for (auto& c : result.record.channels) c.resize(recorded);
-    result.record.samples = recorded;
-  }
+  if (options.record) result.record.Truncate(recorded);
   result.final_state = x;
   result.metrics = acc.metrics();
   result.metrics.wall_ms =

@@ -2,6 +2,7 @@
 /// A run's record as CSV: a header row of channel names, one row per sample,
 /// numbers in shortest round-trip form (so the file reads back bit-identical).
 #include <ostream>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -12,6 +13,6 @@ namespace vt {
 void WriteRecordCsv(std::ostream& out, const Record& record);
 /// Any set of named columns of equal length.
 void WriteColumnsCsv(std::ostream& out, const std::vector<std::string>& names,
-                     const std::vector<const std::vector<double>*>& columns);
+                     const std::vector<std::span<const double>>& columns);
 
 }  // namespace vt

@@ -44,7 +44,7 @@ db::NewRun MakeNewRun(const Scenario& scenario, const ControllerConfig& config, 
   if (record.samples > 0) {
     for (int c = 0; c < kChannelCount; ++c) {
       run.series.names.emplace_back(ChannelNames()[c]);
-      run.series.channels.emplace_back(record.channels[c].data(), record.samples);
+      run.series.channels.emplace_back(record[static_cast<Channel>(c)].data(), record.samples);
     }
   }
   return run;
@@ -80,8 +80,8 @@ json RunToJson(const db::RunRow& run, bool include_scenario) {
 bool ExportRunCsv(db::Database& database, int64_t run_id, std::ostream& out) {
   const std::optional<db::Series> series = database.GetSeries(run_id);
   if (!series) return false;
-  std::vector<const std::vector<double>*> columns;
-  for (const auto& channel : series->channels) columns.push_back(&channel);
+  std::vector<std::span<const double>> columns;
+  for (const auto& channel : series->channels) columns.emplace_back(channel);
   WriteColumnsCsv(out, series->names, columns);
   return true;
 }

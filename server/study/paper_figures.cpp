@@ -23,10 +23,10 @@ class Table {
   void Write(std::ostream& out) {
     size_t rows = 0;
     for (const auto& c : columns_) rows = std::max(rows, c.size());
-    std::vector<const std::vector<double>*> ptrs;
+    std::vector<std::span<const double>> ptrs;
     for (auto& c : columns_) {
       c.resize(rows, std::numeric_limits<double>::quiet_NaN());
-      ptrs.push_back(&c);
+      ptrs.emplace_back(c);
     }
     WriteColumnsCsv(out, names_, ptrs);
   }
@@ -36,7 +36,7 @@ class Table {
   std::vector<std::vector<double>> columns_;
 };
 
-std::vector<double> Difference(const std::vector<double>& a, const std::vector<double>& b) {
+std::vector<double> Difference(std::span<const double> a, std::span<const double> b) {
   std::vector<double> d(a.size());
   for (size_t i = 0; i < a.size(); ++i) d[i] = a[i] - b[i];
   return d;
@@ -58,7 +58,8 @@ void AddChannels(Table& t, const StudyRun& run, Channel first, int count, bool s
     const Channel c = static_cast<Channel>(first + a);
     std::string name = Name(c);
     if (suffix) name.append("_").append(run.config.name);
-    t.Add(std::move(name), run.result.record[c]);
+    const std::span<const double> column = run.result.record[c];
+    t.Add(std::move(name), std::vector<double>(column.begin(), column.end()));
   }
 }
 

@@ -42,7 +42,7 @@ TEST(Simulator, TwoIdenticalRunsAreBitIdentical) {
   const SimResult a = RunNamed(s, "pid"), b = RunNamed(s, "pid");
   ASSERT_EQ(a.record.samples, b.record.samples);
   for (int c = 0; c < kChannelCount; ++c) {
-    ASSERT_EQ(0, std::memcmp(a.record.channels[c].data(), b.record.channels[c].data(),
+    ASSERT_EQ(0, std::memcmp(a.record[static_cast<Channel>(c)].data(), b.record[static_cast<Channel>(c)].data(),
                              a.record.samples * sizeof(double)))
         << ChannelNames()[c];
   }
@@ -66,7 +66,7 @@ TEST(Simulator, RecordsEveryKthSampleButMetricsUseAll) {
 TEST(Simulator, AppliedTauNeverExceedsLimits) {
   const SimResult r = RunNamed(FindScenario("paper-case2"), "pid");
   for (size_t i = 0; i < r.record.samples; ++i) {
-    for (int a = 0; a < 3; ++a) ASSERT_LE(std::abs(r.record.channels[kTau1 + a][i]), 10.0);
+    for (int a = 0; a < 3; ++a) ASSERT_LE(std::abs(r.record[static_cast<Channel>(kTau1 + a)][i]), 10.0);
   }
 }
 

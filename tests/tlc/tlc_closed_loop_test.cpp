@@ -35,8 +35,8 @@ Vec3 LumpedEstimateRms(const Record& r, double t0) {
   for (size_t i = 0; i < r.samples; ++i) {
     if (r[kT][i] < t0) continue;
     for (int a = 0; a < 3; ++a) {
-      const double est = r.channels[kDhat1 + a][i] + r.channels[kXihat1 + a][i];
-      const double truth = r.channels[kD1 + a][i] + r.channels[kXi1 + a][i];
+      const double est = r[static_cast<Channel>(kDhat1 + a)][i] + r[static_cast<Channel>(kXihat1 + a)][i];
+      const double truth = r[static_cast<Channel>(kD1 + a)][i] + r[static_cast<Channel>(kXi1 + a)][i];
       sum(a) += (est - truth) * (est - truth);
     }
     ++n;
@@ -49,7 +49,7 @@ Vec3 Rms(const Record& r, Channel first, double t0) {
   long n = 0;
   for (size_t i = 0; i < r.samples; ++i) {
     if (r[kT][i] < t0) continue;
-    for (int a = 0; a < 3; ++a) sum(a) += r.channels[first + a][i] * r.channels[first + a][i];
+    for (int a = 0; a < 3; ++a) sum(a) += r[static_cast<Channel>(first + a)][i] * r[static_cast<Channel>(first + a)][i];
     ++n;
   }
   return (sum / static_cast<double>(n)).cwiseSqrt();
@@ -134,7 +134,7 @@ TEST(TlcClosedLoop, WithLagCompensationBeatsPidInBothCases) {
 TEST(TlcClosedLoop, TwoRunsAreBitIdentical) {
   const SimResult a = Simulated("paper-case2"), b = Simulated("paper-case2");
   for (int c = 0; c < kChannelCount; ++c) {
-    ASSERT_EQ(0, std::memcmp(a.record.channels[c].data(), b.record.channels[c].data(),
+    ASSERT_EQ(0, std::memcmp(a.record[static_cast<Channel>(c)].data(), b.record[static_cast<Channel>(c)].data(),
                              a.record.samples * sizeof(double)))
         << ChannelNames()[c];
   }
