@@ -21,6 +21,7 @@
 #include "server/codec/tuning_json.h"
 #include "server/codec/tuning_request.h"
 #include "server/cli/tune_progress.h"
+#include "server/cli/tune_spec_flags.h"
 
 namespace vt {
 namespace {
@@ -34,14 +35,23 @@ std::vector<OptionSpec> TuneOptions() {
       {"spec", true, false, "tuning spec JSON file: any body POST /api/tunings takes (label included)", "",
        "unless --controller and --scenario"},
       {"controller", true, false, "controller to tune (instead of --spec)", "", "without --spec"},
-      {"scenario", true, true, "scenario name or scenario JSON file (instead of --spec)", "", "without --spec"},
+      {"scenario", true, true, "scenario name, scenario JSON file or ensemble JSON file (instead of --spec)", "",
+       "without --spec"},
       {"max-evals", true, false, "evaluation budget", "the spec's, else 200"},
       {"max-seconds", true, false, "time limit in seconds (0: none)", "the spec's, else 0"},
-      {"algorithm", true, false,
-       "GN_DIRECT_L, GN_CRS2_LM, GN_ISRES, GN_ESCH, LN_BOBYQA, LN_NELDERMEAD, LN_SBPLX, LN_COBYLA, auto",
-       "the spec's, else auto"},
+      {"algorithm", true, false, AlgorithmList(), "the spec's, else auto"},
       {"seed", true, false, "seed of the stochastic algorithms", "the spec's, else 1"},
       {"threads", true, false, "threads running the scenarios of a candidate", "the spec's, else 1"},
+      {"metric", true, false, "objective.metric: itae, itae_vs_filtered, iae, ise, max_error_after_settle",
+       "the spec's, else itae"},
+      {"weights", true, false, "objective.weights: three axis weights X,Y,PSI", "the spec's, else 1,1,1"},
+      {"aggregate", true, false, "objective.aggregate over the scenarios: sum or max", "the spec's, else sum"},
+      {"tv-weight", true, false, "objective.tv_weight: weight of the total variation of tau (chattering)",
+       "the spec's, else 0"},
+      {"fixed", true, true, "hold parameter K at V, never searched (K=V; added to the spec's fixed)"},
+      {"constraint", true, true, "a constraint such as omega_21/omega_11>=3 (added to the spec's constraints)"},
+      {"save-params", true, false,
+       "write the best parameters to this file, keyed by controller ({\"tlc\": {...}}), as simulate --params reads"},
       {"db", true, false, "store the job and every evaluation in this database (created if missing)"},
       {"label", true, false, "job label in the database or on the server", "the spec's label, else \"cli\""},
       {"resume", true, false, "continue the interrupted job with this id (needs --db)"},
@@ -67,8 +77,7 @@ TuningRequest RequestFromArgs(const Args& args) {
     if (!args.Has("scenario")) throw ConfigError("--scenario", "is required at least once (or --spec FILE.json)");
     j["controller"] = args.Get("controller");
     j["scenarios"] = json::array();
-    for (const std::string& s : args.GetAll("scenario"))
-      j["scenarios"].push_back(ScenarioToJson(ScenarioFromValue(s, "--scenario")));
+    for (const std::string& s : args.GetAll("scenario")) j["scenarios"].push_back(ScenarioEntryFromValue(s));
   }
   const std::vector<std::pair<std::string, std::string>> numeric = {
       {"max-evals", "max_evals"}, {"max-seconds", "max_seconds"}, {"seed", "seed"}, {"threads", "threads"}};
@@ -78,15 +87,14 @@ TuningRequest RequestFromArgs(const Args& args) {
   if (args.Has("algorithm")) j["algorithm"] = args.Get("algorithm");
   if (args.Has("label")) j["label"] = args.Get("label");
   if (!j.contains("label") || j["label"].is_null()) j["label"] = "cli";
+  const size_t spec_constraints = j.contains("constraints") && j["constraints"].is_array() ? j["constraints"].size() : 0;
+  ApplySpecFlags(args, j);
   try {
     return TuningRequestFromJson(j);
   } catch (const ConfigError& e) {
-    for (const auto& [flag, key] : numeric) {
-      if (e.field() == key && args.Has(flag)) throw ConfigError("--" + flag, e.message());
-    }
-    for (const char* flag : {"algorithm", "label"}) {
-      if (e.field() == flag && args.Has(flag)) throw ConfigError(std::string("--") + flag, e.message());
-    }
+    const std::string flag = FlagOf(args, e.field(), spec_constraints);
+    if (flag == "--fixed") throw ConfigError(flag, e.field().substr(6) + ": " + e.message());
+    if (!flag.empty()) throw ConfigError(flag, e.message());
     throw;
   }
 }
@@ -129,13 +137,19 @@ int RunOnServer(const Args& args, TuneProgress& progress) {
   const RemoteServer server{args.Get("server"), TokenFromArgs(args)};
   const TuningRequest request = RequestFromArgs(args);  // validated here first: errors name the flag or field
   const RemoteTuningOutcome outcome = RunRemoteTuning(server, TuningSpecToJson(request.tuning.spec), request.label, progress);
-  return ReportRemoteOutcome(outcome, args.Has("json"), Threshold(args));
+  const int status = ReportRemoteOutcome(outcome, args.Has("json"), Threshold(args));
+  if (outcome.status == "done") {
+    const json& best = outcome.result.value("best", json());
+    SaveParams(args, request.tuning.spec.controller, best.is_object() ? best.value("params", json()) : json());
+  }
+  return status;
 }
 
 /// tune --resume ID --db PATH: the interrupted job claimed again, with its stored spec.
 void PrepareResume(const Args& args, std::unique_ptr<db::Database>& database, TuningJobRun& run) {
   if (!args.Has("db")) throw ConfigError("--resume", "needs --db PATH (the database holding the job)");
-  for (const char* flag : {"spec", "controller", "scenario", "max-evals", "max-seconds", "algorithm", "seed"}) {
+  for (const char* flag : {"spec", "controller", "scenario", "max-evals", "max-seconds", "algorithm", "seed", "metric",
+                           "weights", "aggregate", "tv-weight", "fixed", "constraint"}) {
     if (args.Has(flag)) throw ConfigError(std::string("--") + flag, "a resumed job keeps its stored spec");
   }
   database = std::make_unique<db::Database>(ExistingDatabasePath(args));
@@ -177,6 +191,18 @@ void PrintSummary(const TuningSpec& spec, const TuningResult& result, std::optio
     std::printf("  best objective %.6g at evaluation %ld\n", result.best->objective, result.best->index);
     for (const auto& [k, v] : result.best_params) std::printf("    %s = %.10g\n", k.c_str(), v);
   }
+  for (size_t k = 0; k < result.ensembles.size(); ++k) {
+    const EnsembleReport& e = result.ensembles[k];
+    std::printf("  ensemble %zu (%s, %d samples, seed %llu): worst cost %.6g (sample %d), defaults %.6g (sample %d)\n", k,
+                e.base.c_str(), e.samples, static_cast<unsigned long long>(e.seed), e.best.cost.max,
+                e.best.worst_index, e.baseline.cost.max, e.baseline.worst_index);
+    if (e.has_held_out) {
+      std::printf("    held out (seed %llu): worst cost %.6g, defaults %.6g\n",
+                  static_cast<unsigned long long>(e.held_out_seed), e.held_out_best.cost.max,
+                  e.held_out_baseline.cost.max);
+    }
+  }
+  if (!result.pareto.empty()) std::printf("  Pareto front: %zu points (--json lists them)\n", result.pareto.size());
   if (job_id) std::printf("  job %lld\n", static_cast<long long>(*job_id));
 }
 
@@ -208,6 +234,13 @@ int Run(const Args& args) {
     return 130;
   }
   progress.Finish(result.stop_reason);
+  if (result.best) {
+    json params = json::object();
+    for (const auto& [k, v] : result.best_params) params[k] = v;
+    SaveParams(args, run.tuning.spec.controller, params);
+  } else {
+    SaveParams(args, run.tuning.spec.controller, json());
+  }
   if (args.Has("json")) {
     // The job's result as stored and as GET /api/tunings/{id} (and so
     // tune --server --json) returns it.
@@ -227,7 +260,7 @@ int Run(const Args& args) {
 
 Command TuneCommand() {
   return {"tune",
-          "auto-tune a controller's parameters with NLopt (nightly jobs)",
+          "auto-tune a controller's parameters with NLopt or pagmo2 (nightly jobs)",
           "tune --spec FILE | --controller NAME --scenario NAME... [options]",
           "Tunes a controller's parameters over one or more scenarios (docs/tuning.md). Progress on stderr:\n"
           "a bar on a terminal, lines otherwise; the result on stdout. Exit 0 on success, 2 for bad input,\n"
@@ -236,7 +269,9 @@ Command TuneCommand() {
           TuneOptions(),
           {"vesseltune tune --controller pid --scenario paper-case1 --max-evals 40 --json",
            "vesseltune tune --spec web/tuning/tlc.json --db data/vesseltune.db",
-           "vesseltune tune --spec web/tuning/pid.json --server http://127.0.0.1:8080"},
+           "vesseltune tune --spec web/tuning/pid.json --server http://127.0.0.1:8080",
+           "vesseltune tune --controller tlc --scenario paper-case2 --metric iae --tv-weight 0.01 --fixed lag_comp=1 "
+           "--save-params tlc.json"},
           false,
           Run};
 }
