@@ -5,6 +5,7 @@ add_library(vesseltune_routes STATIC
   downloads.cpp downloads.h
   routes.h
   runs.cpp
+  scenario_preview.cpp
   scenarios.cpp
   service.cpp
   table.cpp

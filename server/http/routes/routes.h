@@ -21,6 +21,9 @@ void HandleStatic(ApiContext& ctx, const Request& req, Response& res);
 void HandleListScenarios(ApiContext& ctx, const Request& req, Response& res);
 void HandleGetScenario(ApiContext& ctx, const Request& req, Response& res);
 
+// scenario_preview.cpp
+void HandleScenarioPreview(ApiContext& ctx, const Request& req, Response& res);
+
 // catalog.cpp
 void HandleListControllers(ApiContext& ctx, const Request& req, Response& res);
 void HandleGetController(ApiContext& ctx, const Request& req, Response& res);

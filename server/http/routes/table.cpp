@@ -11,6 +11,7 @@ RouteTable ApiRoutes() {
           {"GET",    "/metrics",                       R"(/metrics)",                             HandleMetrics},
           {"GET",    "/api/openapi.yaml",              R"(/api/openapi\.yaml)",                   HandleOpenApi},
           {"GET",    "/api/scenarios",                 R"(/api/scenarios)",                       HandleListScenarios},
+          {"POST",   "/api/scenarios/preview",         R"(/api/scenarios/preview)",               HandleScenarioPreview},
           {"GET",    "/api/scenarios/{name}",          R"(/api/scenarios/([^/]+))",               HandleGetScenario},
           {"GET",    "/api/controllers",               R"(/api/controllers)",                     HandleListControllers},
           {"GET",    "/api/controllers/{name}",        R"(/api/controllers/([^/]+))",             HandleGetController},

@@ -5,6 +5,7 @@ add_executable(server_tests
   api_test.cpp
   bad_requests_test.cpp
   crash_test.cpp
+  scenario_preview_test.cpp
   sse_test.cpp
   test_server.cpp test_server.h
   tunings_test.cpp)
