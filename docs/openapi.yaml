@@ -124,6 +124,39 @@ paths:
               schema: {$ref: "#/components/schemas/Scenario"}
         "403": {$ref: "#/components/responses/Forbidden"}
         "404": {$ref: "#/components/responses/NotFound"}
+  /api/scenarios/preview:
+    post:
+      operationId: previewScenario
+      tags: [catalog]
+      summary: The reference path and the true disturbance of a scenario, before running it
+      description: |
+        Evaluates the scenario's reference and its disturbance only (no
+        controller, no plant) at `points` times of its step grid (k h, evenly
+        spread from 0 to T, both ends included; every step when there are
+        fewer), so the cost is bounded by `points` whatever the horizon. The
+        scenario is parsed and checked as POST /api/runs does it (the same
+        422 fields and the same step budget on T / h). Samples are picked,
+        not min/max decimated: a disturbance faster than T / points shows
+        aliased. A POST, so it needs the token like other writes; it stores nothing.
+      requestBody:
+        required: true
+        content:
+          application/json:
+            schema: {$ref: "#/components/schemas/ScenarioPreviewRequest"}
+      responses:
+        "200":
+          description: The previewed series
+          content:
+            application/json:
+              schema: {$ref: "#/components/schemas/ScenarioPreview"}
+        "400": {$ref: "#/components/responses/BadRequest"}
+        "401": {$ref: "#/components/responses/Unauthorized"}
+        "403": {$ref: "#/components/responses/Forbidden"}
+        "411": {$ref: "#/components/responses/LengthRequired"}
+        "413": {$ref: "#/components/responses/PayloadTooLarge"}
+        "415": {$ref: "#/components/responses/UnsupportedMediaType"}
+        "422": {$ref: "#/components/responses/InvalidField"}
+        "503": {$ref: "#/components/responses/Unavailable"}
   /api/controllers:
     get:
       operationId: listControllers
@@ -822,6 +855,60 @@ components:
       oneOf:
         - {type: string, example: paper-case1}
         - {$ref: "#/components/schemas/ScenarioInput"}
+    ScenarioPreviewRequest:
+      type: object
+      additionalProperties: false
+      required: [scenario]
+      properties:
+        scenario: {$ref: "#/components/schemas/ScenarioChoice"}
+        overrides:
+          description: any scenario field to change, as in POST /api/runs
+          allOf: [{$ref: "#/components/schemas/ScenarioInput"}]
+        points: {type: integer, minimum: 2, maximum: 10000, default: 2000, description: samples in the answer (at most)}
+    ScenarioPreview:
+      type: object
+      additionalProperties: false
+      required: [name, T, h, points, t, reference, disturbance]
+      properties:
+        name: {type: string}
+        T: {type: number, description: horizon (s)}
+        h: {type: number, description: step (s)}
+        points: {type: integer, description: samples in every series below}
+        t: {type: array, items: {type: number}, description: "sample times (s): steps of the grid k h"}
+        reference:
+          type: object
+          additionalProperties: false
+          required: [kind, x_d, y_d, psi_d, waypoints]
+          properties:
+            kind: {$ref: "#/components/schemas/ReferenceKind"}
+            x_d: {type: array, items: {type: number}, description: (m)}
+            y_d: {type: array, items: {type: number}, description: (m)}
+            psi_d: {type: array, items: {type: number}, description: (rad)}
+            waypoints:
+              type: array
+              description: the corner points of a waypoint or lawn-mower path ([x, y] in m); empty for other kinds
+              items: {type: array, items: {type: number}, minItems: 2, maxItems: 2}
+        disturbance:
+          type: object
+          additionalProperties: false
+          required: [b1, b2, b3, current]
+          properties:
+            b1: {type: array, items: {type: number}, description: "true b in surge (N): constant, harmonics, waves and Gauss-Markov"}
+            b2: {type: array, items: {type: number}, description: true b in sway (N)}
+            b3: {type: array, items: {type: number}, description: true b in yaw (N m)}
+            current:
+              type: object
+              nullable: true
+              description: the ocean current (null when there is none)
+              additionalProperties: false
+              required: [speed, direction, vx, vy, u_c, v_c]
+              properties:
+                speed: {type: number, description: V_c (m/s)}
+                direction: {type: number, description: "beta_c (rad): where it flows towards, from the x axis"}
+                vx: {type: number, description: earth-frame x velocity (m/s)}
+                vy: {type: number, description: earth-frame y velocity (m/s)}
+                u_c: {type: array, items: {type: number}, description: "body-frame surge current (m/s) of a vessel on the reference (heading psi_d)"}
+                v_c: {type: array, items: {type: number}, description: "body-frame sway current (m/s), the same"}
     ParamSpec:
       type: object
       additionalProperties: false

@@ -98,6 +98,33 @@ export interface paths {
         patch?: never;
         trace?: never;
     };
+    "/api/scenarios/preview": {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        get?: never;
+        put?: never;
+        /**
+         * The reference path and the true disturbance of a scenario, before running it
+         * @description Evaluates the scenario's reference and its disturbance only (no
+         *     controller, no plant) at `points` times of its step grid (k h, evenly
+         *     spread from 0 to T, both ends included; every step when there are
+         *     fewer), so the cost is bounded by `points` whatever the horizon. The
+         *     scenario is parsed and checked as POST /api/runs does it (the same
+         *     422 fields and the same step budget on T / h). Samples are picked,
+         *     not min/max decimated: a disturbance faster than T / points shows
+         *     aliased. A POST, so it needs the token like other writes; it stores nothing.
+         */
+        post: operations["previewScenario"];
+        delete?: never;
+        options?: never;
+        head?: never;
+        patch?: never;
+        trace?: never;
+    };
     "/api/controllers": {
         parameters: {
             query?: never;
@@ -537,6 +564,61 @@ export interface components {
         };
         /** @description a built-in scenario's name, or a scenario object */
         ScenarioChoice: string | components["schemas"]["ScenarioInput"];
+        ScenarioPreviewRequest: {
+            scenario: components["schemas"]["ScenarioChoice"];
+            /** @description any scenario field to change, as in POST /api/runs */
+            overrides?: components["schemas"]["ScenarioInput"];
+            /**
+             * @description samples in the answer (at most)
+             * @default 2000
+             */
+            points: number;
+        };
+        ScenarioPreview: {
+            name: string;
+            /** @description horizon (s) */
+            T: number;
+            /** @description step (s) */
+            h: number;
+            /** @description samples in every series below */
+            points: number;
+            /** @description sample times (s): steps of the grid k h */
+            t: number[];
+            reference: {
+                kind: components["schemas"]["ReferenceKind"];
+                /** @description (m) */
+                x_d: number[];
+                /** @description (m) */
+                y_d: number[];
+                /** @description (rad) */
+                psi_d: number[];
+                /** @description the corner points of a waypoint or lawn-mower path ([x, y] in m); empty for other kinds */
+                waypoints: number[][];
+            };
+            disturbance: {
+                /** @description true b in surge (N): constant, harmonics, waves and Gauss-Markov */
+                b1: number[];
+                /** @description true b in sway (N) */
+                b2: number[];
+                /** @description true b in yaw (N m) */
+                b3: number[];
+                /** @description the ocean current (null when there is none) */
+                current: {
+                    /** @description V_c (m/s) */
+                    speed: number;
+                    /** @description beta_c (rad): where it flows towards, from the x axis */
+                    direction: number;
+                    /** @description earth-frame x velocity (m/s) */
+                    vx: number;
+                    /** @description earth-frame y velocity (m/s) */
+                    vy: number;
+                    /** @description body-frame surge current (m/s) of a vessel on the reference (heading psi_d) */
+                    u_c: number[];
+                    /** @description body-frame sway current (m/s), the same */
+                    v_c: number[];
+                } | null;
+            };
+        };
         ParamSpec: {
             name: string;
             default: number;
@@ -1135,6 +1217,38 @@ export interface operations {
             };
             403: components["responses"]["Forbidden"];
             404: components["responses"]["NotFound"];
+        };
+    };
+    previewScenario: {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        requestBody: {
+            content: {
+                "application/json": components["schemas"]["ScenarioPreviewRequest"];
+            };
+        };
+        responses: {
+            /** @description The previewed series */
+            200: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ScenarioPreview"];
+                };
+            };
+            400: components["responses"]["BadRequest"];
+            401: components["responses"]["Unauthorized"];
+            403: components["responses"]["Forbidden"];
+            411: components["responses"]["LengthRequired"];
+            413: components["responses"]["PayloadTooLarge"];
+            415: components["responses"]["UnsupportedMediaType"];
+            422: components["responses"]["InvalidField"];
+            503: components["responses"]["Unavailable"];
         };
     };
     listControllers: {
