@@ -12,6 +12,8 @@
 /** @typedef {Schemas['Health']} Health */
 /** @typedef {Schemas['Scenario']} Scenario */
 /** @typedef {Schemas['Controller']} Controller */
+/** @typedef {Schemas['ScenarioPreviewRequest']} ScenarioPreviewRequest */
+/** @typedef {Schemas['ScenarioPreview']} ScenarioPreview */
 /** @typedef {Schemas['ParamSpec']} ParamSpec */
 /** @typedef {Schemas['Run']} Run */
 /** @typedef {Schemas['RunDetail']} RunDetail */
@@ -137,6 +139,30 @@ export async function controller(name) {
 export async function scenario(name) {
   return get(`/api/scenarios/${enc(name)}`);
 }
+/** The scenario list changed (a scenario saved or deleted): the next scenarios() asks again. */
+export function invalidateScenarios() { scenariosCache = null; }
+/** The JSON Schema of a scenario (the editor is generated from it). @returns {Promise<any>} */
+export const scenarioSchema = () => get('/api/schemas/scenario.json');
+/** A new stored scenario (201; 409 when the name exists). @param {any} body @returns {Promise<Scenario>} */
+export async function createScenario(body) {
+  const r = await post('/api/scenarios', body);
+  invalidateScenarios();
+  return r;
+}
+/** Replaces a stored scenario (built-ins are refused). @param {string} name @param {any} body @returns {Promise<Scenario>} */
+export async function updateScenario(name, body) {
+  const r = await request('PUT', `/api/scenarios/${enc(name)}`, body);
+  invalidateScenarios();
+  return r;
+}
+/** @param {string} name @returns {Promise<null>} */
+export async function deleteScenario(name) {
+  const r = await request('DELETE', `/api/scenarios/${enc(name)}`);
+  invalidateScenarios();
+  return r;
+}
+/** The reference path and the true disturbance of a scenario, before running it. @param {ScenarioPreviewRequest} body @returns {Promise<ScenarioPreview>} */
+export const previewScenario = (body) => post('/api/scenarios/preview', body);
 
 /** @param {number | string} id @returns {Promise<RunDetail>} */
 export const getRun = (id) => get(`/api/runs/${enc(id)}`);
@@ -158,6 +184,13 @@ export const getComparison = (id) => get(`/api/comparisons/${enc(id)}`);
 export const listTunings = (query) => get(withQuery('/api/tunings', query));
 /** @param {number | string} id @returns {Promise<Job>} */
 export const getTuning = (id) => get(`/api/tunings/${enc(id)}`);
+/**
+ * Sample i of ensemble k of a job as a scenario object (POST /api/runs takes it).
+ * @param {number | string} id @param {number} k @param {number} i @param {boolean} [heldOut] a sample of the held-out ensemble
+ * @returns {Promise<any>}
+ */
+export const ensembleSample = (id, k, i, heldOut = false) =>
+  get(withQuery(`/api/tunings/${enc(id)}/ensembles/${enc(k)}/samples/${enc(i)}`, { held_out: heldOut ? 'true' : '' }));
 /** @param {number | string} id @param {{limit?: number, cursor?: string}} query @returns {Promise<Page<Evaluation>>} */
 export const listEvaluations = (id, query) => get(withQuery(`/api/tunings/${enc(id)}/evaluations`, query));
 /** @param {TuningRequest} body @returns {Promise<Job>} */

@@ -1,14 +1,15 @@
-// Router (hash based: #/run, #/compare, #/runs, #/tuning, each with a query),
+// Router (hash based: #/run, #/compare, #/runs, #/tuning, #/scenarios, each with a query),
 // status line (GET /api/health every 15 s) and the token setting.
 import * as api from './api.js';
 import * as comparePage from './pages/compare.js';
 import * as runPage from './pages/run.js';
 import * as runsPage from './pages/runs.js';
+import * as scenariosPage from './pages/scenarios.js';
 import * as tuningPage from './pages/tuning.js';
 import { clearErrors, showError } from './ui.js';
 
-// Other pages (a Scenarios page, ...) register here: name -> module with mount(main, query).
-const PAGES = { run: runPage, compare: comparePage, runs: runsPage, tuning: tuningPage };
+// Every page: name -> module with mount(main, query).
+const PAGES = { run: runPage, compare: comparePage, runs: runsPage, tuning: tuningPage, scenarios: scenariosPage };
 
 /** The view for an address that names no page: says so and links to the pages. */
 const notFound = {

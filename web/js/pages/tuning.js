@@ -668,7 +668,7 @@ export function mount(main, query) {
       for (const s of scenarios) {
         const label = html('<label class="check"><input type="checkbox"> <span></span></label>');
         label.querySelector('input').value = s.name;
-        label.querySelector('input').checked = s.name === 'paper-case1';
+        label.querySelector('input').checked = s.name === (query.get('scenario') || 'paper-case1');
         label.querySelector('span').textContent = s.name;
         label.title = s.description || '';
         box.appendChild(label);
