@@ -9,8 +9,10 @@
 import * as api from '../api.js';
 import { ParallelCoordinates } from '../analysis/parallel.js';
 import { contourPlot } from '../analysis/contour.js';
+import { ensembleSection } from '../analysis/ensemble.js';
 import { EvaluationTable } from '../analysis/evaltable.js';
 import { IMPORTANCE_METHOD, parameterImportance } from '../analysis/importance.js';
+import { paretoSection } from '../analysis/pareto.js';
 import { fillSelect, numberField, FieldSet } from '../form.js';
 import { PALETTE, TimePlot, XYPlot, fmt } from '../plots.js';
 import { busy, clearErrors, formatTime, html, scrollable, showError } from '../ui.js';
@@ -107,9 +109,24 @@ export function baselineOf(job) {
   return Number.isFinite(b) ? b : undefined;
 }
 
+/** An ensemble entry's base name. @param {any} e */
+const ensembleBase = (e) => (typeof e.base === 'string' ? e.base : e.base?.name ?? 'ensemble');
+
 /** @param {api.TuningSpec | undefined} spec */
 function scenarioNames(spec) {
-  return (spec?.scenarios || []).map((s) => (typeof s === 'string' ? s : s.name));
+  return (spec?.scenarios || []).map((s) => {
+    if (typeof s === 'string') return s;
+    const e = /** @type {any} */ (s).ensemble;
+    return e ? `${ensembleBase(e)} ×${e.samples}` : s.name;
+  });
+}
+
+/** The scenario a point of the job is run on: its first plain scenario, else its first ensemble's base. @param {api.TuningSpec | undefined} spec */
+function firstScenario(spec) {
+  const entries = /** @type {any[]} */ (spec?.scenarios || []);
+  const plain = entries.find((s) => typeof s === 'string' || !s.ensemble);
+  if (plain) return plain;
+  return entries[0]?.ensemble?.base ?? 'paper-case1';
 }
 
 function duration(seconds) {
@@ -164,6 +181,7 @@ export function mount(main, query) {
   let jobsTimer = 0;
   let clock = 0;
   let views = {};              // analysis views of the shown job
+  let extrasKey = '';          // what the ensemble and Pareto sections were drawn from
   let stage = '';
   /** @type {api.Progress | null} the last progress of the event stream */
   let progress = null;
@@ -288,7 +306,8 @@ export function mount(main, query) {
   function clearViews() {
     for (const v of Object.values(views)) v?.destroy?.();
     views = {};
-    for (const sel of ['.progress-slot', '.parallel-slot', '.importance-slot', '.slices-slot', '.contour-slot', '.table-slot', '.best-slot']) {
+    extrasKey = '';
+    for (const sel of ['.progress-slot', '.parallel-slot', '.importance-slot', '.slices-slot', '.contour-slot', '.table-slot', '.best-slot', '.extra-slot']) {
       page.querySelector(sel).replaceChildren();
     }
   }
@@ -422,6 +441,42 @@ export function mount(main, query) {
     if (!job) return;
     renderHistory();
     renderAnalysis();
+    renderExtras();
+  }
+
+  /** The ensembles' distributions and the Pareto front of the job's result, when it has them. */
+  function renderExtras() {
+    const result = /** @type {any} */ (job?.result);
+    const ensembles = result?.ensembles || [];
+    const pareto = result?.pareto || [];
+    const key = JSON.stringify([ensembles, pareto]);
+    if (key === extrasKey) return;
+    extrasKey = key;
+    const slot = page.querySelector('.extra-slot');
+    slot.replaceChildren();
+    if (ensembles.length) {
+      const box = html('<section class="an-ensembles"><h4>Distribution over the ensemble</h4></section>');
+      for (const e of ensembles) box.appendChild(ensembleSection(e, (what, button) => runSample(e, what, button)));
+      slot.appendChild(box);
+    }
+    if (pareto.length) {
+      const terms = /** @type {any[]} */ (/** @type {any} */ (job.spec)?.objectives || []);
+      const n = pareto[0].objectives.length;
+      const names = Array.from({ length: n }, (_, i) => terms[i]?.metric ?? `objective ${i + 1}`);
+      paretoSection(slot, { points: pareto, names, onOpen: (p, i) => openPoint(p.params, `pareto point ${i + 1}`) });
+    }
+  }
+
+  /** Sample `index` of ensemble `e` (or of its held-out twin) run with the best or the defaults. */
+  async function runSample(e, { index, heldOut, which }, button) {
+    await busy(button, 'Running…', async () => {
+      try {
+        const scenario = await api.ensembleSample(job.id, e.index, index, heldOut);
+        const params = which === 'best' ? (job.best?.params ?? {}) : {};
+        const what = `${which} on ${heldOut ? 'held-out ' : ''}sample ${index} of ensemble ${e.index}`;
+        await openPoint(params, what, undefined, scenario);
+      } catch (err) { showError(err, `sample ${index}`); }
+    });
   }
 
   function scheduleRender() {
@@ -570,9 +625,9 @@ export function mount(main, query) {
     });
   }
 
-  /** Runs `params` (plus the job's fixed values) on the job's first scenario and opens the run. */
-  async function openPoint(params, what, button) {
-    const first = job.spec?.scenarios?.[0] ?? 'paper-case1';
+  /** Runs `params` (plus the job's fixed values) on `scenario` (default: the job's first) and opens the run. */
+  async function openPoint(params, what, button, scenario) {
+    const first = scenario ?? firstScenario(job.spec);
     const work = async () => {
       try {
         const run = await api.createRun({
