@@ -405,7 +405,10 @@ export class SchemaForm {
     const editors = [];
     for (let i = 0; i < s.maxItems; i++) {
       // The unit and the default are the array's (one per axis).
-      const item = { ...items, 'x-unit': items['x-unit'] ?? s['x-unit'], default: items.default ?? s.default?.[i] };
+      // "m, m, rad": one unit per axis.
+      const units = String(items['x-unit'] ?? s['x-unit'] ?? '').split(/,\s*/);
+      const unit = units.length === s.maxItems ? units[i] : units[0];
+      const item = { ...items, 'x-unit': unit || undefined, default: items.default ?? s.default?.[i] };
       const e = this.number(item, list[i], childPath(path, i), true, names ? names[i] : `[${i}]`);
       box.querySelector('.sf-vector-inputs').appendChild(e.el);
       editors.push(e);
@@ -460,14 +463,15 @@ export class SchemaForm {
     const show = (i, v) => {
       for (const key of [...this.fields.keys()]) if (key.startsWith(`${path}.`) || key.startsWith(`${path}[`)) this.fields.delete(key);
       const b = branches[i];
-      box.querySelector('.sf-branch-doc').textContent = b?.description ?? '';
+      // An object shows its own description; other alternatives (a preset name) theirs here.
+      box.querySelector('.sf-branch-doc').textContent = b && typeOf(b) !== 'object' ? b.description ?? '' : '';
       if (!b) { editor = null; slot.replaceChildren(); return; }
       editor = this.build(b, v, path, true, byKind ? `${title}: ${kindOf(b)}` : label(b, i));
       // A branch object shows its fields directly under the picker.
       if (editor.el instanceof HTMLFieldSetElement) editor.el.classList.add('sf-flat');
       slot.replaceChildren(editor.el);
     };
-    show(at, value);
+    show(at, value ?? (at >= 0 ? this.initial(branches[at]) : undefined));
     select.addEventListener('change', () => {
       const i = Number(select.value);
       const b = branches[i];
@@ -483,7 +487,7 @@ export class SchemaForm {
       } else if (b) start = this.initial(b);
       show(i, start);
     });
-    this.register(path, (m) => { box.querySelector('.sf-branch-doc').textContent = m || branches[Number(select.value)]?.description || ''; }, () => select.focus());
+    this.register(path, (m) => { box.querySelector('.sf-branch-doc').textContent = m || ''; }, () => select.focus());
     return { el: box, get: (errors) => (editor ? editor.get(errors) : undefined) };
   }
 }

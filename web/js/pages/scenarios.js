@@ -86,7 +86,7 @@ export function mount(main, query) {
       b.disabled = !name;
       b.title = name ? `open that page with ${name} picked` : 'save the scenario first: runs, comparisons and tunings take it by name';
     }
-    page.querySelector('#scen-delete').hidden = !(stored && name === stored);
+    page.querySelector('#scen-delete').hidden = !stored;
   }
 
   // ---------- the list ----------
@@ -242,12 +242,13 @@ export function mount(main, query) {
     await busy(page.querySelector('#scen-save'), 'Saving…', async () => {
       try {
         const replacing = stored && value.name === stored;
-        const s = replacing ? await api.updateScenario(stored, value) : await api.createScenario(value);
-        note.textContent = replacing ? `Saved ${s.name}.` : `Stored as ${s.name}.`;
-        stored = s.name;
-        page.querySelector('.editor-title').textContent = `Editing ${s.name}`;
-        setSaved(s.name);
-        history.replaceState(null, '', `#/scenarios?name=${encodeURIComponent(s.name)}`);
+        const answer = replacing ? await api.updateScenario(stored, value) : await api.createScenario(value);
+        const name = answer?.name ?? value.name;
+        note.textContent = replacing ? `Saved ${name}.` : `Stored as ${name}.`;
+        stored = name;
+        page.querySelector('.editor-title').textContent = `Editing ${name}`;
+        setSaved(name);
+        history.replaceState(null, '', `#/scenarios?name=${encodeURIComponent(name)}`);
         await loadList();
       } catch (e) {
         form.showServerError(e.field, e.message);
