@@ -51,6 +51,23 @@ async function colouredPixels(selector, [r, g, b], tol = 40) {
   }, { selector, r, g, b, tol });
 }
 
+test('Scenarios page: every built-in opened in the editor gives back exactly the server\'s scenario', async () => {
+  const names = (await h.api('GET', '/api/scenarios')).json.items.filter((s) => s.builtin).map((s) => s.name);
+  assert.ok(names.length >= 6, `the built-ins (${names})`);
+  for (const name of names) {
+    // A fresh document each time (a new hash alone would keep the page).
+    await page.goto('about:blank');
+    const { sent, status } = await previewAfter(() => page.goto(`${h.origin}/#/scenarios?name=${name}`));
+    assert.equal(status, 200, name);
+    const served = (await h.api('GET', `/api/scenarios/${name}`)).json;
+    // The copy's own name aside, the form loses, rounds or adds nothing.
+    assert.equal(sent.scenario.name, `${name}-copy`);
+    const { name: _a, ...edited } = sent.scenario;
+    const { name: _b, builtin: _c, modified: _d, derived_from: _e, ...expected } = served;
+    assert.deepEqual(edited, expected, name);
+  }
+});
+
 test('Scenarios page: the editor follows the schema, the preview follows the edits, save lists it, use in run runs it', async () => {
   const first = await previewAfter(() => page.goto(`${h.origin}/#/scenarios?name=calm`));
   assert.equal(first.status, 200, JSON.stringify(first.answer));

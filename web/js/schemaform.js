@@ -155,6 +155,8 @@ export class SchemaForm {
       step: s.type === 'integer' ? 1 : 'any', placeholder: s.default !== undefined ? String(s.default) : undefined,
       required, showDoc: false,
     });
+    // The exact value (numberField shows 12 digits): an unedited field must give back what it got.
+    if (typeof value === 'number') f.input.value = String(value);
     const inclusive = f.value;
     // numberField checks inclusive bounds; the schema may say exclusive, or integer.
     f.value = () => {
@@ -326,7 +328,8 @@ export class SchemaForm {
   }
 
   array(s, value, path, required, title) {
-    const list = Array.isArray(value) ? value : (required ? this.initial(s) : []);
+    const present = Array.isArray(value);
+    const list = present ? value : (required ? this.initial(s) : []);
     if (this.isRow(s)) return this.vector(s, list, path, title);
     const box = document.createElement('fieldset');
     box.className = 'sf-array';
@@ -388,7 +391,7 @@ export class SchemaForm {
           groupError.textContent = `needs ${min} to ${max} rows`;
           errors.push(path);
         } else groupError.textContent = '';
-        return out.length || required ? out : undefined;
+        return out.length || required || present ? out : undefined;
       },
     };
   }
@@ -436,9 +439,9 @@ export class SchemaForm {
       if (typeOf(b) === 'object') return isObject(v);
       return typeof v === typeOf(b);
     };
-    let at = branches.findIndex((b) => matches(b, value));
-    if (at < 0 && (value === undefined || value === null) && !required) at = -1;
-    else if (at < 0) at = 0;
+    // Absent and optional: left out (not "none", which is a value of its own).
+    let at = value === undefined && !required ? -1 : branches.findIndex((b) => matches(b, value));
+    if (at < 0 && (value !== undefined || required)) at = 0;
     const box = document.createElement('fieldset');
     box.className = 'sf-choice';
     box.dataset.path = path;
