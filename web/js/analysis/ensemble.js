@@ -9,10 +9,10 @@ import { html, scrollable } from '../ui.js';
 
 const NS = 'http://www.w3.org/2000/svg';
 const SERIES = [
-  { key: 'best', label: 'best', color: '#1f77b4' },
-  { key: 'baseline', label: 'baseline (defaults)', color: '#7f7f7f' },
-  { key: 'held_best', label: 'best, held-out', color: '#2ca02c' },
-  { key: 'held_baseline', label: 'baseline, held-out', color: '#bcbd22' },
+  { key: 'best', label: 'best', short: 'best', color: '#1f77b4' },
+  { key: 'baseline', label: 'baseline (defaults)', short: 'baseline', color: '#7f7f7f' },
+  { key: 'held_best', label: 'best, held-out', short: 'best|held-out', color: '#2ca02c' },
+  { key: 'held_baseline', label: 'baseline, held-out', short: 'baseline|held-out', color: '#bcbd22' },
 ];
 
 function el(tag, attrs = {}, text) {
@@ -75,7 +75,7 @@ function boxChart(ens, what, title) {
     g.appendChild(el('rect', { x: cx - 12, y: Math.min(y0, y1), width: 24, height: Math.max(2, Math.abs(y1 - y0)), fill: s.color, 'fill-opacity': 0.35, stroke: s.color }));
     g.appendChild(el('line', { x1: cx - 12, x2: cx + 12, y1, y2: y1, stroke: s.color, 'stroke-width': 3 }));
     const label = el('text', { x: cx, y: H - bottom + 14, 'text-anchor': 'middle', 'font-size': 9 });
-    const [first, second] = s.label.split(', ');
+    const [first, second] = s.short.split('|');
     label.appendChild(el('tspan', { x: cx, dy: 0 }, first));
     if (second) label.appendChild(el('tspan', { x: cx, dy: 11 }, second));
     g.appendChild(label);
