@@ -4,12 +4,13 @@ import * as api from './api.js';
 import * as comparePage from './pages/compare.js';
 import * as runPage from './pages/run.js';
 import * as runsPage from './pages/runs.js';
-import * as scenariosPage from './pages/scenarios.js';
 import * as tuningPage from './pages/tuning.js';
 import { clearErrors, showError } from './ui.js';
 
 // Every page: name -> module with mount(main, query).
-const PAGES = { run: runPage, compare: comparePage, runs: runsPage, tuning: tuningPage, scenarios: scenariosPage };
+// The Scenarios page (and its schema form) loads when first opened: the other
+// pages' first paint does not wait for modules it does not use.
+const PAGES = { run: runPage, compare: comparePage, runs: runsPage, tuning: tuningPage, scenarios: () => import('./pages/scenarios.js') };
 
 /** The view for an address that names no page: says so and links to the pages. */
 const notFound = {
@@ -28,13 +29,19 @@ const notFound = {
   },
 };
 let unmount = null;
+let routed = 0;
 
-function route() {
+async function route() {
+  const mine = ++routed;
   const hash = location.hash.replace(/^#\/?/, '');
   const [name, queryString] = hash.split('?');
   // An empty address opens the Run page; an unknown one the not-found view.
   const page = name === '' ? 'run' : name;
-  const view = PAGES[page] ?? notFound;
+  let view = PAGES[page] ?? notFound;
+  if (typeof view === 'function') {
+    try { view = await view(); } catch (e) { showError(e, `${page} page`); return; }
+    if (mine !== routed) return;  // another address was opened meanwhile
+  }
   if (unmount) unmount();
   unmount = null;
   // "plots drawn" marks belong to the page that made them (read by the browser test).

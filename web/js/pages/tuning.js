@@ -9,10 +9,8 @@
 import * as api from '../api.js';
 import { ParallelCoordinates } from '../analysis/parallel.js';
 import { contourPlot } from '../analysis/contour.js';
-import { ensembleSection } from '../analysis/ensemble.js';
 import { EvaluationTable } from '../analysis/evaltable.js';
 import { IMPORTANCE_METHOD, parameterImportance } from '../analysis/importance.js';
-import { paretoSection } from '../analysis/pareto.js';
 import { fillSelect, numberField, FieldSet } from '../form.js';
 import { PALETTE, TimePlot, XYPlot, fmt } from '../plots.js';
 import { busy, clearErrors, formatTime, html, scrollable, showError } from '../ui.js';
@@ -441,11 +439,11 @@ export function mount(main, query) {
     if (!job) return;
     renderHistory();
     renderAnalysis();
-    renderExtras();
+    renderExtras().catch((e) => showError(e, 'ensembles and Pareto front'));
   }
 
-  /** The ensembles' distributions and the Pareto front of the job's result, when it has them. */
-  function renderExtras() {
+  /** The ensembles' distributions and the Pareto front of the job's result, when it has them (modules loaded then). */
+  async function renderExtras() {
     const result = /** @type {any} */ (job?.result);
     const ensembles = result?.ensembles || [];
     const pareto = result?.pareto || [];
@@ -454,6 +452,9 @@ export function mount(main, query) {
     extrasKey = key;
     const slot = page.querySelector('.extra-slot');
     slot.replaceChildren();
+    if (!ensembles.length && !pareto.length) return;
+    const [{ ensembleSection }, { paretoSection }] = await Promise.all([import('../analysis/ensemble.js'), import('../analysis/pareto.js')]);
+    if (!alive || extrasKey !== key) return;
     if (ensembles.length) {
       const box = html('<section class="an-ensembles"><h4>Distribution over the ensemble</h4></section>');
       for (const e of ensembles) box.appendChild(ensembleSection(e, (what, button) => runSample(e, what, button)));
