@@ -69,6 +69,7 @@ test('Scenarios page: every built-in opened in the editor gives back exactly the
 });
 
 test('Scenarios page: the editor follows the schema, the preview follows the edits, save lists it, use in run runs it', async () => {
+  await page.goto('about:blank');
   const first = await previewAfter(() => page.goto(`${h.origin}/#/scenarios?name=calm`));
   assert.equal(first.status, 200, JSON.stringify(first.answer));
   await page.waitForSelector('.scenario-preview[data-previews] [data-plot=preview-path] canvas');
@@ -154,6 +155,7 @@ test('Scenarios page: the editor follows the schema, the preview follows the edi
 });
 
 test('Scenarios page: waypoints as editable rows, replace a stored scenario, delete it', async () => {
+  await page.goto('about:blank');
   await previewAfter(() => page.goto(`${h.origin}/#/scenarios?name=my-line`));
   await page.waitForSelector('#scen-delete:not([hidden])');
   const rows = '.schema-slot [data-path="reference.waypoints"] .sf-row';
