@@ -112,10 +112,10 @@ const ensembleBase = (e) => (typeof e.base === 'string' ? e.base : e.base?.name 
 
 /** @param {api.TuningSpec | undefined} spec */
 function scenarioNames(spec) {
-  return (spec?.scenarios || []).map((s) => {
+  const entries = /** @type {any[]} */ (spec?.scenarios || []);
+  return entries.map((s) => {
     if (typeof s === 'string') return s;
-    const e = /** @type {any} */ (s).ensemble;
-    return e ? `${ensembleBase(e)} ×${e.samples}` : s.name;
+    return s.ensemble ? `${ensembleBase(s.ensemble)} ×${s.ensemble.samples}` : s.name;
   });
 }
 
