@@ -8,6 +8,7 @@
 
 #include "db/database.h"
 #include "engine/config_error.h"
+#include "server/store/scenario_storage.h"
 
 namespace vt {
 
@@ -65,6 +66,18 @@ std::string TokenFromArgs(const Args& args) {
   return env != nullptr ? env : "";
 }
 
+ScenarioLookup CliScenarioLookup(const Args& args, std::optional<db::Database>& holder) {
+  if (!args.Declares("db")) return nullptr;
+  const std::string path = DatabasePath(args);
+  return [path, &holder](const std::string& name) -> std::optional<Scenario> {
+    if (!holder) {
+      if (!std::filesystem::exists(path)) return std::nullopt;
+      holder.emplace(path);
+    }
+    return LoadStoredScenario(*holder, name);
+  };
+}
+
 json ReadJsonFile(const std::string& path, const std::string& field) {
   std::ifstream in(path);
   if (!in) throw ConfigError(field, "cannot read file '" + path + "'");
@@ -81,11 +94,7 @@ Scenario ScenarioFromValue(const std::string& value, const std::string& field) {
   if (value.size() > 5 && value.substr(value.size() - 5) == ".json") {
     return ScenarioFromJson(ReadJsonFile(value, field), "scenario");
   }
-  try {
-    return FindScenario(value);
-  } catch (const ConfigError& e) {
-    throw ConfigError(field, e.message());
-  }
+  return ResolveScenario(value, field);
 }
 
 Scenario ScenarioFromArgs(const Args& args) {

@@ -6,6 +6,7 @@ add_executable(server_tests
   bad_requests_test.cpp
   crash_test.cpp
   scenario_preview_test.cpp
+  scenarios_test.cpp
   sse_test.cpp
   test_server.cpp test_server.h
   tunings_test.cpp)
