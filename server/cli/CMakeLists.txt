@@ -17,6 +17,7 @@ add_library(vesseltune_cli STATIC
   scenarios.cpp
   serve.cpp
   server_url.cpp server_url.h
+  scenario_sample.cpp
   simulate.cpp
   tune.cpp
   tune_progress.cpp tune_progress.h

@@ -22,3 +22,6 @@ add_test(NAME scenarios.docs_examples
          COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/scenarios_test.py $<TARGET_FILE:vesseltune>
                  ${CMAKE_SOURCE_DIR}/docs/scenarios.md)
 set_tests_properties(scenarios.docs_examples PROPERTIES TIMEOUT 300)
+add_test(NAME cli.tune_ensembles_pareto_and_objective_flags
+         COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/tune_json_test.py $<TARGET_FILE:vesseltune>)
+set_tests_properties(cli.tune_ensembles_pareto_and_objective_flags PROPERTIES TIMEOUT 900)
