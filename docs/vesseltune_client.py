@@ -54,20 +54,26 @@ ParamInputs = Dict[str, Union[float, bool]]
 
 
 class Vessel(TypedDict, total=False):
-    """Vessel (required: d11, d22, d23, d32, d33, m11, m22, m33, name)"""
+    """Vessel (required: d11, d11q, d22, d22q, d23, d32, d33, d33q, length, m11, m22, m23, m32, m33, name)"""
     name: str
     m11: float
     m22: float
     m33: float
+    m23: float
+    m32: float
     d11: float
     d22: float
     d23: float
     d32: float
     d33: float
+    d11q: float
+    d22q: float
+    d33q: float
+    length: float
 
 
 class Reference(TypedDict, total=False):
-    """Reference (required: kind, psi0, radius, rate, speed, x0, y0)"""
+    """kind and that kind's fields only (GET /api/schemas/scenario.json, $defs/reference) (required: kind)"""
     kind: "ReferenceKind"
     radius: float
     rate: float
@@ -75,6 +81,12 @@ class Reference(TypedDict, total=False):
     y0: float
     psi0: float
     speed: float
+    smoothing: float
+    leg_length: float
+    spacing: float
+    legs: int
+    waypoints: List[Dict[str, Any]]
+    table: List[Dict[str, Any]]
 ReferenceKind = str
 
 
@@ -92,14 +104,22 @@ class DisturbanceAxis(TypedDict, total=False):
 
 
 class Disturbance(TypedDict, total=False):
-    """Disturbance (required: axes)"""
+    """Disturbance (required: axes, current, gauss_markov, waves)"""
     axes: List["DisturbanceAxis"]
+    gauss_markov: Dict[str, Any]
+    waves: Dict[str, Any]
+    current: Dict[str, Any]
 
 
 class Scenario(TypedDict, total=False):
     """A scenario in full, as the server runs it (required: T, description, disturbance, eta0, h, name, nu0, reference, settle_time, tau_max, tau_min, theta, vessel)"""
     name: str
     description: str
+    modified: bool
+    derived_from: str
+    builtin: bool
+    created_at: str
+    updated_at: str
     vessel: "Vessel"
     controller_vessel: "Vessel"
     reference: "Reference"
@@ -115,12 +135,14 @@ class Scenario(TypedDict, total=False):
 
 
 class ScenarioInput(TypedDict, total=False):
-    """A scenario as input: an optional base (a built-in name, default paper-case1) and any field of Scenario to change; vessel and reference take any of their fields, disturbance a preset and/or axes."""
+    """A scenario as input: complete (no base: name, vessel, reference, tau_max, tau_min, T and h required, the rest at its default) or a patch of the built-in or stored scenario named by base. Every field with its bounds and unit: the JSON Schema at GET /api/schemas/scenario.json (docs/scenarios.md). vessel and controller_vessel may also be a built-in vessel's name."""
     base: str
     name: str
     description: str
     vessel: Dict[str, Any]
-    controller_vessel: Dict[str, Any]
+    controller_vessel: Optional[Dict[str, Any]]
+    modified: bool
+    derived_from: str
     reference: Dict[str, Any]
     disturbance: Optional[Dict[str, Any]]
     theta: "Axis3"
@@ -138,6 +160,24 @@ class DisturbanceAxisInput(TypedDict, total=False):
     constant: float
     harmonics: List[Dict[str, Any]]
 ScenarioChoice = Union[str, "ScenarioInput"]
+
+
+class ScenarioPreviewRequest(TypedDict, total=False):
+    """ScenarioPreviewRequest (required: scenario)"""
+    scenario: "ScenarioChoice"
+    overrides: "ScenarioInput"
+    points: int
+
+
+class ScenarioPreview(TypedDict, total=False):
+    """ScenarioPreview (required: T, disturbance, h, name, points, reference, t)"""
+    name: str
+    T: float
+    h: float
+    points: int
+    t: List[float]
+    reference: Dict[str, Any]
+    disturbance: Dict[str, Any]
 
 
 class ParamSpec(TypedDict, total=False):
@@ -559,12 +599,28 @@ class Client:
         return self._call("GET", f"/api/openapi.yaml", None, {})
 
     def list_scenarios(self) -> Dict[str, Any]:
-        """GET /api/scenarios: The built-in scenarios, in full"""
+        """GET /api/scenarios: The built-in scenarios, then the stored ones, in full"""
         return self._call("GET", f"/api/scenarios", None, {})
 
+    def create_scenario(self, body: "ScenarioInput") -> Scenario:
+        """POST /api/scenarios: Store a scenario under its name"""
+        return self._call("POST", f"/api/scenarios", body, {})
+
     def get_scenario(self, name: str) -> Scenario:
-        """GET /api/scenarios/{name}: One built-in scenario"""
+        """GET /api/scenarios/{name}: One built-in or stored scenario"""
         return self._call("GET", f"/api/scenarios/{name}", None, {})
+
+    def delete_scenario(self, name: str) -> None:
+        """DELETE /api/scenarios/{name}: Delete a stored scenario (runs made with it keep the scenario they ran)"""
+        return self._call("DELETE", f"/api/scenarios/{name}", None, {})
+
+    def get_scenario_schema(self) -> str:
+        """GET /api/schemas/scenario.json: The JSON Schema (draft 2020-12) of a scenario object"""
+        return self._call("GET", f"/api/schemas/scenario.json", None, {})
+
+    def preview_scenario(self, body: "ScenarioPreviewRequest") -> ScenarioPreview:
+        """POST /api/scenarios/preview: The reference path and the true disturbance of a scenario, before running it"""
+        return self._call("POST", f"/api/scenarios/preview", body, {})
 
     def list_controllers(self) -> Dict[str, Any]:
         """GET /api/controllers: The controllers with their parameter schemas"""
