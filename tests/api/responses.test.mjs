@@ -59,6 +59,11 @@ async function service() {
   await call('POST', '/api/scenarios', 409, { body: mine, headers: auth });
   await call('GET', '/api/scenarios/contract-mine', 200);
   await call('PUT', '/api/scenarios/contract-mine', 200, { body: { ...mine, T: 10 }, headers: auth });
+  // The preview of a stored scenario by name, of an object, and of bad input (422 naming the field).
+  await call('POST', '/api/scenarios/preview', 200, { body: { scenario: 'contract-mine', points: 50 }, headers: auth });
+  await call('POST', '/api/scenarios/preview', 200, { body: { scenario: { base: 'paper-case2', T: 30 } }, headers: auth });
+  await call('POST', '/api/scenarios/preview', 422, { body: { scenario: 'calm', points: 1e12 }, headers: auth });
+  await call('POST', '/api/scenarios/preview', 401, { body: { scenario: 'calm' } });
   await call('PUT', '/api/scenarios/calm', 403, { body: mine, headers: auth });
   await call('DELETE', '/api/scenarios/calm', 403, { headers: auth });
   await call('DELETE', '/api/scenarios/contract-mine', 204, { headers: auth });
