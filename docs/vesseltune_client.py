@@ -162,6 +162,24 @@ class DisturbanceAxisInput(TypedDict, total=False):
 ScenarioChoice = Union[str, "ScenarioInput"]
 
 
+class ScenarioPreviewRequest(TypedDict, total=False):
+    """ScenarioPreviewRequest (required: scenario)"""
+    scenario: "ScenarioChoice"
+    overrides: "ScenarioInput"
+    points: int
+
+
+class ScenarioPreview(TypedDict, total=False):
+    """ScenarioPreview (required: T, disturbance, h, name, points, reference, t)"""
+    name: str
+    T: float
+    h: float
+    points: int
+    t: List[float]
+    reference: Dict[str, Any]
+    disturbance: Dict[str, Any]
+
+
 class ParamSpec(TypedDict, total=False):
     """ParamSpec (required: default, doc, max, min, name, scale, tunable, unit)"""
     name: str
@@ -599,6 +617,10 @@ class Client:
     def get_scenario_schema(self) -> str:
         """GET /api/schemas/scenario.json: The JSON Schema (draft 2020-12) of a scenario object"""
         return self._call("GET", f"/api/schemas/scenario.json", None, {})
+
+    def preview_scenario(self, body: "ScenarioPreviewRequest") -> ScenarioPreview:
+        """POST /api/scenarios/preview: The reference path and the true disturbance of a scenario, before running it"""
+        return self._call("POST", f"/api/scenarios/preview", body, {})
 
     def list_controllers(self) -> Dict[str, Any]:
         """GET /api/controllers: The controllers with their parameter schemas"""

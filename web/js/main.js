@@ -1,4 +1,4 @@
-// Router (hash based: #/run, #/compare, #/runs, #/tuning, each with a query),
+// Router (hash based: #/run, #/compare, #/runs, #/tuning, #/scenarios, each with a query),
 // status line (GET /api/health every 15 s) and the token setting.
 import * as api from './api.js';
 import * as comparePage from './pages/compare.js';
@@ -7,8 +7,10 @@ import * as runsPage from './pages/runs.js';
 import * as tuningPage from './pages/tuning.js';
 import { clearErrors, showError } from './ui.js';
 
-// Other pages (a Scenarios page, ...) register here: name -> module with mount(main, query).
-const PAGES = { run: runPage, compare: comparePage, runs: runsPage, tuning: tuningPage };
+// Every page: name -> module with mount(main, query).
+// The Scenarios page (and its schema form) loads when first opened: the other
+// pages' first paint does not wait for modules it does not use.
+const PAGES = { run: runPage, compare: comparePage, runs: runsPage, tuning: tuningPage, scenarios: () => import('./pages/scenarios.js') };
 
 /** The view for an address that names no page: says so and links to the pages. */
 const notFound = {
@@ -27,13 +29,19 @@ const notFound = {
   },
 };
 let unmount = null;
+let routed = 0;
 
-function route() {
+async function route() {
+  const mine = ++routed;
   const hash = location.hash.replace(/^#\/?/, '');
   const [name, queryString] = hash.split('?');
   // An empty address opens the Run page; an unknown one the not-found view.
   const page = name === '' ? 'run' : name;
-  const view = PAGES[page] ?? notFound;
+  let view = PAGES[page] ?? notFound;
+  if (typeof view === 'function') {
+    try { view = await view(); } catch (e) { showError(e, `${page} page`); return; }
+    if (mine !== routed) return;  // another address was opened meanwhile
+  }
   if (unmount) unmount();
   unmount = null;
   // "plots drawn" marks belong to the page that made them (read by the browser test).

@@ -25,6 +25,9 @@ void HandleReplaceScenario(ApiContext& ctx, const Request& req, Response& res);
 void HandleDeleteScenario(ApiContext& ctx, const Request& req, Response& res);
 void HandleScenarioSchema(ApiContext& ctx, const Request& req, Response& res);
 
+// scenario_preview.cpp
+void HandleScenarioPreview(ApiContext& ctx, const Request& req, Response& res);
+
 // catalog.cpp
 void HandleListControllers(ApiContext& ctx, const Request& req, Response& res);
 void HandleGetController(ApiContext& ctx, const Request& req, Response& res);

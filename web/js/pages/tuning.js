@@ -107,23 +107,24 @@ export function baselineOf(job) {
   return Number.isFinite(b) ? b : undefined;
 }
 
+/** An ensemble entry's base name. @param {any} e */
+const ensembleBase = (e) => (typeof e.base === 'string' ? e.base : e.base?.name ?? 'ensemble');
+
 /** @param {api.TuningSpec | undefined} spec */
 function scenarioNames(spec) {
-  return (spec?.scenarios || []).map((s) => {
+  const entries = /** @type {any[]} */ (spec?.scenarios || []);
+  return entries.map((s) => {
     if (typeof s === 'string') return s;
-    if ('ensemble' in s) return `ensemble of ${entryScenarioName(s.ensemble.base)}`;
-    return s.name;
+    return s.ensemble ? `${ensembleBase(s.ensemble)} ×${s.ensemble.samples}` : s.name;
   });
 }
 
-/** A scenario entry's name: a built-in's name or the scenario object's. */
-function entryScenarioName(s) {
-  return typeof s === 'string' ? s : s.name;
-}
-
-/** A runnable scenario of a spec entry: an ensemble entry runs its base. */
-function runnableScenario(entry) {
-  return typeof entry !== 'string' && 'ensemble' in entry ? entry.ensemble.base : entry;
+/** The scenario a point of the job is run on: its first plain scenario, else its first ensemble's base. @param {api.TuningSpec | undefined} spec */
+function firstScenario(spec) {
+  const entries = /** @type {any[]} */ (spec?.scenarios || []);
+  const plain = entries.find((s) => typeof s === 'string' || !s.ensemble);
+  if (plain) return plain;
+  return entries[0]?.ensemble?.base ?? 'paper-case1';
 }
 
 function duration(seconds) {
@@ -178,6 +179,7 @@ export function mount(main, query) {
   let jobsTimer = 0;
   let clock = 0;
   let views = {};              // analysis views of the shown job
+  let extrasKey = '';          // what the ensemble and Pareto sections were drawn from
   let stage = '';
   /** @type {api.Progress | null} the last progress of the event stream */
   let progress = null;
@@ -302,7 +304,8 @@ export function mount(main, query) {
   function clearViews() {
     for (const v of Object.values(views)) v?.destroy?.();
     views = {};
-    for (const sel of ['.progress-slot', '.parallel-slot', '.importance-slot', '.slices-slot', '.contour-slot', '.table-slot', '.best-slot']) {
+    extrasKey = '';
+    for (const sel of ['.progress-slot', '.parallel-slot', '.importance-slot', '.slices-slot', '.contour-slot', '.table-slot', '.best-slot', '.extra-slot']) {
       page.querySelector(sel).replaceChildren();
     }
   }
@@ -436,6 +439,45 @@ export function mount(main, query) {
     if (!job) return;
     renderHistory();
     renderAnalysis();
+    renderExtras().catch((e) => showError(e, 'ensembles and Pareto front'));
+  }
+
+  /** The ensembles' distributions and the Pareto front of the job's result, when it has them (modules loaded then). */
+  async function renderExtras() {
+    const result = /** @type {any} */ (job?.result);
+    const ensembles = result?.ensembles || [];
+    const pareto = result?.pareto || [];
+    const key = JSON.stringify([ensembles, pareto]);
+    if (key === extrasKey) return;
+    extrasKey = key;
+    const slot = page.querySelector('.extra-slot');
+    slot.replaceChildren();
+    if (!ensembles.length && !pareto.length) return;
+    const [{ ensembleSection }, { paretoSection }] = await Promise.all([import('../analysis/ensemble.js'), import('../analysis/pareto.js')]);
+    if (!alive || extrasKey !== key) return;
+    if (ensembles.length) {
+      const box = html('<section class="an-ensembles"><h4>Distribution over the ensemble</h4></section>');
+      for (const e of ensembles) box.appendChild(ensembleSection(e, (what, button) => runSample(e, what, button)));
+      slot.appendChild(box);
+    }
+    if (pareto.length) {
+      const terms = /** @type {any[]} */ (/** @type {any} */ (job.spec)?.objectives || []);
+      const n = pareto[0].objectives.length;
+      const names = Array.from({ length: n }, (_, i) => terms[i]?.metric ?? `objective ${i + 1}`);
+      paretoSection(slot, { points: pareto, names, onOpen: (p, i) => openPoint(p.params, `pareto point ${i + 1}`) });
+    }
+  }
+
+  /** Sample `index` of ensemble `e` (or of its held-out twin) run with the best or the defaults. */
+  async function runSample(e, { index, heldOut, which }, button) {
+    await busy(button, 'Running…', async () => {
+      try {
+        const scenario = await api.ensembleSample(job.id, e.index, index, heldOut);
+        const params = which === 'best' ? (job.best?.params ?? {}) : {};
+        const what = `${which} on ${heldOut ? 'held-out ' : ''}sample ${index} of ensemble ${e.index}`;
+        await openPoint(params, what, undefined, scenario);
+      } catch (err) { showError(err, `sample ${index}`); }
+    });
   }
 
   function scheduleRender() {
@@ -584,9 +626,9 @@ export function mount(main, query) {
     });
   }
 
-  /** Runs `params` (plus the job's fixed values) on the job's first scenario and opens the run. */
-  async function openPoint(params, what, button) {
-    const first = runnableScenario(job.spec?.scenarios?.[0] ?? 'paper-case1');
+  /** Runs `params` (plus the job's fixed values) on `scenario` (default: the job's first) and opens the run. */
+  async function openPoint(params, what, button, scenario) {
+    const first = scenario ?? firstScenario(job.spec);
     const work = async () => {
       try {
         const run = await api.createRun({
@@ -682,7 +724,7 @@ export function mount(main, query) {
       for (const s of scenarios) {
         const label = html('<label class="check"><input type="checkbox"> <span></span></label>');
         label.querySelector('input').value = s.name;
-        label.querySelector('input').checked = s.name === 'paper-case1';
+        label.querySelector('input').checked = s.name === (query.get('scenario') || 'paper-case1');
         label.querySelector('span').textContent = s.name;
         label.title = s.description || '';
         box.appendChild(label);
