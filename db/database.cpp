@@ -53,6 +53,8 @@ Database::Database(const std::string& path, const OpenOptions& options)
   const std::string mode = EnableWal(conn_, options.busy_timeout_ms);
   if (mode != "wal") throw Error(SQLITE_ERROR, "cannot enable WAL on '" + path + "' (journal_mode is " + mode + ")");
   conn_.Exec("PRAGMA synchronous = NORMAL; PRAGMA foreign_keys = ON");
+  // A WAL that grew under a burst shrinks back to this when it restarts.
+  conn_.Exec("PRAGMA journal_size_limit = " + std::to_string(options.wal_limit_bytes));
   Migrate(conn_);
   EnsureDiskReserve(path);
 }
@@ -65,6 +67,8 @@ std::string Database::QuickCheck() { return conn_.QueryText("PRAGMA quick_check"
 struct DatabasePool::Impl {
   std::mutex mutex;
   std::unordered_map<std::thread::id, std::unique_ptr<Database>> by_thread;
+  std::unique_ptr<WriteQueue> writer;  // started by the first Write; stopped before the connections close
+  ~Impl() { writer.reset(); }
 };
 
 DatabasePool::DatabasePool(std::string path, OpenOptions options)
@@ -83,6 +87,21 @@ Database& DatabasePool::Get() {
   auto opened = std::make_unique<Database>(path_, options_);
   std::lock_guard<std::mutex> lock(impl_->mutex);
   return *impl_->by_thread.emplace(id, std::move(opened)).first->second;
+}
+
+void DatabasePool::Write(const std::function<void(Database&)>& job, size_t bytes, bool alone) {
+  WriteQueue* writer;
+  {
+    std::lock_guard<std::mutex> lock(impl_->mutex);
+    if (!impl_->writer) impl_->writer = std::make_unique<WriteQueue>(path_, options_);
+    writer = impl_->writer.get();
+  }
+  writer->Run(job, bytes, alone);
+}
+
+WriteQueueStats DatabasePool::write_stats() {
+  std::lock_guard<std::mutex> lock(impl_->mutex);
+  return impl_->writer ? impl_->writer->stats() : WriteQueueStats{};
 }
 
 std::string ResolveDatabasePath(const std::string& flag_value) {

@@ -12,6 +12,7 @@
 /// comparison) with `db::Transaction tx(database.connection()); ...;
 /// tx.Commit();` around them: the inner writes become savepoints.
 #include <cstdint>
+#include <functional>
 #include <map>
 #include <memory>
 #include <optional>
@@ -24,11 +25,12 @@
 #include "query.h"
 #include "run.h"
 #include "sqlite.h"
+#include "write_queue.h"
 
 namespace db {
 
 /// The schema version this build writes (PRAGMA user_version).
-inline constexpr int kSchemaVersion = 3;
+inline constexpr int kSchemaVersion = 4;
 /// Used when neither --db nor VESSELTUNE_DB says otherwise.
 inline constexpr const char* kDefaultPath = "./data/vesseltune.db";
 
@@ -43,6 +45,15 @@ struct OpenOptions {
   int page_size{65536};
   /// Memory-mapped reads of the first this-many bytes of the file (0: off).
   int64_t mmap_bytes{int64_t{1} << 30};
+  /// The -wal file's bound (docs/storage.md, "Concurrent writes"): the WAL is
+  /// truncated back to this when it restarts (journal_size_limit), and the
+  /// server's writer runs a TRUNCATE checkpoint after a commit that leaves it larger.
+  int64_t wal_limit_bytes{int64_t{64} << 20};
+  /// The server's writer closes a batch of queued writes once it holds this
+  /// many bytes or jobs (db/write_queue.h): the WAL holds at most
+  /// wal_limit_bytes + one batch.
+  size_t batch_bytes{size_t{16} << 20};
+  int batch_jobs{64};
 };
 
 class Database {
@@ -63,6 +74,7 @@ class Database {
   /// The series must have equal-length channels with distinct names.
   int64_t InsertRun(const NewRun& run);
   std::optional<RunRow> GetRun(int64_t id);
+  /// Rows without scenario_json (empty): a listing does not show it.
   Page<RunRow> ListRuns(const RunQuery& query);
   int64_t CountRuns(const RunFilter& filter = {});
   /// The run's series: every channel, or those named (in that order; an
@@ -141,6 +153,14 @@ class DatabasePool {
   DatabasePool(const DatabasePool&) = delete;
   DatabasePool& operator=(const DatabasePool&) = delete;
   Database& Get();
+  /// Runs a write on the pool's one writer thread (db/write_queue.h): queued in
+  /// order, committed together with the writes waiting beside it, returns once
+  /// committed and rethrows what the job threw. The job gets the writer's
+  /// connection; `bytes` is about what it writes; `alone` for a job that
+  /// opens its own transactions.
+  void Write(const std::function<void(Database&)>& job, size_t bytes = 0, bool alone = false);
+  /// The writer's counters (zero before the first Write).
+  WriteQueueStats write_stats();
   const std::string& path() const { return path_; }
 
  private:

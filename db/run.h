@@ -38,6 +38,20 @@ struct SeriesView {
   std::vector<std::span<const double>> channels;  ///< all the same length
 };
 
+/// How a channel's samples are stored (db/series_codec.h).
+enum class SeriesEncoding : int { kRawFloat64 = 0, kZstdFloat64 = 1, kZstdFloat32 = 2 };
+
+/// A series encoded for storing, channel by channel (db::EncodeSeries).
+struct EncodedSeries {
+  std::vector<SeriesEncoding> encodings;
+  std::vector<std::vector<uint8_t>> blobs;
+  size_t bytes() const {
+    size_t n = 0;
+    for (const auto& b : blobs) n += b.size();
+    return n;
+  }
+};
+
 /// A series read back: channels in stored order (or the order asked for).
 struct Series {
   std::vector<std::string> names;
@@ -60,6 +74,11 @@ struct NewRun {
   std::array<double, 3> itae{};
   double wall_ms{0.0};
   SeriesView series;
+  /// Lossless by default; kZstdFloat32 stores float32 (lossy, docs/storage.md).
+  SeriesEncoding series_encoding{SeriesEncoding::kZstdFloat64};
+  /// The series already encoded with EncodeSeries (so that a writer thread
+  /// only writes); null: encoded by InsertRun.
+  const EncodedSeries* encoded{nullptr};
 };
 
 /// One channel reduced for plotting, with its own time stamps because the

@@ -10,12 +10,17 @@
 #include "disk_reserve.h"
 #include "database.h"
 #include "decimate.h"
+#include "series_codec.h"
 
 namespace db {
 namespace {
 
 constexpr const char* kRunColumns =
     "id, created_at, label, scenario, scenario_json, controller, params_json, engine_version, status, metrics_json, "
+    "itae_x, itae_y, itae_psi, itae_sum, wall_ms, samples, channels";
+// A listing never shows the scenario spec (the largest column): not read at all.
+constexpr const char* kListColumns =
+    "id, created_at, label, scenario, '', controller, params_json, engine_version, status, metrics_json, "
     "itae_x, itae_y, itae_psi, itae_sum, wall_ms, samples, channels";
 
 // Non-finite ITAE (a diverged run) sorts after every finite one ascending;
@@ -205,13 +210,29 @@ int64_t Database::InsertRunLocked(const NewRun& run) {
     q->Run();
   }
   std::vector<uint64_t> scratch;
+  EncodedSeries encoded_here;
+  const EncodedSeries* encoded = run.encoded;
+  if (!encoded && run.series_encoding != SeriesEncoding::kRawFloat64) {
+    encoded_here = EncodeSeries(run.series, run.series_encoding);
+    encoded = &encoded_here;
+  }
+  if (encoded && encoded->blobs.size() != run.series.channels.size()) {
+    throw FieldError("series", "encoded for another number of channels");
+  }
   for (size_t c = 0; c < run.series.channels.size(); ++c) {
-    auto q = conn_.Prepare("INSERT INTO run_series (run_id, channel, name, samples, data) VALUES (?, ?, ?, ?, ?)");
+    auto q = conn_.Prepare(
+        "INSERT INTO run_series (run_id, channel, name, samples, data, encoding) VALUES (?, ?, ?, ?, ?, ?)");
     q->Bind(1, id);
     q->Bind(2, static_cast<int64_t>(c));
     q->Bind(3, run.series.names[c]);
     q->Bind(4, samples);
-    BindChannel(*q, 5, run.series.channels[c], &scratch);
+    if (encoded) {
+      q->BindBlob(5, encoded->blobs[c].data(), encoded->blobs[c].size());
+      q->Bind(6, static_cast<int64_t>(encoded->encodings[c]));
+    } else {
+      BindChannel(*q, 5, run.series.channels[c], &scratch);
+      q->Bind(6, int64_t{0});
+    }
     q->Run();
   }
   return id;
@@ -239,7 +260,7 @@ Page<RunRow> Database::ListRuns(const RunQuery& query) {
   Where where = FilterClauses(query.filter);
   std::optional<Cursor> cursor;
   if (!query.cursor.empty()) cursor = DecodeCursor(query.cursor, sort.name);
-  std::string sql = std::string("SELECT ") + kRunColumns + " FROM runs" + where.sql;
+  std::string sql = std::string("SELECT ") + kListColumns + " FROM runs" + where.sql;
   if (cursor) {
     sql += (where.sql.empty() ? " WHERE " : " AND ");
     sql += "(" + sort.column + ", id) " + (sort.descending ? "<" : ">") + " (?, ?)";

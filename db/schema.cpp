@@ -110,6 +110,12 @@ const char* const kMigrationV3 = R"sql(
 ALTER TABLE tuning_jobs ADD COLUMN owner TEXT NOT NULL DEFAULT '';
 )sql";
 
+// Version 4: how each series row is stored (db/series_codec.h). Rows written
+// before are raw float64 and keep being read as they are (encoding 0).
+const char* const kMigrationV4 = R"sql(
+ALTER TABLE run_series ADD COLUMN encoding INTEGER NOT NULL DEFAULT 0;
+)sql";
+
 }  // namespace
 
 void Migrate(Connection& c) {
@@ -128,6 +134,9 @@ void Migrate(Connection& c) {
       [[fallthrough]];
     case 2:
       c.Exec(kMigrationV3);
+      [[fallthrough]];
+    case 3:
+      c.Exec(kMigrationV4);
       [[fallthrough]];
     default:
       break;

@@ -27,6 +27,7 @@ std::vector<OptionSpec> CompareOptions() {
   specs.push_back({"csv-dir", true, false, "write each run's record to DIR/<controller>.csv"});
   specs.push_back({"db", true, false,
                    "store every run with its series and the comparison in this database (created if missing)"});
+  specs.push_back({"float32", false, false, "store the series as float32, lossy and about 4x smaller (with --db)"});
   return specs;
 }
 
@@ -73,12 +74,15 @@ int Run(const Args& args) {
 
   SimOptions options;
   options.record = args.Has("csv-dir") || args.Has("db");
+  if (args.Has("float32") && !args.Has("db")) throw ConfigError("--float32", "only applies to stored runs: add --db PATH");
   std::optional<db::Database> database;  // opened first so a bad path fails before the runs
   if (args.Has("db")) database.emplace(args.Get("db"));
   const std::vector<StudyRun> runs = RunStudy(jobs, options);
   if (args.Has("csv-dir")) WriteRunRecords(args.Get("csv-dir"), runs, "--csv-dir");
   std::optional<StoredStudy> stored;
-  if (database) stored = StoreComparison(*database, runs, "compare", {"compare"});
+  if (database) stored = StoreComparison(*database, runs, "compare", {"compare"},
+                                          args.Has("float32") ? db::SeriesEncoding::kZstdFloat32
+                                                              : db::SeriesEncoding::kZstdFloat64);
 
   bool diverged = false;
   for (const StudyRun& r : runs) diverged = diverged || r.result.metrics.diverged;

@@ -26,6 +26,7 @@ std::vector<OptionSpec> SimulateOptions() {
   specs.push_back({"db", true, false, "store the run with its series in this SQLite database (created if missing) and print its id"});
   specs.push_back({"tag", true, true, "tag of the stored run (with --db)", "none"});
   specs.push_back({"label", true, false, "label of the stored run (with --db)", "none"});
+  specs.push_back({"float32", false, false, "store the series as float32, lossy and about 4x smaller (with --db)"});
   return specs;
 }
 
@@ -45,15 +46,19 @@ int Run(const Args& args) {
   options.record_every = static_cast<int>(every);
   // The 10 MB record of a 300 s run is only worth its page faults when it is kept.
   options.record = args.Has("csv") || args.Has("db");
-  if ((args.Has("tag") || args.Has("label")) && !args.Has("db")) {
-    throw ConfigError(args.Has("tag") ? "--tag" : "--label", "only applies to a stored run: add --db PATH");
+  if ((args.Has("tag") || args.Has("label") || args.Has("float32")) && !args.Has("db")) {
+    throw ConfigError(args.Has("tag") ? "--tag" : args.Has("label") ? "--label" : "--float32",
+                      "only applies to a stored run: add --db PATH");
   }
   // Opened before the simulation so a bad path fails fast.
   std::optional<db::Database> database;
   if (args.Has("db")) database.emplace(args.Get("db"));
   const SimResult result = Simulate(scenario, *controller, options);
   std::optional<int64_t> id;
-  if (database) id = StoreSimulation(*database, scenario, config, result, args.GetAll("tag"), args.Get("label"));
+  if (database) {
+    id = StoreSimulation(*database, scenario, config, result, args.GetAll("tag"), args.Get("label"),
+                         args.Has("float32") ? db::SeriesEncoding::kZstdFloat32 : db::SeriesEncoding::kZstdFloat64);
+  }
 
   if (args.Has("csv")) {
     std::ofstream out(args.Get("csv"));

@@ -82,8 +82,22 @@ int RecordEveryFromJson(const json& j, const std::string& field) {
   return static_cast<int>(v);
 }
 
+bool SeriesFloat32FromJson(const json& j, const std::string& field) {
+  if (j.is_null()) return false;
+  if (!j.is_object()) throw ConfigError(field, std::string("must be an object, got ") + j.type_name());
+  for (const auto& [key, value] : j.items()) {
+    if (key != "series") throw ConfigError(field + "." + key, "is not a storage option (use series)");
+  }
+  if (!j.contains("series")) return false;
+  const json& s = j["series"];
+  if (s.is_string() && s.get<std::string>() == "float32") return true;
+  if (s.is_string() && s.get<std::string>() == "lossless") return false;
+  throw ConfigError(field + ".series", "must be \"lossless\" or \"float32\"");
+}
+
 RunRequest ParseRunRequest(const json& body, long max_steps) {
-  RequireKnownKeys(body, {"scenario", "controller", "params", "tau_table", "overrides", "tags", "label", "record_every"});
+  RequireKnownKeys(body, {"scenario", "controller", "params", "tau_table", "overrides", "tags", "label", "record_every",
+                          "storage"});
   RunRequest r;
   r.scenario = ScenarioFromRequest(body, max_steps);
   if (!body.contains("controller")) throw ConfigError("controller", "is required (see GET /api/controllers)");
@@ -97,6 +111,7 @@ RunRequest ParseRunRequest(const json& body, long max_steps) {
   r.tags = TagsFromJson(body.value("tags", json()), "tags");
   r.label = LabelFromJson(body.value("label", json()), "label");
   r.sim.record_every = RecordEveryFromJson(body.value("record_every", json()), "record_every");
+  r.series_float32 = SeriesFloat32FromJson(body.value("storage", json()), "storage");
   return r;
 }
 

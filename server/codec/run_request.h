@@ -19,6 +19,9 @@ struct RunRequest {
   SimOptions sim;
   std::vector<std::string> tags;
   std::string label;
+  /// "storage": {"series": "float32"}: the series stored as float32 (lossy,
+  /// docs/storage.md); default "lossless".
+  bool series_float32{false};
 };
 
 /// body.scenario (a name or an object) with body.overrides applied, validated,
@@ -31,10 +34,12 @@ std::vector<std::string> TagsFromJson(const json& j, const std::string& field);
 std::string LabelFromJson(const json& j, const std::string& field);
 /// An integer in [1, 1000000].
 int RecordEveryFromJson(const json& j, const std::string& field);
+/// body.storage: {"series": "lossless" | "float32"}; true for float32.
+bool SeriesFloat32FromJson(const json& j, const std::string& field);
 /// Unknown top-level keys are errors: a typo must not be ignored silently.
 void RequireKnownKeys(const json& body, std::initializer_list<const char*> allowed);
 
-/// {"scenario","controller","params","tau_table","overrides","tags","label","record_every"}.
+/// {"scenario","controller","params","tau_table","overrides","tags","label","record_every","storage"}.
 RunRequest ParseRunRequest(const json& body, long max_steps);
 
 }  // namespace vt

@@ -28,6 +28,7 @@ struct ServerOptions {
   std::string host{"127.0.0.1"};
   int port{8080};                     ///< 0: any free port
   std::string db_path{db::kDefaultPath};
+  db::OpenOptions db_options;         ///< busy timeout, WAL bound, write batches (db/database.h)
   std::string web_dir;                ///< empty: no dashboard
   int threads{DefaultThreads()};      ///< threads answering requests (event streams have their own)
   std::string token;                  ///< non-empty: writes need "Authorization: Bearer TOKEN"

@@ -138,7 +138,7 @@ ConnectionLimits LimitsOf(const ServerOptions& o) {
 
 ApiContext::ApiContext(ServerOptions o)
     : options(Validated(std::move(o))),
-      db(options.db_path),
+      db(options.db_path, options.db_options),
       jobs(options.job_workers, options.max_queued_jobs),
       streams(options.max_streams),
       downloads(options.max_downloads),

@@ -51,8 +51,11 @@ db::NewRun MakeNewRun(const Scenario& scenario, const ControllerConfig& config, 
 }
 
 int64_t StoreSimulation(db::Database& database, const Scenario& scenario, const ControllerConfig& config,
-                        const SimResult& result, const std::vector<std::string>& tags, const std::string& label) {
-  return database.InsertRun(MakeNewRun(scenario, config, result, tags, label));
+                        const SimResult& result, const std::vector<std::string>& tags, const std::string& label,
+                        db::SeriesEncoding encoding) {
+  db::NewRun run = MakeNewRun(scenario, config, result, tags, label);
+  run.series_encoding = encoding;
+  return database.InsertRun(run);
 }
 
 json RunToJson(const db::RunRow& run, bool include_scenario) {

@@ -23,9 +23,11 @@ db::NewRun MakeNewRun(const Scenario& scenario, const ControllerConfig& config, 
                       const std::vector<std::string>& tags = {}, const std::string& label = "");
 
 /// Stores the run with its whole record in one transaction; returns its id.
+/// `encoding`: lossless (zstd, bit-exact) by default, or float32 (lossy).
 int64_t StoreSimulation(db::Database& database, const Scenario& scenario, const ControllerConfig& config,
                         const SimResult& result, const std::vector<std::string>& tags = {},
-                        const std::string& label = "");
+                        const std::string& label = "",
+                        db::SeriesEncoding encoding = db::SeriesEncoding::kZstdFloat64);
 
 /// The run as the API and `runs show --json` present it: id, created_at (ISO),
 /// label, tags, scenario (name), controller, params, metrics, itae, itae_sum,

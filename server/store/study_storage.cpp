@@ -11,12 +11,13 @@ namespace vt {
 namespace {
 
 StoredStudy StoreTogether(db::Database& database, const std::vector<StudyRun>& runs, const std::string& label,
-                          const std::vector<std::string>& tags, const json& spec) {
+                          const std::vector<std::string>& tags, const json& spec,
+                          db::SeriesEncoding encoding = db::SeriesEncoding::kZstdFloat64) {
   StoredStudy out;
   // The simulations ran before: the write lock is held only for the writes.
   db::Transaction tx(database.connection());
   for (const StudyRun& r : runs) {
-    out.run_ids.push_back(StoreSimulation(database, r.scenario, r.config, r.result, tags, label));
+    out.run_ids.push_back(StoreSimulation(database, r.scenario, r.config, r.result, tags, label, encoding));
   }
   out.comparison_id = database.InsertComparison(label, spec.dump(), out.run_ids);
   tx.Commit();
@@ -26,8 +27,8 @@ StoredStudy StoreTogether(db::Database& database, const std::vector<StudyRun>& r
 }  // namespace
 
 StoredStudy StoreComparison(db::Database& database, const std::vector<StudyRun>& runs, const std::string& label,
-                            const std::vector<std::string>& tags) {
-  return StoreTogether(database, runs, label, tags, ComparisonSpecJson(runs));
+                            const std::vector<std::string>& tags, db::SeriesEncoding encoding) {
+  return StoreTogether(database, runs, label, tags, ComparisonSpecJson(runs), encoding);
 }
 
 StoredStudy StoreStudy(db::Database& database, const std::vector<StudyRun>& runs, const std::string& label) {

@@ -19,7 +19,8 @@ struct StoredStudy {
 /// A comparison of controllers on one scenario (`vesseltune compare --db`,
 /// POST /api/compare): its spec is ComparisonSpecJson(runs), every run tagged `tags`.
 StoredStudy StoreComparison(db::Database& database, const std::vector<StudyRun>& runs, const std::string& label,
-                            const std::vector<std::string>& tags);
+                            const std::vector<std::string>& tags,
+                            db::SeriesEncoding encoding = db::SeriesEncoding::kZstdFloat64);
 
 /// Runs on several scenarios (`vesseltune reproduce --db`): the spec lists
 /// [{"scenario", "controller"}...], every run tagged with the label.

@@ -16,3 +16,8 @@ foreach(entry http run compare tuning patch scenario query cursor)
   target_link_options(fuzz_${entry} PRIVATE -fsanitize=fuzzer)
   add_dependencies(vesseltune_fuzz fuzz_${entry})
 endforeach()
+# The stored-series decoder: a compressed channel read from a file (db only).
+add_executable(fuzz_series fuzz_series.cpp)
+target_link_libraries(fuzz_series PRIVATE vesseltune::db)
+target_link_options(fuzz_series PRIVATE -fsanitize=fuzzer)
+add_dependencies(vesseltune_fuzz fuzz_series)

@@ -10,7 +10,7 @@ import subprocess
 import sys
 import tempfile
 
-ENTRIES = ["http", "run", "compare", "tuning", "patch", "scenario", "query", "cursor"]
+ENTRIES = ["http", "run", "compare", "tuning", "patch", "scenario", "query", "cursor", "series"]
 
 
 def main():

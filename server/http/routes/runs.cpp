@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "db/errors.h"
+#include "db/series_codec.h"
 #include "engine/config_error.h"
 #include "engine/controller_registry.h"
 #include "server/http/errors.h"
@@ -51,10 +52,16 @@ void HandleCreateRun(ApiContext& ctx, const Request& req, Response& res) {
   auto controller = MakeController(run.controller);
   const SimResult result = Simulate(run.scenario, *controller, run.sim);
   ctx.metrics.CountSimulation(result.metrics.steps, result.metrics.wall_ms / 1e3);
-  db::Database& database = ctx.db.Get();
-  const int64_t id = StoreSimulation(database, run.scenario, run.controller, result, run.tags, run.label);
+  db::NewRun row = MakeNewRun(run.scenario, run.controller, result, run.tags, run.label);
+  // Compressed here, on the request's thread, so that the one writer thread
+  // (queued, batched with concurrent POSTs) only writes.
+  row.series_encoding = run.series_float32 ? db::SeriesEncoding::kZstdFloat32 : db::SeriesEncoding::kZstdFloat64;
+  const db::EncodedSeries encoded = db::EncodeSeries(row.series, row.series_encoding);
+  row.encoded = &encoded;
+  int64_t id = 0;
+  ctx.db.Write([&](db::Database& writer) { id = writer.InsertRun(row); }, encoded.bytes());
   res.set_header("Location", "/api/runs/" + std::to_string(id));
-  SendJson(res, StoredRunJson(database, id, false), 201);
+  SendJson(res, StoredRunJson(ctx.db.Get(), id, false), 201);
 }
 
 void HandleListRuns(ApiContext& ctx, const Request& req, Response& res) {
@@ -101,16 +108,19 @@ void HandleUpdateRun(ApiContext& ctx, const Request& req, Response& res) {
   // Only the tags change: everything else of a run is what it ran with.
   RequireKnownKeys(body, {"tags"});
   if (!body.contains("tags")) throw ConfigError("tags", "is required (the run's new list of tags)");
-  db::Database& database = ctx.db.Get();
-  if (!database.SetRunTags(id, TagsFromJson(body["tags"], "tags"))) {
-    throw ApiError(ErrorCode::kNotFound, "no run " + std::to_string(id));
-  }
-  SendJson(res, StoredRunJson(database, id, false));
+  const std::vector<std::string> tags = TagsFromJson(body["tags"], "tags");
+  bool found = false;
+  ctx.db.Write([&](db::Database& writer) { found = writer.SetRunTags(id, tags); });
+  if (!found) throw ApiError(ErrorCode::kNotFound, "no run " + std::to_string(id));
+  SendJson(res, StoredRunJson(ctx.db.Get(), id, false));
 }
 
 void HandleDeleteRun(ApiContext& ctx, const Request& req, Response& res) {
   const int64_t id = PathId(req, "run");
-  if (!ctx.db.Get().DeleteRun(id)) throw ApiError(ErrorCode::kNotFound, "no run " + std::to_string(id));
+  bool deleted = false;
+  // Alone: a delete on a full disk frees the reserve and tries again, in transactions of its own.
+  ctx.db.Write([&](db::Database& writer) { deleted = writer.DeleteRun(id); }, 0, /*alone=*/true);
+  if (!deleted) throw ApiError(ErrorCode::kNotFound, "no run " + std::to_string(id));
   res.status = 204;
 }
 

@@ -1,0 +1,210 @@
+#include "series_codec.h"
+
+#include <sqlite3.h>
+
+#include <algorithm>
+#include <bit>
+#include <cstring>
+
+#include "errors.h"
+
+namespace db {
+namespace {
+
+constexpr size_t kHeaderBytes = 24;
+constexpr int kZstdLevel = 1;  // level 1: the ratio of level 3 within 2 %, at a fraction of its time
+constexpr uint64_t kMaxBlockSamples = uint64_t{1} << 20;
+
+size_t Width(SeriesEncoding e) { return e == SeriesEncoding::kZstdFloat32 ? 4 : 8; }
+
+void PutU32(uint8_t* p, uint32_t v) {
+  for (int i = 0; i < 4; ++i) p[i] = static_cast<uint8_t>(v >> (8 * i));
+}
+void PutU64(uint8_t* p, uint64_t v) {
+  for (int i = 0; i < 8; ++i) p[i] = static_cast<uint8_t>(v >> (8 * i));
+}
+uint32_t GetU32(const uint8_t* p) {
+  uint32_t v = 0;
+  for (int i = 0; i < 4; ++i) v |= static_cast<uint32_t>(p[i]) << (8 * i);
+  return v;
+}
+uint64_t GetU64(const uint8_t* p) {
+  uint64_t v = 0;
+  for (int i = 0; i < 8; ++i) v |= static_cast<uint64_t>(p[i]) << (8 * i);
+  return v;
+}
+
+uint64_t StoredBits(double v, size_t width) {
+  return width == 8 ? std::bit_cast<uint64_t>(v) : std::bit_cast<uint32_t>(static_cast<float>(v));
+}
+double FromBits(uint64_t bits, size_t width) {
+  return width == 8 ? std::bit_cast<double>(bits)
+                    : static_cast<double>(std::bit_cast<float>(static_cast<uint32_t>(bits)));
+}
+
+// One compression context per thread: creating one costs more than a block.
+ZSTD_CCtx* ThreadCCtx() {
+  struct Holder {
+    ZSTD_CCtx* c = ZSTD_createCCtx();
+    ~Holder() { ZSTD_freeCCtx(c); }
+  };
+  thread_local Holder holder;
+  return holder.c;
+}
+
+}  // namespace
+
+std::vector<uint8_t> EncodeChannel(std::span<const double> values, SeriesEncoding encoding) {
+  if (encoding == SeriesEncoding::kRawFloat64) {
+    std::vector<uint8_t> out(values.size() * 8);
+    for (size_t i = 0; i < values.size(); ++i) PutU64(&out[i * 8], std::bit_cast<uint64_t>(values[i]));
+    return out;
+  }
+  const size_t width = Width(encoding);
+  const size_t n = values.size();
+  const size_t blocks = (n + kBlockSamples - 1) / kBlockSamples;
+  std::vector<uint8_t> out(kHeaderBytes + 4 * blocks);
+  std::memcpy(out.data(), "VTZ1", 4);
+  out[4] = static_cast<uint8_t>(width);
+  PutU64(&out[8], n);
+  PutU32(&out[16], kBlockSamples);
+  PutU32(&out[20], static_cast<uint32_t>(blocks));
+  std::vector<uint8_t> planes(kBlockSamples * width);
+  const size_t bound = ZSTD_compressBound(planes.size());
+  for (size_t b = 0; b < blocks; ++b) {
+    const size_t first = b * kBlockSamples, count = std::min<size_t>(kBlockSamples, n - first);
+    uint64_t prev = 0;
+    for (size_t i = 0; i < count; ++i) {
+      const uint64_t x = StoredBits(values[first + i], width);
+      const uint64_t d = x - prev;  // wrapping: exact in both directions
+      prev = x;
+      for (size_t j = 0; j < width; ++j) planes[j * count + i] = static_cast<uint8_t>(d >> (8 * j));
+    }
+    const size_t at = out.size();
+    out.resize(at + bound);
+    const size_t written = ZSTD_compressCCtx(ThreadCCtx(), out.data() + at, bound, planes.data(), count * width,
+                                             kZstdLevel);
+    if (ZSTD_isError(written)) throw Error(SQLITE_ERROR, std::string("zstd: ") + ZSTD_getErrorName(written));
+    out.resize(at + written);
+    PutU32(&out[kHeaderBytes + 4 * b], static_cast<uint32_t>(written));
+  }
+  return out;
+}
+
+EncodedSeries EncodeSeries(const SeriesView& series, SeriesEncoding encoding) {
+  EncodedSeries out;
+  for (size_t c = 0; c < series.channels.size(); ++c) {
+    const bool time = c < series.names.size() && series.names[c] == "t";
+    const SeriesEncoding e = encoding == SeriesEncoding::kZstdFloat32 && time ? SeriesEncoding::kZstdFloat64 : encoding;
+    out.encodings.push_back(e);
+    out.blobs.push_back(EncodeChannel(series.channels[c], e));
+  }
+  return out;
+}
+
+ChannelDecoder::ChannelDecoder(ReadBytes read, void* source, size_t blob_bytes, int64_t samples,
+                               SeriesEncoding encoding, std::string name)
+    : read_(read), source_(source), name_(std::move(name)), width_(Width(encoding)), dctx_(ZSTD_createDCtx()) {
+  if (!dctx_) throw Error(SQLITE_NOMEM, "zstd: out of memory");
+  if (encoding != SeriesEncoding::kZstdFloat64 && encoding != SeriesEncoding::kZstdFloat32) {
+    Corrupt("unknown encoding");
+  }
+  if (samples < 0) Corrupt("a negative sample count");
+  if (blob_bytes < kHeaderBytes) Corrupt("a blob shorter than its header");
+  uint8_t header[kHeaderBytes];
+  read_(source_, 0, std::span<uint8_t>(header, kHeaderBytes));
+  if (std::memcmp(header, "VTZ1", 4) != 0) Corrupt("no VTZ1 header");
+  if (header[4] != width_ || header[5] || header[6] || header[7]) Corrupt("a header of another value width");
+  const uint64_t n = GetU64(header + 8);
+  const uint64_t per_block = GetU32(header + 16);
+  const uint64_t blocks = GetU32(header + 20);
+  if (n != static_cast<uint64_t>(samples)) Corrupt("a header of " + std::to_string(n) + " samples");
+  if (per_block == 0 || per_block > kMaxBlockSamples) Corrupt("a bad block size");
+  if (blocks != n / per_block + (n % per_block != 0)) Corrupt("a block count that does not fit its samples");
+  if (blocks > (blob_bytes - kHeaderBytes) / 4) Corrupt("a block table longer than the blob");
+  samples_ = static_cast<size_t>(n);
+  block_samples_ = static_cast<size_t>(per_block);
+  std::vector<uint8_t> table(static_cast<size_t>(blocks) * 4);
+  read_(source_, kHeaderBytes, table);
+  const uint64_t max_block = ZSTD_compressBound(block_samples_ * width_);
+  offsets_.resize(static_cast<size_t>(blocks) + 1);
+  offsets_[0] = kHeaderBytes + table.size();
+  for (size_t b = 0; b < blocks; ++b) {
+    const uint64_t size = GetU32(&table[4 * b]);
+    if (size > max_block) Corrupt("a block larger than its samples can compress to");
+    offsets_[b + 1] = offsets_[b] + size;  // no overflow: each term is bounded, blocks < 2^32
+  }
+  if (offsets_.back() != blob_bytes) Corrupt("blocks that do not add up to the blob's size");
+}
+
+ChannelDecoder::~ChannelDecoder() { ZSTD_freeDCtx(dctx_); }
+
+void ChannelDecoder::Corrupt(const std::string& what) const {
+  throw Error(SQLITE_CORRUPT, "series channel '" + name_ + "' is damaged: " + what);
+}
+
+void ChannelDecoder::Load(size_t b) {
+  if (b == loaded_) return;
+  loaded_ = SIZE_MAX;
+  const size_t first = b * block_samples_, count = std::min(block_samples_, samples_ - first);
+  const size_t size = static_cast<size_t>(offsets_[b + 1] - offsets_[b]);
+  packed_.resize(size);
+  read_(source_, static_cast<size_t>(offsets_[b]), packed_);
+  planes_.resize(count * width_);
+  const size_t got = ZSTD_decompressDCtx(dctx_, planes_.data(), planes_.size(), packed_.data(), packed_.size());
+  if (ZSTD_isError(got)) Corrupt(std::string("zstd: ") + ZSTD_getErrorName(got));
+  if (got != planes_.size()) Corrupt("a block of " + std::to_string(got) + " bytes");
+  block_.resize(count);
+  uint64_t prev = 0;
+  for (size_t i = 0; i < count; ++i) {
+    uint64_t d = 0;
+    for (size_t j = 0; j < width_; ++j) d |= static_cast<uint64_t>(planes_[j * count + i]) << (8 * j);
+    prev += d;
+    if (width_ == 4) prev &= 0xffffffffu;
+    block_[i] = FromBits(prev, width_);
+  }
+  loaded_ = b;
+}
+
+void ChannelDecoder::Read(size_t first, std::span<double> out) {
+  if (first > samples_ || out.size() > samples_ - first) Corrupt("a read past its samples");
+  size_t done = 0;
+  while (done < out.size()) {
+    const size_t at = first + done, b = at / block_samples_, in = at % block_samples_;
+    Load(b);
+    const size_t take = std::min(out.size() - done, block_.size() - in);
+    std::copy_n(block_.begin() + static_cast<ptrdiff_t>(in), take, out.begin() + static_cast<ptrdiff_t>(done));
+    done += take;
+  }
+}
+
+namespace {
+struct Memory {
+  std::span<const uint8_t> bytes;
+};
+void ReadMemory(void* source, size_t offset, std::span<uint8_t> out) {
+  const auto& m = *static_cast<Memory*>(source);
+  if (offset > m.bytes.size() || out.size() > m.bytes.size() - offset) {
+    throw Error(SQLITE_CORRUPT, "series blob read past its end");
+  }
+  std::copy_n(m.bytes.begin() + static_cast<ptrdiff_t>(offset), out.size(), out.begin());
+}
+}  // namespace
+
+std::vector<double> DecodeChannel(std::span<const uint8_t> blob, int64_t samples, SeriesEncoding encoding) {
+  if (encoding == SeriesEncoding::kRawFloat64) {
+    if (samples < 0 || blob.size() / 8 != static_cast<uint64_t>(samples) || blob.size() % 8) {
+      throw Error(SQLITE_CORRUPT, "raw series blob of " + std::to_string(blob.size()) + " bytes");
+    }
+    std::vector<double> out(blob.size() / 8);
+    for (size_t i = 0; i < out.size(); ++i) out[i] = std::bit_cast<double>(GetU64(&blob[i * 8]));
+    return out;
+  }
+  Memory m{blob};
+  ChannelDecoder decoder(ReadMemory, &m, blob.size(), samples, encoding, "blob");
+  std::vector<double> out(decoder.samples());
+  decoder.Read(0, out);
+  return out;
+}
+
+}  // namespace db

@@ -1,0 +1,202 @@
+#include "write_queue.h"
+
+#include <sqlite3.h>
+
+#include <algorithm>
+#include <chrono>
+#include <condition_variable>
+#include <deque>
+#include <exception>
+#include <filesystem>
+#include <future>
+#include <mutex>
+#include <thread>
+#include <vector>
+
+#include "database.h"
+
+namespace db {
+namespace {
+
+struct Item {
+  std::function<void(Database&)> job;
+  size_t bytes{0};
+  bool alone{false};
+  std::promise<void> done;
+};
+
+int64_t FileSize(const std::string& path) {
+  std::error_code ec;
+  const auto n = std::filesystem::file_size(path, ec);
+  return ec ? 0 : static_cast<int64_t>(n);
+}
+
+}  // namespace
+
+struct WriteQueue::Impl {
+  std::string path;
+  OpenOptions options;
+  std::mutex mutex;
+  std::condition_variable wake;
+  std::deque<std::unique_ptr<Item>> queue;
+  bool stopping{false};
+  WriteQueueStats stats;
+  std::exception_ptr open_error;  // set when the writer's connection could not be opened
+  std::thread thread;
+
+  void Loop();
+  std::vector<std::unique_ptr<Item>> TakeBatch(std::unique_lock<std::mutex>& lock);
+  void RunBatch(Database& d, std::vector<std::unique_ptr<Item>>& batch);
+  void Checkpoint(Database& d);
+};
+
+WriteQueue::WriteQueue(std::string path, const OpenOptions& options) : impl_(std::make_unique<Impl>()) {
+  impl_->path = std::move(path);
+  impl_->options = options;
+  impl_->thread = std::thread([impl = impl_.get()] { impl->Loop(); });
+}
+
+WriteQueue::~WriteQueue() {
+  {
+    std::lock_guard<std::mutex> lock(impl_->mutex);
+    impl_->stopping = true;
+  }
+  impl_->wake.notify_all();
+  impl_->thread.join();
+}
+
+void WriteQueue::Run(std::function<void(Database&)> job, size_t bytes, bool alone) {
+  auto item = std::make_unique<Item>();
+  item->job = std::move(job);
+  item->bytes = bytes;
+  item->alone = alone;
+  std::future<void> done = item->done.get_future();
+  const auto queued = std::chrono::steady_clock::now();
+  {
+    std::lock_guard<std::mutex> lock(impl_->mutex);
+    if (impl_->open_error) std::rethrow_exception(impl_->open_error);
+    impl_->queue.push_back(std::move(item));
+  }
+  impl_->wake.notify_one();
+  done.wait();
+  const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - queued).count();
+  {
+    std::lock_guard<std::mutex> lock(impl_->mutex);
+    impl_->stats.max_wait_ms = std::max(impl_->stats.max_wait_ms, ms);
+  }
+  done.get();
+}
+
+WriteQueueStats WriteQueue::stats() const {
+  std::lock_guard<std::mutex> lock(impl_->mutex);
+  return impl_->stats;
+}
+
+std::vector<std::unique_ptr<Item>> WriteQueue::Impl::TakeBatch(std::unique_lock<std::mutex>&) {
+  std::vector<std::unique_ptr<Item>> batch;
+  size_t bytes = 0;
+  while (!queue.empty()) {
+    Item& next = *queue.front();
+    // An alone job goes by itself; a batch stops before one.
+    if (!batch.empty() && (next.alone || batch.front()->alone)) break;
+    if (!batch.empty() && bytes >= options.batch_bytes) break;
+    if (static_cast<int>(batch.size()) >= options.batch_jobs) break;
+    bytes += next.bytes;
+    batch.push_back(std::move(queue.front()));
+    queue.pop_front();
+  }
+  return batch;
+}
+
+void WriteQueue::Impl::Loop() {
+  std::unique_ptr<Database> d;
+  try {
+    d = std::make_unique<Database>(path, options);
+    // This connection checkpoints after its own commits (Checkpoint below).
+    d->connection().Exec("PRAGMA wal_autocheckpoint = 0");
+  } catch (...) {
+    std::lock_guard<std::mutex> lock(mutex);
+    open_error = std::current_exception();
+  }
+  std::unique_lock<std::mutex> lock(mutex);
+  for (;;) {
+    wake.wait(lock, [&] { return stopping || !queue.empty(); });
+    if (queue.empty()) return;  // stopping, and every queued job was done
+    std::vector<std::unique_ptr<Item>> batch = TakeBatch(lock);
+    lock.unlock();
+    if (!d) {
+      for (auto& item : batch) item->done.set_exception(open_error);
+    } else {
+      RunBatch(*d, batch);
+      Checkpoint(*d);
+    }
+    lock.lock();
+    ++stats.batches;
+    stats.jobs += static_cast<int64_t>(batch.size());
+  }
+}
+
+void WriteQueue::Impl::RunBatch(Database& d, std::vector<std::unique_ptr<Item>>& batch) {
+  Connection& c = d.connection();
+  std::vector<std::exception_ptr> errors(batch.size());
+  const auto run_alone = [&](size_t i) {
+    try {
+      if (batch[i]->alone) {
+        batch[i]->job(d);
+      } else {
+        Transaction tx(c);
+        batch[i]->job(d);
+        tx.Commit();
+      }
+      errors[i] = nullptr;
+    } catch (...) {
+      errors[i] = std::current_exception();
+    }
+  };
+  bool together = batch.size() > 1;
+  if (together) {
+    try {
+      Transaction tx(c);
+      for (size_t i = 0; i < batch.size(); ++i) {
+        try {
+          Transaction one(c);  // a SAVEPOINT: a failing job takes back only its own writes
+          batch[i]->job(d);
+          one.Commit();
+        } catch (...) {
+          errors[i] = std::current_exception();
+          // Some failures (a full disk, I/O) end the whole transaction: then
+          // the jobs before this one lost their writes too.
+          if (sqlite3_get_autocommit(c.handle()) != 0) throw;
+        }
+      }
+      tx.Commit();
+    } catch (...) {
+      together = false;  // nothing of the batch is committed: each on its own below
+    }
+  }
+  if (!together) {
+    for (size_t i = 0; i < batch.size(); ++i) run_alone(i);
+  }
+  for (size_t i = 0; i < batch.size(); ++i) {
+    if (errors[i]) batch[i]->done.set_exception(errors[i]);
+    else batch[i]->done.set_value();
+  }
+}
+
+void WriteQueue::Impl::Checkpoint(Database& d) {
+  sqlite3* h = d.connection().handle();
+  // PASSIVE copies what no reader still needs and never waits.
+  sqlite3_wal_checkpoint_v2(h, nullptr, SQLITE_CHECKPOINT_PASSIVE, nullptr, nullptr);
+  if (FileSize(path + "-wal") <= options.wal_limit_bytes) return;
+  // Over the limit: TRUNCATE empties the file when no reader holds an old
+  // snapshot; without a busy wait it is skipped (tried again after the next
+  // commit) rather than making the writer wait on a reader.
+  sqlite3_busy_timeout(h, 0);
+  const int rc = sqlite3_wal_checkpoint_v2(h, nullptr, SQLITE_CHECKPOINT_TRUNCATE, nullptr, nullptr);
+  sqlite3_busy_timeout(h, options.busy_timeout_ms);
+  std::lock_guard<std::mutex> lock(mutex);
+  if (rc == SQLITE_OK) ++stats.truncate_checkpoints;
+  else ++stats.truncate_skipped;
+}
+
+}  // namespace db
