@@ -1,6 +1,7 @@
 // Storage figures (docs/storage.md): inserting a 300 s run with its full
 // record, listing a page sorted by ITAE sum among 10,000 runs, reading a
-// decimated series, and the file size per run. Run:
+// decimated series, and the file size per run, per page size and series
+// encoding (0 raw float64, 1 zstd lossless, 2 zstd float32). Run:
 //   ./build/bench/db_bench --benchmark_min_time=2
 // The database files live in $TMPDIR (default /tmp) and are removed at exit.
 #include <benchmark/benchmark.h>
@@ -18,11 +19,11 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// A real 300 s paper-case1 run at h = 0.01 with the full record: 30,001
-// samples of every vt::Record channel.
+// A real 300 s paper-case1 run of tlc at h = 0.01 with the full record:
+// 30,001 samples of every vt::Record channel.
 struct RealRun {
   vt::Scenario scenario = vt::FindScenario("paper-case1");
-  vt::ControllerConfig config{"pid", {}, {}};
+  vt::ControllerConfig config{"tlc", {}, {}};
   vt::SimResult result;
   RealRun() {
     auto controller = vt::MakeController(config);
@@ -64,11 +65,26 @@ db::OpenOptions WithPageSize(int64_t page_size) {
   return o;
 }
 
+db::NewRun Row(const RealRun& r, int64_t encoding) {
+  db::NewRun row = vt::MakeNewRun(r.scenario, r.config, r.result, {"bench"});
+  row.series_encoding = static_cast<db::SeriesEncoding>(encoding);
+  return row;
+}
+
+// Args: page size, encoding.
+void PageSizesAndEncodings(benchmark::internal::Benchmark* b) {
+  b->ArgNames({"page_size", "encoding"});
+  for (int64_t page : {65536, 16384, 4096}) {
+    for (int64_t encoding : {0, 1, 2}) b->Args({page, encoding});
+  }
+}
+
+// The insert: encoding the series and writing it in one transaction.
 void BM_InsertFullRun(benchmark::State& state) {
   const RealRun& r = TheRun();
   TempFolder dir;
   db::Database database(dir.File("insert.db"), WithPageSize(state.range(0)));
-  const db::NewRun row = vt::MakeNewRun(r.scenario, r.config, r.result, {"bench"});
+  const db::NewRun row = Row(r, state.range(1));
   for (auto _ : state) {
     const int64_t id = database.InsertRun(row);
     state.PauseTiming();
@@ -79,11 +95,11 @@ void BM_InsertFullRun(benchmark::State& state) {
   state.counters["channels"] = static_cast<double>(row.series.channels.size());
   state.counters["MB"] = static_cast<double>(row.series.channels.size() * r.result.record.samples * 8) / 1e6;
 }
-BENCHMARK(BM_InsertFullRun)->ArgName("page_size")->Arg(65536)->Arg(4096)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_InsertFullRun)->Apply(PageSizesAndEncodings)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 void BM_BytesPerFullRun(benchmark::State& state) {
   const RealRun& r = TheRun();
-  const db::NewRun row = vt::MakeNewRun(r.scenario, r.config, r.result);
+  const db::NewRun row = Row(r, state.range(1));
   constexpr int kRuns = 5;
   double per_run = 0;
   for (auto _ : state) {
@@ -93,23 +109,39 @@ void BM_BytesPerFullRun(benchmark::State& state) {
     for (int i = 0; i < kRuns; ++i) database.InsertRun(row);
     per_run = static_cast<double>(FileBytes(database) - empty) / kRuns;
   }
+  const double raw = static_cast<double>(row.series.channels.size() * r.result.record.samples * 8);
   state.counters["bytes_per_run"] = per_run;
-  state.counters["raw_bytes"] = static_cast<double>(row.series.channels.size() * r.result.record.samples * 8);
+  state.counters["raw_bytes"] = raw;
+  state.counters["ratio_to_raw"] = raw / per_run;
+  state.counters["runs_per_10GB"] = 10e9 / per_run;
 }
-BENCHMARK(BM_BytesPerFullRun)->ArgName("page_size")->Arg(65536)->Arg(4096)->Unit(benchmark::kMillisecond)->Iterations(1);
+BENCHMARK(BM_BytesPerFullRun)->Apply(PageSizesAndEncodings)->Unit(benchmark::kMillisecond)->Iterations(1);
 
-// The decimated read of one full run alone in a file, per page size.
+// The decimated read of one full run alone in a file.
 void BM_DecimatedOneRun(benchmark::State& state) {
   const RealRun& r = TheRun();
   TempFolder dir;
   db::Database database(dir.File("one.db"), WithPageSize(state.range(0)));
-  const int64_t id = database.InsertRun(vt::MakeNewRun(r.scenario, r.config, r.result));
+  const int64_t id = database.InsertRun(Row(r, state.range(1)));
   for (auto _ : state) {
     const auto d = database.GetSeriesDecimated(id, {}, 2000);
     benchmark::DoNotOptimize(d->channels.data());
   }
 }
-BENCHMARK(BM_DecimatedOneRun)->ArgName("page_size")->Arg(65536)->Arg(4096)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_DecimatedOneRun)->Apply(PageSizesAndEncodings)->Unit(benchmark::kMillisecond);
+
+// The whole series of one full run read into memory (CSV export, the API without max_points).
+void BM_WholeSeriesOneRun(benchmark::State& state) {
+  const RealRun& r = TheRun();
+  TempFolder dir;
+  db::Database database(dir.File("whole.db"), WithPageSize(state.range(0)));
+  const int64_t id = database.InsertRun(Row(r, state.range(1)));
+  for (auto _ : state) {
+    const auto s = database.GetSeries(id);
+    benchmark::DoNotOptimize(s->channels.data());
+  }
+}
+BENCHMARK(BM_WholeSeriesOneRun)->Apply(PageSizesAndEncodings)->Unit(benchmark::kMillisecond);
 
 // 10,000 stored runs with real metadata (scenario, params and metrics JSON of
 // the real run, spread ITAE values, tags). Their series are 2 samples each so

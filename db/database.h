@@ -54,6 +54,9 @@ struct OpenOptions {
   /// wal_limit_bytes + one batch.
   size_t batch_bytes{size_t{16} << 20};
   int batch_jobs{64};
+  /// How long the writer's TRUNCATE checkpoint (WAL over its limit only) waits
+  /// for readers still reading the WAL before it is skipped.
+  int wal_truncate_wait_ms{100};
 };
 
 class Database {

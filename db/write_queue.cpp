@@ -46,7 +46,7 @@ struct WriteQueue::Impl {
 
   void Loop();
   std::vector<std::unique_ptr<Item>> TakeBatch(std::unique_lock<std::mutex>& lock);
-  void RunBatch(Database& d, std::vector<std::unique_ptr<Item>>& batch);
+  std::vector<std::exception_ptr> RunBatch(Database& d, std::vector<std::unique_ptr<Item>>& batch);
   void Checkpoint(Database& d);
 };
 
@@ -124,19 +124,22 @@ void WriteQueue::Impl::Loop() {
     if (queue.empty()) return;  // stopping, and every queued job was done
     std::vector<std::unique_ptr<Item>> batch = TakeBatch(lock);
     lock.unlock();
-    if (!d) {
-      for (auto& item : batch) item->done.set_exception(open_error);
-    } else {
-      RunBatch(*d, batch);
-      Checkpoint(*d);
+    std::vector<std::exception_ptr> errors(batch.size(), open_error);
+    if (d) {
+      errors = RunBatch(*d, batch);
+      Checkpoint(*d);  // before the callers return: what they wrote is checkpointed as far as it can be
     }
     lock.lock();
     ++stats.batches;
     stats.jobs += static_cast<int64_t>(batch.size());
+    for (size_t i = 0; i < batch.size(); ++i) {
+      if (errors[i]) batch[i]->done.set_exception(errors[i]);
+      else batch[i]->done.set_value();
+    }
   }
 }
 
-void WriteQueue::Impl::RunBatch(Database& d, std::vector<std::unique_ptr<Item>>& batch) {
+std::vector<std::exception_ptr> WriteQueue::Impl::RunBatch(Database& d, std::vector<std::unique_ptr<Item>>& batch) {
   Connection& c = d.connection();
   std::vector<std::exception_ptr> errors(batch.size());
   const auto run_alone = [&](size_t i) {
@@ -177,10 +180,7 @@ void WriteQueue::Impl::RunBatch(Database& d, std::vector<std::unique_ptr<Item>>&
   if (!together) {
     for (size_t i = 0; i < batch.size(); ++i) run_alone(i);
   }
-  for (size_t i = 0; i < batch.size(); ++i) {
-    if (errors[i]) batch[i]->done.set_exception(errors[i]);
-    else batch[i]->done.set_value();
-  }
+  return errors;
 }
 
 void WriteQueue::Impl::Checkpoint(Database& d) {
@@ -188,10 +188,11 @@ void WriteQueue::Impl::Checkpoint(Database& d) {
   // PASSIVE copies what no reader still needs and never waits.
   sqlite3_wal_checkpoint_v2(h, nullptr, SQLITE_CHECKPOINT_PASSIVE, nullptr, nullptr);
   if (FileSize(path + "-wal") <= options.wal_limit_bytes) return;
-  // Over the limit: TRUNCATE empties the file when no reader holds an old
-  // snapshot; without a busy wait it is skipped (tried again after the next
-  // commit) rather than making the writer wait on a reader.
-  sqlite3_busy_timeout(h, 0);
+  // Over the limit: TRUNCATE empties the file once the readers that still
+  // read frames of the WAL have ended (readers starting meanwhile read the
+  // database file and do not hold it up). It waits for them at most
+  // wal_truncate_wait_ms, and is otherwise skipped until the next commit.
+  sqlite3_busy_timeout(h, options.wal_truncate_wait_ms);
   const int rc = sqlite3_wal_checkpoint_v2(h, nullptr, SQLITE_CHECKPOINT_TRUNCATE, nullptr, nullptr);
   sqlite3_busy_timeout(h, options.busy_timeout_ms);
   std::lock_guard<std::mutex> lock(mutex);

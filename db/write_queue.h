@@ -14,10 +14,11 @@
 ///
 /// Checkpoint policy (docs/storage.md): the writer connection does not
 /// auto-checkpoint; after every commit it runs a PASSIVE checkpoint (never
-/// waits for anyone), and when the -wal file is still larger than
-/// wal_limit_bytes a TRUNCATE checkpoint with no busy wait (it succeeds when no
-/// reader holds an old snapshot and is skipped otherwise, so readers never
-/// block the writer). journal_size_limit truncates the file when the WAL restarts.
+/// waits for anyone); only when the -wal file is still larger than
+/// wal_limit_bytes, a TRUNCATE checkpoint that waits at most
+/// wal_truncate_wait_ms for the readers still reading the WAL (skipped, and
+/// tried after the next commit, when they last longer). journal_size_limit
+/// truncates the file when the WAL restarts.
 #include <cstddef>
 #include <cstdint>
 #include <functional>

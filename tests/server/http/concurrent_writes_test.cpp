@@ -92,9 +92,10 @@ TEST(ConcurrentWrites, SixtyFourWritersTenRunsEachNoErrorsWalBoundedIntegrityOk)
   EXPECT_EQ(stats.jobs, kWriters * kRunsEach);
   EXPECT_LT(stats.max_wait_ms, options.db_options.busy_timeout_ms) << "a write waited past the busy timeout";
   // The bound: wal_limit, plus the batch committed before the checkpoint that
-  // brings it back (closed once it holds batch_bytes, so up to one more run of
-  // about 330 kB and the b-tree pages the batch touched).
-  const int64_t bound = kWalLimit + static_cast<int64_t>(kBatchBytes) + (1 << 20);
+  // brings it back. A batch closes once it holds batch_bytes of encoded
+  // series; its pages are more (page tails, the b-tree and index pages it
+  // touches, the last run that crossed the mark): measured up to 1.6x.
+  const int64_t bound = kWalLimit + 2 * static_cast<int64_t>(kBatchBytes);
   EXPECT_LE(wal_during, bound) << "batches " << stats.batches << ", truncates " << stats.truncate_checkpoints
                                << ", skipped " << stats.truncate_skipped;
   EXPECT_LE(FileBytes(wal), bound);
