@@ -38,11 +38,13 @@ struct OpenOptions {
   int busy_timeout_ms{5000};
   /// Create missing parent folders of the file (./data/ for the default path).
   bool create_parent_dirs{true};
-  /// Page size of a new file (an existing file keeps its own). 64 KiB: a
-  /// series channel (240 kB for 300 s) spans 4 overflow pages instead of 59,
-  /// which makes inserting and reading a run 3-4x cheaper than at 4 KiB, for
-  /// ~9% more file per run and ~0.2 ms more per small write (docs/storage.md).
-  int page_size{65536};
+  /// Page size of a new file (an existing file keeps its own). 16 KiB,
+  /// measured with compressed series (docs/storage.md, "Page size"): a
+  /// float32 run takes 27 % less file than at 64 KiB (a compressed channel's
+  /// last overflow page is mostly empty), a lossless one 2 %, at the same
+  /// insert and read CPU within noise; 4 KiB saves 2-5 % more file for more
+  /// overflow pages per channel.
+  int page_size{16384};
   /// Memory-mapped reads of the first this-many bytes of the file (0: off).
   int64_t mmap_bytes{int64_t{1} << 30};
   /// The -wal file's bound (docs/storage.md, "Concurrent writes"): the WAL is

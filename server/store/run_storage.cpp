@@ -80,6 +80,52 @@ json RunToJson(const db::RunRow& run, bool include_scenario) {
   return j;
 }
 
+std::string RunToJsonText(const db::RunRow& run, bool include_scenario, const json& extra) {
+  json j = {
+      {"id", run.id},
+      {"created_at", db::FormatTimeMs(run.created_at_ms)},
+      {"label", run.label},
+      {"tags", run.tags},
+      {"scenario", run.scenario},
+      {"controller", run.controller},
+      {"itae", run.itae},
+      {"itae_sum", run.itae_sum},
+      {"engine_version", run.engine_version},
+      {"status", run.status},
+      {"wall_ms", run.wall_ms},
+      {"samples", run.samples},
+      {"channels", run.channels},
+  };
+  for (const auto& [key, value] : extra.items()) j[key] = value;
+  struct Raw {
+    const char* key;
+    const std::string* text;
+  };
+  std::vector<Raw> raw = {{"params", &run.params_json}, {"metrics", &run.metrics_json}};
+  if (include_scenario) raw.push_back({"scenario_spec", &run.scenario_json});
+  std::vector<const Raw*> spliced;
+  for (const Raw& r : raw) {
+    // accept() checks without building a tree. A placeholder goes where the
+    // text will be; invalid text (a foreign writer) becomes a string.
+    if (json::accept(*r.text)) {
+      j[r.key] = "\x01";
+      spliced.push_back(&r);
+    } else {
+      j[r.key] = *r.text;
+    }
+  }
+  std::string out = j.dump(-1, ' ', false, json::error_handler_t::replace);
+  for (const Raw* r : spliced) {
+    // "key":"\u0001" with the key's quotes unescaped occurs only as this
+    // member: inside a string value every quote is escaped.
+    const std::string marker = std::string("\"") + r->key + "\":\"\\u0001\"";
+    const size_t at = out.find(marker);
+    if (at == std::string::npos) throw std::logic_error("RunToJsonText: lost placeholder");
+    out.replace(at + marker.size() - 8, 8, *r->text);
+  }
+  return out;
+}
+
 bool ExportRunCsv(db::Database& database, int64_t run_id, std::ostream& out) {
   const std::optional<db::Series> series = database.GetSeries(run_id);
   if (!series) return false;

@@ -35,6 +35,14 @@ int64_t StoreSimulation(db::Database& database, const Scenario& scenario, const 
 /// also "scenario_spec", the full scenario object as it ran.
 json RunToJson(const db::RunRow& run, bool include_scenario = false);
 
+/// RunToJson(run, include_scenario) plus the members of `extra`, as JSON text:
+/// the stored JSON columns (params, metrics, scenario_spec) are copied in as
+/// they are when they are valid JSON, rather than parsed into a tree and
+/// printed again (that was most of the time of a listing). A column that is
+/// not valid JSON is a string, as in RunToJson. Same keys as RunToJson; the
+/// bytes are the same for columns this program wrote (compact, sorted keys).
+std::string RunToJsonText(const db::RunRow& run, bool include_scenario, const json& extra = json::object());
+
 /// Writes the stored series as CSV (csv_export.h); false when the run does not exist.
 bool ExportRunCsv(db::Database& database, int64_t run_id, std::ostream& out);
 

@@ -24,12 +24,11 @@ json RunLinks(int64_t id) {
   return {{"self", self}, {"series", self + "/series"}, {"csv", self + ".csv"}};
 }
 
-json StoredRunJson(db::Database& database, int64_t id, bool include_scenario) {
+void SendStoredRun(Response& res, db::Database& database, int64_t id, bool include_scenario, int status = 200) {
   const auto row = database.GetRun(id);
   if (!row) throw ApiError(ErrorCode::kNotFound, "no run " + std::to_string(id));
-  json body = RunToJson(*row, include_scenario);
-  body["links"] = RunLinks(id);
-  return body;
+  res.status = status;
+  res.set_content(RunToJsonText(*row, include_scenario, {{"links", RunLinks(id)}}), "application/json");
 }
 
 std::vector<std::string> ChannelList(const Request& req) {
@@ -61,24 +60,27 @@ void HandleCreateRun(ApiContext& ctx, const Request& req, Response& res) {
   int64_t id = 0;
   ctx.db.Write([&](db::Database& writer) { id = writer.InsertRun(row); }, encoded.bytes());
   res.set_header("Location", "/api/runs/" + std::to_string(id));
-  SendJson(res, StoredRunJson(ctx.db.Get(), id, false), 201);
+  SendStoredRun(res, ctx.db.Get(), id, false, 201);
 }
 
 void HandleListRuns(ApiContext& ctx, const Request& req, Response& res) {
   const db::RunQuery query = db::RunQuery::FromParams(QueryParams(req));
   const db::Page<db::RunRow> page = ctx.db.Get().ListRuns(query);
-  json items = json::array();
-  for (const db::RunRow& row : page.items) {
-    json item = RunToJson(row, false);
-    item["links"] = RunLinks(row.id);
-    items.push_back(std::move(item));
+  // Written as text: each item's stored JSON columns are copied in, not re-parsed.
+  std::string body = "{\"items\":[";
+  for (size_t i = 0; i < page.items.size(); ++i) {
+    if (i) body += ',';
+    body += RunToJsonText(page.items[i], false, {{"links", RunLinks(page.items[i].id)}});
   }
-  SendJson(res, {{"items", items}, {"next_cursor", page.next_cursor.empty() ? json() : json(page.next_cursor)}});
+  body += "],\"next_cursor\":";
+  body += page.next_cursor.empty() ? "null" : json(page.next_cursor).dump();
+  body += '}';
+  res.set_content(body, "application/json");
 }
 
 void HandleGetRun(ApiContext& ctx, const Request& req, Response& res) {
   RequireKnownParams(req, {});
-  SendJson(res, StoredRunJson(ctx.db.Get(), PathId(req, "run"), true));
+  SendStoredRun(res, ctx.db.Get(), PathId(req, "run"), true);
 }
 
 void HandleGetRunSeries(ApiContext& ctx, const Request& req, Response& res) {
@@ -112,7 +114,7 @@ void HandleUpdateRun(ApiContext& ctx, const Request& req, Response& res) {
   bool found = false;
   ctx.db.Write([&](db::Database& writer) { found = writer.SetRunTags(id, tags); });
   if (!found) throw ApiError(ErrorCode::kNotFound, "no run " + std::to_string(id));
-  SendJson(res, StoredRunJson(ctx.db.Get(), id, false));
+  SendStoredRun(res, ctx.db.Get(), id, false);
 }
 
 void HandleDeleteRun(ApiContext& ctx, const Request& req, Response& res) {
