@@ -104,8 +104,7 @@ EncodedSeries EncodeSeries(const SeriesView& series, SeriesEncoding encoding) {
 
 ChannelDecoder::ChannelDecoder(ReadBytes read, void* source, size_t blob_bytes, int64_t samples,
                                SeriesEncoding encoding, std::string name)
-    : read_(read), source_(source), name_(std::move(name)), width_(Width(encoding)), dctx_(ZSTD_createDCtx()) {
-  if (!dctx_) throw Error(SQLITE_NOMEM, "zstd: out of memory");
+    : read_(read), source_(source), name_(std::move(name)), width_(Width(encoding)) {
   if (encoding != SeriesEncoding::kZstdFloat64 && encoding != SeriesEncoding::kZstdFloat32) {
     Corrupt("unknown encoding");
   }
@@ -135,6 +134,9 @@ ChannelDecoder::ChannelDecoder(ReadBytes read, void* source, size_t blob_bytes, 
     offsets_[b + 1] = offsets_[b] + size;  // no overflow: each term is bounded, blocks < 2^32
   }
   if (offsets_.back() != blob_bytes) Corrupt("blocks that do not add up to the blob's size");
+  // Last: a throw above must not leave a context behind (no destructor runs).
+  dctx_ = ZSTD_createDCtx();
+  if (!dctx_) throw Error(SQLITE_NOMEM, "zstd: out of memory");
 }
 
 ChannelDecoder::~ChannelDecoder() { ZSTD_freeDCtx(dctx_); }

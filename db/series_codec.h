@@ -74,7 +74,7 @@ class ChannelDecoder {
   std::vector<uint8_t> planes_;    // one decompressed block
   std::vector<double> block_;      // one decoded block
   size_t loaded_{SIZE_MAX};
-  ZSTD_DCtx* dctx_;
+  ZSTD_DCtx* dctx_{nullptr};
 };
 
 /// Decodes a whole blob held in memory (tests and the fuzz target).

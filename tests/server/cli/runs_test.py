@@ -107,6 +107,27 @@ class StoredRuns(unittest.TestCase):
                     self.assertAlmostEqual(row["ratio_to_best"][key], value, places=12, msg=key)
             self.assertEqual(row["itae_ratio_to_best"], row["ratio_to_best"]["itae"])
 
+    def test_float32_stores_lossy_series_and_needs_db(self):
+        import sqlite3
+        lossless = self.simulate()["id"]
+        lossy = self.simulate("--float32")["id"]
+        p = run("compare", "--scenario", "calm", "--controllers", "pid", "--T", "5", "--db", self.db, "--float32")
+        self.assertEqual(p.returncode, 0, p.stderr)
+        con = sqlite3.connect(self.db)
+        enc = lambda rid: dict(con.execute("SELECT name, encoding FROM run_series WHERE run_id = ?", (rid,)))
+        self.assertEqual(set(enc(lossless).values()), {1})  # zstd lossless by default
+        self.assertEqual(enc(lossy)["t"], 1)  # time stays exact
+        self.assertEqual(enc(lossy)["x"], 2)
+        newest = con.execute("SELECT max(id) FROM runs").fetchone()[0]
+        self.assertEqual(enc(newest)["x"], 2)  # compare --float32
+        con.close()
+        csv = run("runs", "export", str(lossy), "--db", self.db)
+        self.assertEqual(csv.returncode, 0, csv.stderr)
+        self.assertTrue(csv.stdout.startswith("t,"))
+        p = run("simulate", "--scenario", "calm", "--controller", "pid", "--T", "5", "--float32")
+        self.assertEqual(p.returncode, 2, p.stderr)
+        self.assertIn("--float32", p.stderr)
+
     def test_text_output_names_the_stored_id(self):
         p = run("simulate", "--scenario", "calm", "--controller", "pid", "--T", "2", "--db", self.db)
         self.assertEqual(p.returncode, 0, p.stderr)

@@ -5,6 +5,7 @@ add_executable(server_tests
   api_test.cpp
   bad_requests_test.cpp
   concurrent_writes_test.cpp
+  series_storage_test.cpp
   crash_test.cpp
   sse_test.cpp
   test_server.cpp test_server.h
