@@ -859,6 +859,17 @@ components:
         tags: {$ref: "#/components/schemas/Tags"}
         label: {$ref: "#/components/schemas/Label"}
         record_every: {$ref: "#/components/schemas/RecordEvery"}
+        storage: {$ref: "#/components/schemas/RunStorage"}
+    RunStorage:
+      type: object
+      additionalProperties: false
+      description: how the run's series is stored (docs/storage.md, "Compressed series")
+      properties:
+        series:
+          type: string
+          enum: [lossless, float32]
+          default: lossless
+          description: "lossless: zstd, bit-exact; float32: each value rounded to float32 (lossy, about 4.5x smaller), t kept exact"
     RecordEvery:
       type: integer
       minimum: 1

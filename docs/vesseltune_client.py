@@ -168,6 +168,12 @@ class RunRequest(TypedDict, total=False):
     tags: "Tags"
     label: "Label"
     record_every: "RecordEvery"
+    storage: "RunStorage"
+
+
+class RunStorage(TypedDict, total=False):
+    """how the run's series is stored (docs/storage.md, "Compressed series")"""
+    series: str
 RecordEvery = int
 RunStatus = str
 

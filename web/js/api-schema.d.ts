@@ -565,6 +565,16 @@ export interface components {
             tags?: components["schemas"]["Tags"];
             label?: components["schemas"]["Label"];
             record_every?: components["schemas"]["RecordEvery"];
+            storage?: components["schemas"]["RunStorage"];
+        };
+        /** @description how the run's series is stored (docs/storage.md, "Compressed series") */
+        RunStorage: {
+            /**
+             * @description lossless: zstd, bit-exact; float32: each value rounded to float32 (lossy, about 4.5x smaller), t kept exact
+             * @default lossless
+             * @enum {string}
+             */
+            series: "lossless" | "float32";
         };
         /**
          * @description keep every k-th sample in the stored series
