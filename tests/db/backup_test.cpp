@@ -160,7 +160,7 @@ TEST(Restore, ABackupWithAnotherPageSizeRestoresIntoAWalDatabase) {
     database.InsertRun(MakeSyntheticRun(5).run);
     database.InsertRun(MakeSyntheticRun(6).run);
     ASSERT_EQ(database.connection().QueryText("PRAGMA journal_mode"), "wal");
-    ASSERT_EQ(database.connection().QueryInt("PRAGMA page_size"), 65536);
+    ASSERT_EQ(database.connection().QueryInt("PRAGMA page_size"), db::OpenOptions{}.page_size);  // not the backup's 4096
   }
   db::Restore(old_file, target);
   db::Database database(target);

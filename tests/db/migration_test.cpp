@@ -39,7 +39,8 @@ TEST(Migration, AnEmptyFileGetsTheCurrentSchemaWithWalAndForeignKeys) {
   EXPECT_EQ(database.connection().QueryText("PRAGMA journal_mode"), "wal");
   EXPECT_EQ(database.connection().QueryInt("PRAGMA synchronous"), 1);  // NORMAL
   EXPECT_EQ(database.connection().QueryInt("PRAGMA foreign_keys"), 1);
-  EXPECT_EQ(database.connection().QueryInt("PRAGMA page_size"), 65536);
+  EXPECT_EQ(database.connection().QueryInt("PRAGMA page_size"), 16384);  // chosen by measurement with compressed series (docs/storage.md)
+  EXPECT_EQ(database.connection().QueryInt("PRAGMA journal_size_limit"), db::OpenOptions{}.wal_limit_bytes);
   EXPECT_EQ(database.QuickCheck(), "ok");
 }
 
