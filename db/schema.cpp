@@ -121,6 +121,12 @@ CREATE TABLE scenarios (
 ) WITHOUT ROWID;
 )sql";
 
+// Version 5: how each series row is stored (db/series_codec.h). Rows written
+// before are raw float64 and keep being read as they are (encoding 0).
+const char* const kMigrationV5 = R"sql(
+ALTER TABLE run_series ADD COLUMN encoding INTEGER NOT NULL DEFAULT 0;
+)sql";
+
 }  // namespace
 
 void Migrate(Connection& c) {
@@ -142,6 +148,9 @@ void Migrate(Connection& c) {
       [[fallthrough]];
     case 3:
       c.Exec(kMigrationV4);
+      [[fallthrough]];
+    case 4:
+      c.Exec(kMigrationV5);
       [[fallthrough]];
     default:
       break;

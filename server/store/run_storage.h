@@ -23,15 +23,25 @@ db::NewRun MakeNewRun(const Scenario& scenario, const ControllerConfig& config, 
                       const std::vector<std::string>& tags = {}, const std::string& label = "");
 
 /// Stores the run with its whole record in one transaction; returns its id.
+/// `encoding`: lossless (zstd, bit-exact) by default, or float32 (lossy).
 int64_t StoreSimulation(db::Database& database, const Scenario& scenario, const ControllerConfig& config,
                         const SimResult& result, const std::vector<std::string>& tags = {},
-                        const std::string& label = "");
+                        const std::string& label = "",
+                        db::SeriesEncoding encoding = db::SeriesEncoding::kZstdFloat64);
 
 /// The run as the API and `runs show --json` present it: id, created_at (ISO),
 /// label, tags, scenario (name), controller, params, metrics, itae, itae_sum,
 /// engine_version, status, wall_ms, samples, channels; with include_scenario
 /// also "scenario_spec", the full scenario object as it ran.
 json RunToJson(const db::RunRow& run, bool include_scenario = false);
+
+/// RunToJson(run, include_scenario) plus the members of `extra`, as JSON text:
+/// the stored JSON columns (params, metrics, scenario_spec) are copied in as
+/// they are when they are valid JSON, rather than parsed into a tree and
+/// printed again (that was most of the time of a listing). A column that is
+/// not valid JSON is a string, as in RunToJson. Same keys as RunToJson; the
+/// bytes are the same for columns this program wrote (compact, sorted keys).
+std::string RunToJsonText(const db::RunRow& run, bool include_scenario, const json& extra = json::object());
 
 /// Writes the stored series as CSV (csv_export.h); false when the run does not exist.
 bool ExportRunCsv(db::Database& database, int64_t run_id, std::ostream& out);

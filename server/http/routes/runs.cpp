@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "db/errors.h"
+#include "db/series_codec.h"
 #include "engine/config_error.h"
 #include "engine/controller_registry.h"
 #include "server/http/errors.h"
@@ -23,12 +24,11 @@ json RunLinks(int64_t id) {
   return {{"self", self}, {"series", self + "/series"}, {"csv", self + ".csv"}};
 }
 
-json StoredRunJson(db::Database& database, int64_t id, bool include_scenario) {
+void SendStoredRun(Response& res, db::Database& database, int64_t id, bool include_scenario, int status = 200) {
   const auto row = database.GetRun(id);
   if (!row) throw ApiError(ErrorCode::kNotFound, "no run " + std::to_string(id));
-  json body = RunToJson(*row, include_scenario);
-  body["links"] = RunLinks(id);
-  return body;
+  res.status = status;
+  res.set_content(RunToJsonText(*row, include_scenario, {{"links", RunLinks(id)}}), "application/json");
 }
 
 std::vector<std::string> ChannelList(const Request& req) {
@@ -51,27 +51,36 @@ void HandleCreateRun(ApiContext& ctx, const Request& req, Response& res) {
   auto controller = MakeController(run.controller, run.scenario);
   const SimResult result = Simulate(run.scenario, *controller, run.sim);
   ctx.metrics.CountSimulation(result.metrics.steps, result.metrics.wall_ms / 1e3);
-  db::Database& database = ctx.db.Get();
-  const int64_t id = StoreSimulation(database, run.scenario, run.controller, result, run.tags, run.label);
+  db::NewRun row = MakeNewRun(run.scenario, run.controller, result, run.tags, run.label);
+  // Compressed here, on the request's thread, so that the one writer thread
+  // (queued, batched with concurrent POSTs) only writes.
+  row.series_encoding = run.series_float32 ? db::SeriesEncoding::kZstdFloat32 : db::SeriesEncoding::kZstdFloat64;
+  const db::EncodedSeries encoded = db::EncodeSeries(row.series, row.series_encoding);
+  row.encoded = &encoded;
+  int64_t id = 0;
+  ctx.db.Write([&](db::Database& writer) { id = writer.InsertRun(row); }, encoded.bytes());
   res.set_header("Location", "/api/runs/" + std::to_string(id));
-  SendJson(res, StoredRunJson(database, id, false), 201);
+  SendStoredRun(res, ctx.db.Get(), id, false, 201);
 }
 
 void HandleListRuns(ApiContext& ctx, const Request& req, Response& res) {
   const db::RunQuery query = db::RunQuery::FromParams(QueryParams(req));
   const db::Page<db::RunRow> page = ctx.db.Get().ListRuns(query);
-  json items = json::array();
-  for (const db::RunRow& row : page.items) {
-    json item = RunToJson(row, false);
-    item["links"] = RunLinks(row.id);
-    items.push_back(std::move(item));
+  // Written as text: each item's stored JSON columns are copied in, not re-parsed.
+  std::string body = "{\"items\":[";
+  for (size_t i = 0; i < page.items.size(); ++i) {
+    if (i) body += ',';
+    body += RunToJsonText(page.items[i], false, {{"links", RunLinks(page.items[i].id)}});
   }
-  SendJson(res, {{"items", items}, {"next_cursor", page.next_cursor.empty() ? json() : json(page.next_cursor)}});
+  body += "],\"next_cursor\":";
+  body += page.next_cursor.empty() ? "null" : json(page.next_cursor).dump();
+  body += '}';
+  res.set_content(body, "application/json");
 }
 
 void HandleGetRun(ApiContext& ctx, const Request& req, Response& res) {
   RequireKnownParams(req, {});
-  SendJson(res, StoredRunJson(ctx.db.Get(), PathId(req, "run"), true));
+  SendStoredRun(res, ctx.db.Get(), PathId(req, "run"), true);
 }
 
 void HandleGetRunSeries(ApiContext& ctx, const Request& req, Response& res) {
@@ -101,16 +110,19 @@ void HandleUpdateRun(ApiContext& ctx, const Request& req, Response& res) {
   // Only the tags change: everything else of a run is what it ran with.
   RequireKnownKeys(body, {"tags"});
   if (!body.contains("tags")) throw ConfigError("tags", "is required (the run's new list of tags)");
-  db::Database& database = ctx.db.Get();
-  if (!database.SetRunTags(id, TagsFromJson(body["tags"], "tags"))) {
-    throw ApiError(ErrorCode::kNotFound, "no run " + std::to_string(id));
-  }
-  SendJson(res, StoredRunJson(database, id, false));
+  const std::vector<std::string> tags = TagsFromJson(body["tags"], "tags");
+  bool found = false;
+  ctx.db.Write([&](db::Database& writer) { found = writer.SetRunTags(id, tags); });
+  if (!found) throw ApiError(ErrorCode::kNotFound, "no run " + std::to_string(id));
+  SendStoredRun(res, ctx.db.Get(), id, false);
 }
 
 void HandleDeleteRun(ApiContext& ctx, const Request& req, Response& res) {
   const int64_t id = PathId(req, "run");
-  if (!ctx.db.Get().DeleteRun(id)) throw ApiError(ErrorCode::kNotFound, "no run " + std::to_string(id));
+  bool deleted = false;
+  // Alone: a delete on a full disk frees the reserve and tries again, in transactions of its own.
+  ctx.db.Write([&](db::Database& writer) { deleted = writer.DeleteRun(id); }, 0, /*alone=*/true);
+  if (!deleted) throw ApiError(ErrorCode::kNotFound, "no run " + std::to_string(id));
   res.status = 204;
 }
 

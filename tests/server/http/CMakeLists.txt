@@ -4,6 +4,8 @@
 add_executable(server_tests
   api_test.cpp
   bad_requests_test.cpp
+  concurrent_writes_test.cpp
+  series_storage_test.cpp
   crash_test.cpp
   scenario_preview_test.cpp
   scenarios_test.cpp
