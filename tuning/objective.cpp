@@ -3,8 +3,6 @@
 #include <algorithm>
 #include <cmath>
 
-#include "engine/controller_registry.h"
-#include "engine/simulator.h"
 
 namespace vt {
 
@@ -104,19 +102,47 @@ std::vector<std::optional<EvaluationOutcome>> Objective::EvaluateBatch(const std
   return out;
 }
 
+namespace {
+
+/// The plain scenarios followed by the samples of each ensemble.
+std::vector<Scenario> WithSamples(std::vector<Scenario> scenarios, const std::vector<ScenarioEnsemble>& ensembles) {
+  for (const ScenarioEnsemble& e : ensembles) {
+    for (Scenario& s : DrawEnsemble(e)) scenarios.push_back(std::move(s));
+  }
+  return scenarios;
+}
+
+}  // namespace
+
 SimulationObjective::SimulationObjective(std::string controller, std::vector<Scenario> scenarios, ObjectiveSpec spec,
                                          int threads, std::vector<ObjectiveTerm> terms,
                                          std::vector<ScenarioEnsemble> ensembles)
-    : controller_(std::move(controller)),
-      scenarios_(std::move(scenarios)),
+    : owned_(std::make_unique<LocalEvaluator>(std::move(controller), WithSamples(scenarios, ensembles), spec, threads)),
+      evaluator_(*owned_),
+      first_(0),
+      count_(scenarios.size()),
       spec_(std::move(spec)),
       terms_(std::move(terms)),
       ensembles_(std::move(ensembles)),
-      groups_(SingleGroups(scenarios_.size())),
-      pool_(threads) {
+      groups_(SingleGroups(scenarios.size())) {
   for (const ScenarioEnsemble& e : ensembles_) {
-    groups_.push_back({scenarios_.size(), static_cast<size_t>(e.samples), &e});
-    for (Scenario& s : DrawEnsemble(e)) scenarios_.push_back(std::move(s));
+    groups_.push_back({count_, static_cast<size_t>(e.samples), &e});
+    count_ += static_cast<size_t>(e.samples);
+  }
+}
+
+SimulationObjective::SimulationObjective(TaskEvaluator& evaluator, size_t first, size_t plain, ObjectiveSpec spec,
+                                         std::vector<ObjectiveTerm> terms, std::vector<ScenarioEnsemble> ensembles)
+    : evaluator_(evaluator),
+      first_(first),
+      count_(plain),
+      spec_(std::move(spec)),
+      terms_(std::move(terms)),
+      ensembles_(std::move(ensembles)),
+      groups_(SingleGroups(plain)) {
+  for (const ScenarioEnsemble& e : ensembles_) {
+    groups_.push_back({count_, static_cast<size_t>(e.samples), &e});
+    count_ += static_cast<size_t>(e.samples);
   }
 }
 
@@ -127,37 +153,19 @@ std::optional<EvaluationOutcome> SimulationObjective::Evaluate(const ParamMap& p
 
 std::vector<std::optional<EvaluationOutcome>> SimulationObjective::EvaluateBatch(
     const std::vector<ParamMap>& candidates, bool keep_records, const std::atomic<bool>& cancel) {
-  const size_t per = scenarios_.size();
-  std::vector<EvaluationOutcome> outs(candidates.size());
-  for (EvaluationOutcome& o : outs) o.scenarios.resize(per);
-  std::vector<char> ran(candidates.size() * per, 0);
-  // Task k is (candidate k / per, scenario k % per); each writes only its own
-  // slot, so the result does not depend on which thread ran what.
-  pool_.Run(ran.size(), [&](size_t k) {
-    if (cancel.load(std::memory_order_relaxed)) return;
-    const size_t c = k / per, i = k % per;
-    ControllerConfig config;
-    config.name = controller_;
-    config.params = candidates[c];
-    // Parameters the search leaves out take the defaults derived for this scenario.
-    auto controller = MakeController(config, scenarios_[i]);
-    SimOptions options;
-    options.record = keep_records;
-    options.stop = &cancel;
-    SimResult r = Simulate(scenarios_[i], *controller, options);
-    // Cut short by the cancel: a partial run is no evaluation (the candidate counts as not run).
-    if (r.stopped) return;
-    ScenarioOutcome& s = outs[c].scenarios[i];
-    s.scenario = scenarios_[i].name;
-    s.cost = ScenarioCost(spec_, r.metrics, scenarios_[i].T);
-    s.metrics = r.metrics;
-    if (keep_records) s.record = std::move(r.record);
-    ran[k] = 1;
-  });
+  const size_t per = count_;
+  // Task k is (candidate k / per, scenario k % per).
+  std::vector<ScenarioTask> tasks(candidates.size() * per);
+  for (size_t k = 0; k < tasks.size(); ++k) tasks[k] = {&candidates[k / per], first_ + k % per};
+  std::vector<std::optional<ScenarioOutcome>> ran = evaluator_.Run(tasks, keep_records, cancel);
   std::vector<std::optional<EvaluationOutcome>> result(candidates.size());
   for (size_t c = 0; c < candidates.size(); ++c) {
-    if (std::find(ran.begin() + c * per, ran.begin() + (c + 1) * per, 0) != ran.begin() + (c + 1) * per) continue;
-    EvaluationOutcome& out = outs[c];
+    const auto begin = ran.begin() + static_cast<std::ptrdiff_t>(c * per);
+    // A scenario cut short by the cancel: the candidate counts as not run.
+    if (std::any_of(begin, begin + static_cast<std::ptrdiff_t>(per), [](const auto& s) { return !s; })) continue;
+    EvaluationOutcome out;
+    out.scenarios.reserve(per);
+    for (auto it = begin; it != begin + static_cast<std::ptrdiff_t>(per); ++it) out.scenarios.push_back(std::move(**it));
     for (const ScenarioOutcome& s : out.scenarios) out.diverged = out.diverged || s.metrics.diverged;
     out.objective = Aggregate(spec_, groups_, out.scenarios);
     if (!terms_.empty()) out.objectives = ObjectiveValues(spec_, terms_, groups_, out.scenarios);

@@ -13,7 +13,7 @@
 #include "engine/record.h"
 #include "ensemble.h"
 #include "search_space.h"
-#include "thread_pool.h"
+#include "task_evaluator.h"
 #include "tuning_spec.h"
 
 namespace vt {
@@ -21,13 +21,6 @@ namespace vt {
 /// The finite value a diverging scenario costs: kDivergencePenalty x (2 - t_div / T),
 /// so a later divergence is still better than an earlier one and NLopt never sees NaN.
 inline constexpr double kDivergencePenalty = 1e10;
-
-struct ScenarioOutcome {
-  std::string scenario;
-  Metrics metrics;
-  double cost{0.0};
-  Record record;  ///< empty unless the evaluation was asked to keep its runs
-};
 
 struct EvaluationOutcome {
   double objective{0.0};          ///< finite
@@ -82,6 +75,10 @@ class SimulationObjective final : public Objective {
   /// samples of each ensemble run after the plain scenarios, in order.
   SimulationObjective(std::string controller, std::vector<Scenario> scenarios, ObjectiveSpec spec, int threads,
                       std::vector<ObjectiveTerm> terms = {}, std::vector<ScenarioEnsemble> ensembles = {});
+  /// The same on `evaluator`, whose scenarios from `first` on are this
+  /// objective's: `plain` scenarios, then each ensemble's samples.
+  SimulationObjective(TaskEvaluator& evaluator, size_t first, size_t plain, ObjectiveSpec spec,
+                      std::vector<ObjectiveTerm> terms = {}, std::vector<ScenarioEnsemble> ensembles = {});
   std::optional<EvaluationOutcome> Evaluate(const ParamMap& params, bool keep_records,
                                             const std::atomic<bool>& cancel) override;
   std::vector<std::optional<EvaluationOutcome>> EvaluateBatch(const std::vector<ParamMap>& candidates,
@@ -89,13 +86,14 @@ class SimulationObjective final : public Objective {
                                                               const std::atomic<bool>& cancel) override;
 
  private:
-  std::string controller_;
-  std::vector<Scenario> scenarios_;
+  std::unique_ptr<TaskEvaluator> owned_;  ///< the first constructor's local threads
+  TaskEvaluator& evaluator_;
+  size_t first_{0};
+  size_t count_{0};  ///< scenarios per candidate
   ObjectiveSpec spec_;
   std::vector<ObjectiveTerm> terms_;
   std::vector<ScenarioEnsemble> ensembles_;
   std::vector<ScenarioGroup> groups_;
-  ThreadPool pool_;
 };
 
 }  // namespace vt

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <exception>
 #include <map>
+#include <memory>
 #include <nlopt.hpp>
 #include <pagmo/utils/multi_objective.hpp>
 #include <stdexcept>
@@ -513,13 +514,15 @@ TuningResult Tune(const TuningProblem& problem, Objective& objective, const Tune
 namespace {
 
 std::vector<EnsembleReport> ReportEnsembles(const TuningSpec& spec, const TuningProblem& problem,
-                                            const TuningResult& result, const std::atomic<bool>& cancel) {
+                                            const TuningResult& result, TaskEvaluator& evaluator,
+                                            const std::atomic<bool>& cancel) {
   std::vector<EnsembleReport> reports;
   if (!result.best) return reports;
   ParamMap best = problem.space.base();
   for (const auto& [k, v] : result.best->params) best[k] = v;
   size_t first = spec.scenarios.size();  // the samples follow the plain scenarios
-  for (const ScenarioEnsemble& e : spec.ensembles) {
+  for (size_t k = 0; k < spec.ensembles.size(); ++k) {
+    const ScenarioEnsemble& e = spec.ensembles[k];
     EnsembleReport r;
     r.base = e.base.name;
     r.samples = e.samples;
@@ -535,7 +538,7 @@ std::vector<EnsembleReport> ReportEnsembles(const TuningSpec& spec, const Tuning
     r.baseline = Distribute(e, r.metric, slice(result.baseline.scenarios));
     first += e.samples;
     if (result.status != TuningStatus::kCancelled) {
-      SimulationObjective held(spec.controller, {}, spec.objective, spec.threads, {}, {HeldOut(e)});
+      SimulationObjective held(evaluator, HeldOutFirst(spec, k), 0, spec.objective, {}, {HeldOut(e)});
       auto outs = held.EvaluateBatch({best, problem.space.base()}, false, cancel);
       if (outs[0] && outs[1]) {
         r.has_held_out = true;
@@ -557,11 +560,14 @@ TuningResult RunTuning(const TuningSpec& spec, const TuneControl& control) {
 TuningResult RunTuning(const ResolvedTuning& tuning, const TuneControl& control) {
   const TuningSpec& spec = tuning.spec;
   const TuningProblem& problem = tuning.problem;
-  SimulationObjective objective(spec.controller, spec.scenarios, spec.objective, spec.threads, spec.objectives,
-                                spec.ensembles);
+  std::unique_ptr<TaskEvaluator> local;
+  if (!control.evaluator)
+    local = std::make_unique<LocalEvaluator>(spec.controller, JobScenarios(spec), spec.objective, spec.threads);
+  TaskEvaluator& evaluator = control.evaluator ? *control.evaluator : *local;
+  SimulationObjective objective(evaluator, 0, spec.scenarios.size(), spec.objective, spec.objectives, spec.ensembles);
   TuningResult result = Tune(problem, objective, control);
   static const std::atomic<bool> never{false};
-  result.ensembles = ReportEnsembles(spec, problem, result, control.cancel ? *control.cancel : never);
+  result.ensembles = ReportEnsembles(spec, problem, result, evaluator, control.cancel ? *control.cancel : never);
   return result;
 }
 

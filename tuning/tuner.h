@@ -46,6 +46,7 @@
 #include "evaluation.h"
 #include "objective.h"
 #include "search_space.h"
+#include "task_evaluator.h"
 #include "tuning_spec.h"
 
 namespace vt {
@@ -92,6 +93,9 @@ struct TuneControl {
   std::vector<EvaluationRecord> prior;  ///< stored evaluations of an interrupted job, by index
   std::optional<EvaluationRecord> prior_baseline;
   double prior_seconds{0.0};  ///< wall time the earlier attempts took
+  /// RunTuning: where the tasks over JobScenarios(spec) run; nullptr: on
+  /// spec.threads threads here.
+  TaskEvaluator* evaluator{nullptr};
 };
 
 enum class TuningStatus { kDone, kCancelled };
@@ -114,8 +118,9 @@ struct TuningResult {
 /// evaluations already reported to the sink stay valid for a resume).
 TuningResult Tune(const TuningProblem& problem, Objective& objective, const TuneControl& control = {});
 
-/// SimulationObjective on spec.threads threads + Tune, then the ensemble
-/// reports (the held-out ensembles simulated unless cancelled).
+/// SimulationObjective on control.evaluator (else spec.threads threads) +
+/// Tune, then the ensemble reports (the held-out ensembles simulated on the
+/// same evaluator unless cancelled).
 TuningResult RunTuning(const ResolvedTuning& tuning, const TuneControl& control = {});
 /// ResolveTuning + the above (the tests' and benchmarks' one call).
 TuningResult RunTuning(const TuningSpec& spec, const TuneControl& control = {});

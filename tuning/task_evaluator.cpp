@@ -1,0 +1,69 @@
+#include "task_evaluator.h"
+
+#include "engine/controller_registry.h"
+#include "engine/simulator.h"
+#include "ensemble.h"
+#include "objective.h"
+
+namespace vt {
+
+std::vector<Scenario> JobScenarios(const TuningSpec& spec) {
+  std::vector<Scenario> all = spec.scenarios;
+  for (const ScenarioEnsemble& e : spec.ensembles) {
+    for (Scenario& s : DrawEnsemble(e)) all.push_back(std::move(s));
+  }
+  for (const ScenarioEnsemble& e : spec.ensembles) {
+    for (Scenario& s : DrawEnsemble(HeldOut(e))) all.push_back(std::move(s));
+  }
+  return all;
+}
+
+size_t HeldOutFirst(const TuningSpec& spec, size_t e) {
+  size_t first = spec.scenarios.size();
+  for (const ScenarioEnsemble& x : spec.ensembles) first += static_cast<size_t>(x.samples);
+  for (size_t i = 0; i < e; ++i) first += static_cast<size_t>(HeldOut(spec.ensembles[i]).samples);
+  return first;
+}
+
+std::optional<ScenarioOutcome> RunScenarioTask(const std::string& controller, const Scenario& scenario,
+                                               const ObjectiveSpec& objective, const ParamMap& params,
+                                               bool keep_records, const std::atomic<bool>* stop) {
+  ControllerConfig config;
+  config.name = controller;
+  config.params = params;
+  // Parameters the search leaves out take the defaults derived for this scenario.
+  auto made = MakeController(config, scenario);
+  SimOptions options;
+  options.record = keep_records;
+  options.stop = stop;
+  SimResult r = Simulate(scenario, *made, options);
+  // Cut short by the cancel: a partial run is no evaluation.
+  if (r.stopped) return std::nullopt;
+  ScenarioOutcome s;
+  s.scenario = scenario.name;
+  s.cost = ScenarioCost(objective, r.metrics, scenario.T);
+  s.metrics = r.metrics;
+  if (keep_records) s.record = std::move(r.record);
+  return s;
+}
+
+LocalEvaluator::LocalEvaluator(std::string controller, std::vector<Scenario> scenarios, ObjectiveSpec objective,
+                               int threads)
+    : controller_(std::move(controller)),
+      scenarios_(std::move(scenarios)),
+      objective_(std::move(objective)),
+      pool_(threads) {}
+
+std::vector<std::optional<ScenarioOutcome>> LocalEvaluator::Run(const std::vector<ScenarioTask>& tasks,
+                                                                bool keep_records, const std::atomic<bool>& cancel) {
+  std::vector<std::optional<ScenarioOutcome>> out(tasks.size());
+  // Each task writes only its own slot, so the result does not depend on which thread ran what.
+  pool_.Run(tasks.size(), [&](size_t k) {
+    if (cancel.load(std::memory_order_relaxed)) return;
+    out[k] = RunScenarioTask(controller_, scenarios_.at(tasks[k].scenario), objective_, *tasks[k].params,
+                             keep_records, &cancel);
+  });
+  return out;
+}
+
+}  // namespace vt
