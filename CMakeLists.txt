@@ -38,6 +38,19 @@ find_package(SQLite3 REQUIRED)
 find_package(NLopt REQUIRED)
 find_package(pagmo 2.18 REQUIRED)
 find_package(Threads REQUIRED)
+# Open MPI for `tune --mpi` (docs/scale.md); a build without it refuses --mpi.
+# scripts/sanitize turns it off: Open MPI's own allocations would fail the leak checks.
+option(VESSELTUNE_WITH_MPI "build tune --mpi when Open MPI is found" ON)
+set(VESSELTUNE_HAVE_MPI OFF)
+if(VESSELTUNE_WITH_MPI)
+  set(MPI_CXX_SKIP_MPICXX ON)  # the C API only, not the deprecated C++ bindings
+  find_package(MPI COMPONENTS CXX)
+  if(MPI_CXX_FOUND)
+    set(VESSELTUNE_HAVE_MPI ON)
+  else()
+    message(STATUS "Open MPI not found: tune --mpi is left out (apt-get install libopenmpi-dev openmpi-bin)")
+  endif()
+endif()
 
 include(CTest)
 

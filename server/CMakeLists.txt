@@ -9,6 +9,7 @@ add_subdirectory(store)
 add_subdirectory(jobs)
 add_subdirectory(http)
 add_subdirectory(http/routes)
+add_subdirectory(mpi)
 add_subdirectory(cli)
 
 # Everything above, for the tests and benchmarks that reach into several layers.

@@ -22,5 +22,5 @@ add_library(vesseltune_cli STATIC
   tunings.cpp
   version.cpp)
 add_library(vesseltune::cli ALIAS vesseltune_cli)
-target_link_libraries(vesseltune_cli PUBLIC vesseltune::routes vesseltune::http vesseltune::jobs vesseltune::store
+target_link_libraries(vesseltune_cli PUBLIC vesseltune::mpi vesseltune::routes vesseltune::http vesseltune::jobs vesseltune::store
                       vesseltune::study vesseltune::codec)

@@ -21,6 +21,7 @@
 #include "server/codec/tuning_json.h"
 #include "server/codec/tuning_request.h"
 #include "server/cli/tune_progress.h"
+#include "server/mpi/mpi_job.h"
 
 namespace vt {
 namespace {
@@ -49,6 +50,7 @@ std::vector<OptionSpec> TuneOptions() {
       {"fail-if-worse-than", true, false, "exit 4 when the best objective is above this value"},
       {"server", true, false, "run the job on this vesseltune server (URL) instead of here, and follow it"},
       {"token", true, false, "Bearer token for --server", "$VESSELTUNE_TOKEN"},
+      {"mpi", false, false, "under mpirun: rank 0 searches and stores, the other ranks simulate (docs/scale.md)"},
   };
 }
 
@@ -181,6 +183,12 @@ void PrintSummary(const TuningSpec& spec, const TuningResult& result, std::optio
 }
 
 int Run(const Args& args) {
+  std::optional<MpiJob> mpi;
+  if (args.Has("mpi")) {
+    if (args.Has("server")) throw ConfigError("--mpi", "not with --server: the server runs the job");
+    mpi.emplace();
+    if (!mpi->coordinator()) return mpi->Serve();  // a worker rank: simulates until rank 0 releases it
+  }
   TuneProgress progress(stderr, TuneProgress::UseBar());
   if (args.Has("server")) return RunOnServer(args, progress);
   const std::optional<double> threshold = Threshold(args);
@@ -192,6 +200,7 @@ int Run(const Args& args) {
   } else {
     PrepareNew(args, database, run, progress);
   }
+  if (mpi) run.evaluator = &mpi->Coordinate(run.tuning.spec);
   ProgressObserver observer(run.id, progress);
   run.observer = &observer;
   run.stop = &g_interrupted;  // Ctrl-C / SIGTERM: interrupted, resumable
@@ -200,6 +209,14 @@ int Run(const Args& args) {
 
   const TuningJobOutcome outcome = RunTuningJob(database.get(), run);
   const TuningResult& result = outcome.result;
+  if (outcome.status == db::JobStatus::kInterrupted && !outcome.error.empty()) {  // the MPI job lost a worker
+    progress.Finish("");
+    std::fprintf(stderr, "tune: %s; the job stopped%s\n", outcome.error.c_str(),
+                 database ? (", its evaluations are stored: resume with --resume " + std::to_string(run.id) +
+                             " --db " + DatabasePath(args)).c_str()
+                          : "");
+    return 1;
+  }
   if (outcome.status == db::JobStatus::kFailed || result.status == TuningStatus::kCancelled) {
     progress.Finish("");
     if (outcome.status == db::JobStatus::kFailed) throw std::runtime_error(outcome.error);

@@ -137,10 +137,13 @@ TuningJobOutcome RunTuningJob(db::Database* database, const TuningJobRun& run) {
   StoringSink sink(database, run);
   control.sink = &sink;
   control.cancel = run.stop;
+  control.evaluator = run.evaluator;
   if (database) database->SetJobStatus(run.id, db::JobStatus::kRunning);  // records this process as the owner
 
   try {
     out.result = RunTuning(run.tuning, control);
+  } catch (const EvaluatorLost& e) {
+    return finish(db::JobStatus::kInterrupted, e.what());  // nothing wrong with the job: resumable
   } catch (const std::exception& e) {
     return finish(db::JobStatus::kFailed, e.what());
   }

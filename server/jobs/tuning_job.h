@@ -44,6 +44,7 @@ struct TuningJobRun {
   const std::atomic<bool>* stop{nullptr};        ///< polled between evaluations
   std::function<bool()> cancelled;               ///< true once stopped: the job ends cancelled, else interrupted
   TuningJobObserver* observer{nullptr};
+  TaskEvaluator* evaluator{nullptr};             ///< where the simulations run (nullptr: the spec's threads here)
 };
 
 struct TuningJobOutcome {
@@ -61,7 +62,8 @@ int64_t CreateTuningJob(db::Database& database, const TuningSpec& spec, const st
 db::JobRow ClaimTuningJobForResume(db::Database& database, int64_t job_id);
 
 /// Runs the job on this thread to its end: done, cancelled, interrupted or
-/// failed (the tuner's error in `error`), each recorded. Without a database
+/// failed (the tuner's error in `error`), each recorded. An EvaluatorLost
+/// (a lost MPI worker) ends it interrupted, with the reason in `error`. Without a database
 /// (`vesseltune tune` without --db) it runs and reports the same, storing nothing.
 TuningJobOutcome RunTuningJob(db::Database* database, const TuningJobRun& run);
 

@@ -1,0 +1,261 @@
+#include "server/mpi/mpi_job.h"
+
+#include <mpi.h>
+
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <iostream>
+#include <string>
+#include <thread>
+
+#include "engine/config_error.h"
+#include "server/codec/tuning_json.h"
+#include "server/mpi/wire.h"
+
+namespace vt {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+enum Tag : int { kTagTask = 1, kTagAnswer = 2, kTagStop = 3 };
+
+void Check(int rc, const char* call) {
+  if (rc == MPI_SUCCESS) return;
+  char text[MPI_MAX_ERROR_STRING];
+  int length = 0;
+  MPI_Error_string(rc, text, &length);
+  throw EvaluatorLost(std::string("MPI: ") + call + " failed: " + std::string(text, static_cast<size_t>(length)));
+}
+
+double TimeoutSeconds() {
+  const char* v = std::getenv("VESSELTUNE_MPI_TIMEOUT");
+  const double s = v ? std::atof(v) : 0.0;
+  return s > 0.0 ? s : 600.0;
+}
+
+/// Waits for a message matching (source, tag) without spinning: a few quick
+/// probes for an answer that is about to come, then short sleeps. `give_up`
+/// is asked between probes; true ends the wait with false.
+template <class GiveUp>
+bool Await(int source, int tag, MPI_Status& status, GiveUp give_up) {
+  for (int round = 0;; ++round) {
+    int found = 0;
+    Check(MPI_Iprobe(source, tag, MPI_COMM_WORLD, &found, &status), "MPI_Iprobe");
+    if (found) return true;
+    if (give_up()) return false;
+    if (round > 64) std::this_thread::sleep_for(std::chrono::microseconds(round > 4096 ? 1000 : 50));
+  }
+}
+
+std::vector<unsigned char> Receive(const MPI_Status& probed) {
+  int count = 0;
+  Check(MPI_Get_count(&probed, MPI_BYTE, &count), "MPI_Get_count");
+  std::vector<unsigned char> bytes(static_cast<size_t>(count));
+  Check(MPI_Recv(bytes.data(), count, MPI_BYTE, probed.MPI_SOURCE, probed.MPI_TAG, MPI_COMM_WORLD,
+                 MPI_STATUS_IGNORE),
+        "MPI_Recv");
+  return bytes;
+}
+
+/// Rank 0's side: the work queue.
+class Coordinator final : public TaskEvaluator {
+ public:
+  Coordinator(int size, std::vector<std::string> names)
+      : names_(std::move(names)), workers_(static_cast<size_t>(size)), timeout_(TimeoutSeconds()) {}
+
+  std::vector<std::optional<ScenarioOutcome>> Run(const std::vector<ScenarioTask>& tasks, bool keep_records,
+                                                  const std::atomic<bool>& cancel) override {
+    if (lost_) throw EvaluatorLost(lost_message_);
+    std::vector<std::optional<ScenarioOutcome>> out(tasks.size());
+    std::vector<std::string> errors(tasks.size());
+    const uint64_t base = next_id_;
+    next_id_ += tasks.size();
+    size_t next = 0, answered = 0;
+    const auto send = [&](int worker) {
+      const ScenarioTask& t = tasks[next];
+      const std::vector<unsigned char> bytes = EncodeTask({base + next, t.scenario, keep_records, *t.params});
+      ++next;
+      // Small enough for MPI's eager protocol: returns once the bytes are handed over.
+      Check(MPI_Send(bytes.data(), static_cast<int>(bytes.size()), MPI_BYTE, worker, kTagTask, MPI_COMM_WORLD),
+            "MPI_Send");
+      if (workers_[worker].in_flight++ == 0) workers_[worker].since = Clock::now();
+    };
+    try {
+      for (int round = 0; round < kTasksInFlight; ++round) {
+        for (int w = 1; w < static_cast<int>(workers_.size()) && next < tasks.size(); ++w) {
+          if (workers_[w].in_flight < kTasksInFlight && !cancel.load()) send(w);
+        }
+      }
+      while (answered < next) {
+        MPI_Status status;
+        if (!Await(MPI_ANY_SOURCE, kTagAnswer, status, [&] { return cancel.load() || Overdue(); })) {
+          // Cancelled: the tasks still out are abandoned (their answers, if
+          // any come, are dropped by id); the job is ending.
+          if (!cancel.load()) throw Lost();
+          break;
+        }
+        const int w = status.MPI_SOURCE;
+        WireAnswer a = DecodeAnswer(Receive(status));
+        Worker& worker = workers_[w];
+        --worker.in_flight;
+        worker.since = Clock::now();
+        if (a.id < base || a.id >= base + next) continue;  // a batch abandoned earlier
+        const size_t k = a.id - base;
+        ++answered;
+        if (a.status == WireAnswer::Status::kError) {
+          errors[k] = a.error.empty() ? "task failed" : a.error;
+        } else {
+          a.outcome.scenario = names_.at(tasks[k].scenario);
+          out[k] = std::move(a.outcome);
+        }
+        if (next < tasks.size() && !cancel.load()) send(w);
+      }
+    } catch (const EvaluatorLost& e) {
+      lost_ = true;
+      lost_message_ = e.what();
+      throw;
+    } catch (const WireError& e) {
+      lost_ = true;
+      lost_message_ = std::string("MPI: a worker's answer is malformed (") + e.what() + ")";
+      throw EvaluatorLost(lost_message_);
+    }
+    for (const std::string& e : errors) {
+      if (!e.empty()) throw std::runtime_error(e);  // the first by index, as the local threads rethrow
+    }
+    return out;
+  }
+
+  bool lost() const { return lost_; }
+  size_t workers() const { return workers_.size() - 1; }
+
+ private:
+  struct Worker {
+    int in_flight{0};
+    Clock::time_point since{};  ///< last answer, or the send that made it busy
+  };
+
+  bool Overdue() {
+    // Asked between probes; the clock is read only every few hundred of them.
+    if (++probes_ % 256 != 0) return false;
+    const auto now = Clock::now();
+    for (size_t w = 1; w < workers_.size(); ++w) {
+      if (workers_[w].in_flight > 0 && std::chrono::duration<double>(now - workers_[w].since).count() > timeout_) {
+        overdue_ = static_cast<int>(w);
+        return true;
+      }
+    }
+    return false;
+  }
+
+  EvaluatorLost Lost() const {
+    return EvaluatorLost("MPI: worker rank " + std::to_string(overdue_) + " has not answered for " +
+                         std::to_string(static_cast<long>(timeout_)) + " s (VESSELTUNE_MPI_TIMEOUT)");
+  }
+
+  std::vector<std::string> names_;  ///< JobScenarios' names, by index
+  std::vector<Worker> workers_;     ///< by rank; 0 is this one
+  double timeout_;
+  uint64_t next_id_{0};
+  unsigned long probes_{0};
+  int overdue_{0};
+  bool lost_{false};
+  std::string lost_message_;
+};
+
+}  // namespace
+
+struct MpiJob::State {
+  int rank{0}, size{1};
+  bool spec_sent{false};
+  std::unique_ptr<Coordinator> coordinator;
+};
+
+MpiJob::MpiJob() : state_(std::make_unique<State>()) {
+  int initialized = 0;
+  MPI_Initialized(&initialized);
+  if (!initialized) MPI_Init(nullptr, nullptr);
+  MPI_Comm_set_errhandler(MPI_COMM_WORLD, MPI_ERRORS_RETURN);
+  MPI_Comm_rank(MPI_COMM_WORLD, &state_->rank);
+  MPI_Comm_size(MPI_COMM_WORLD, &state_->size);
+  if (state_->size < 2) {
+    MPI_Finalize();
+    throw ConfigError("--mpi", "needs at least 2 ranks (mpirun -np N with N >= 2): rank 0 searches, the others simulate");
+  }
+}
+
+MpiJob::~MpiJob() {
+  if (state_->rank == 0) {
+    if (!state_->spec_sent) {
+      unsigned long long none = 0;  // the job never started: the workers leave
+      MPI_Bcast(&none, 1, MPI_UNSIGNED_LONG_LONG, 0, MPI_COMM_WORLD);
+    } else if (state_->coordinator && state_->coordinator->lost()) {
+      std::fflush(nullptr);
+      std::cout.flush();
+      MPI_Abort(MPI_COMM_WORLD, 1);  // a worker is gone or hung: finalizing would wait for it
+    } else {
+      for (int w = 1; w < state_->size; ++w) MPI_Send(nullptr, 0, MPI_BYTE, w, kTagStop, MPI_COMM_WORLD);
+    }
+  }
+  MPI_Finalize();
+}
+
+bool MpiJob::coordinator() const { return state_->rank == 0; }
+
+TaskEvaluator& MpiJob::Coordinate(const TuningSpec& spec) {
+  const std::string text = TuningSpecToJson(spec).dump();
+  unsigned long long length = text.size();
+  Check(MPI_Bcast(&length, 1, MPI_UNSIGNED_LONG_LONG, 0, MPI_COMM_WORLD), "MPI_Bcast");
+  state_->spec_sent = true;
+  Check(MPI_Bcast(const_cast<char*>(text.data()), static_cast<int>(length), MPI_CHAR, 0, MPI_COMM_WORLD),
+        "MPI_Bcast");
+  std::vector<std::string> names;
+  for (const Scenario& s : JobScenarios(spec)) names.push_back(s.name);
+  state_->coordinator = std::make_unique<Coordinator>(state_->size, std::move(names));
+  return *state_->coordinator;
+}
+
+int MpiJob::Serve() {
+  const std::string me = "vesseltune (MPI rank " + std::to_string(state_->rank) + "): ";
+  try {
+    unsigned long long length = 0;
+    Check(MPI_Bcast(&length, 1, MPI_UNSIGNED_LONG_LONG, 0, MPI_COMM_WORLD), "MPI_Bcast");
+    if (length == 0) return 0;  // rank 0 stopped before the job started (and says why)
+    std::string text(length, '\0');
+    Check(MPI_Bcast(text.data(), static_cast<int>(length), MPI_CHAR, 0, MPI_COMM_WORLD), "MPI_Bcast");
+    const TuningSpec spec = TuningSpecFromJson(nlohmann::json::parse(text));
+    const std::vector<Scenario> scenarios = JobScenarios(spec);
+    for (;;) {
+      MPI_Status status;
+      int stop = 0;
+      // A stop overtakes the tasks still queued: they belong to a job that is ending.
+      Check(MPI_Iprobe(0, kTagStop, MPI_COMM_WORLD, &stop, &status), "MPI_Iprobe");
+      if (stop) {
+        Receive(status);
+        return 0;
+      }
+      Await(0, MPI_ANY_TAG, status, [] { return false; });
+      if (status.MPI_TAG != kTagTask) continue;  // the stop: taken at the top
+      const WireTask task = DecodeTask(Receive(status));
+      WireAnswer answer;
+      answer.id = task.id;
+      try {
+        if (task.scenario >= scenarios.size()) throw WireError("wire: no scenario " + std::to_string(task.scenario));
+        answer.outcome = *RunScenarioTask(spec.controller, scenarios[task.scenario], spec.objective, task.params,
+                                          task.keep_records, nullptr);
+      } catch (const std::exception& e) {
+        answer.status = WireAnswer::Status::kError;
+        answer.error = e.what();
+      }
+      const std::vector<unsigned char> bytes = EncodeAnswer(answer);
+      Check(MPI_Send(bytes.data(), static_cast<int>(bytes.size()), MPI_BYTE, 0, kTagAnswer, MPI_COMM_WORLD),
+            "MPI_Send");
+    }
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "%s%s\n", me.c_str(), e.what());
+    MPI_Abort(MPI_COMM_WORLD, 1);
+    return 1;
+  }
+}
+
+}  // namespace vt
