@@ -8,7 +8,7 @@ WORKDIR /src
 # No browser, no container tools and no clang in the image; npm trusts the system's CA
 # bundle, which holds a corporate proxy's CA when the base image does
 # (docs/deploy.md, "Behind a TLS-intercepting proxy").
-ENV DEBIAN_FRONTEND=noninteractive VESSELTUNE_NO_BROWSER=1 VESSELTUNE_NO_CONTAINERS=1 VESSELTUNE_NO_CLANG=1 \
+ENV DEBIAN_FRONTEND=noninteractive VESSELTUNE_NO_BROWSER=1 VESSELTUNE_NO_CONTAINERS=1 VESSELTUNE_NO_CLANG=1 VESSELTUNE_NO_MPI=1 \
     VESSELTUNE_BUILD_DIR=build-docker CCACHE_DIR=/root/.ccache \
     npm_config_cafile=/etc/ssl/certs/ca-certificates.crt NODE_EXTRA_CA_CERTS=/etc/ssl/certs/ca-certificates.crt
 # The Debian packages in a layer of their own: it stays cached while the sources change.

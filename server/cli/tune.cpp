@@ -220,6 +220,7 @@ int Run(const Args& args) {
   if (outcome.status == db::JobStatus::kFailed || result.status == TuningStatus::kCancelled) {
     progress.Finish("");
     if (outcome.status == db::JobStatus::kFailed) throw std::runtime_error(outcome.error);
+    if (mpi) std::fprintf(stderr, "tune: the MPI job was stopped: a rank died or mpirun was interrupted\n");
     std::fprintf(stderr, "tune: interrupted after %ld evaluations%s\n", result.evaluations,
                  database ? " (resume with --resume and the same --db)" : "");
     return 130;
