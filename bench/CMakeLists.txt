@@ -9,3 +9,9 @@ foreach(src ${BENCH_SOURCES})
     target_link_libraries(${name} PRIVATE vesseltune::server benchmark::benchmark)
   endif()
 endforeach()
+
+# The MPI work queue's figures (docs/scale.md): its own main, run under mpirun.
+if(VESSELTUNE_HAVE_MPI)
+  add_executable(mpi_figure mpi_figure.cpp)
+  target_link_libraries(mpi_figure PRIVATE vesseltune::server MPI::MPI_CXX)
+endif()

@@ -2,6 +2,7 @@
 
 #include <mpi.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
@@ -34,17 +35,24 @@ double TimeoutSeconds() {
   return s > 0.0 ? s : 600.0;
 }
 
-/// Waits for a message matching (source, tag) without spinning: a few quick
-/// probes for an answer that is about to come, then short sleeps. `give_up`
-/// is asked between probes; true ends the wait with false.
+/// Waits for a message matching (source, tag) without spinning (Open MPI's
+/// blocking calls poll a core at 100 %, and each probe of an oversubscribed
+/// rank yields the processor, a system call): one more probe, then sleeps of
+/// 1/8 of the time waited so far, between 50 us and 1 ms, so an answer waits
+/// at most about 12 % of the time it took or 1 ms, and a waiting rank wakes
+/// about 1,000 times a second at most. `give_up` is asked between probes;
+/// true ends the wait with false.
 template <class GiveUp>
 bool Await(int source, int tag, MPI_Status& status, GiveUp give_up) {
+  const auto start = Clock::now();
   for (int round = 0;; ++round) {
     int found = 0;
     Check(MPI_Iprobe(source, tag, MPI_COMM_WORLD, &found, &status), "MPI_Iprobe");
     if (found) return true;
     if (give_up()) return false;
-    if (round > 64) std::this_thread::sleep_for(std::chrono::microseconds(round > 4096 ? 1000 : 50));
+    if (round < 1) continue;
+    const auto waited = std::chrono::duration_cast<std::chrono::microseconds>(Clock::now() - start);
+    std::this_thread::sleep_for(std::clamp(waited / 8, std::chrono::microseconds(50), std::chrono::microseconds(1000)));
   }
 }
 
@@ -136,8 +144,8 @@ class Coordinator final : public TaskEvaluator {
   };
 
   bool Overdue() {
-    // Asked between probes; the clock is read only every few hundred of them.
-    if (++probes_ % 256 != 0) return false;
+    // Asked between probes; the workers are looked at every 64th.
+    if (++probes_ % 64 != 0) return false;
     const auto now = Clock::now();
     for (size_t w = 1; w < workers_.size(); ++w) {
       if (workers_[w].in_flight > 0 && std::chrono::duration<double>(now - workers_[w].since).count() > timeout_) {
