@@ -63,6 +63,15 @@ int Messages(int n) {
   MPI_Comm_rank(MPI_COMM_WORLD, &rank);
   const std::vector<unsigned char> task = vt::EncodeTask({1, 0, false, TlcDefaults()});
   const std::vector<unsigned char> answer = vt::EncodeAnswer({});
+  // What rank 0 does per task besides MPI: encode the task, decode its answer.
+  const vt::ParamMap defaults = TlcDefaults();
+  double t0 = Now();
+  size_t sink = 0;
+  for (int i = 0; i < n; ++i) sink += vt::EncodeTask({static_cast<uint64_t>(i), 0, false, defaults}).size();
+  const double encode_us = (Now() - t0) / n * 1e6;
+  t0 = Now();
+  for (int i = 0; i < n; ++i) sink += static_cast<size_t>(vt::DecodeAnswer(answer).outcome.metrics.steps);
+  const double decode_us = (Now() - t0) / n * 1e6;
   const double task_us = PingPong(rank, task, n);
   const double answer_us = PingPong(rank, answer, n);
   if (!mpi.coordinator()) return mpi.Serve();
@@ -78,7 +87,8 @@ int Messages(int n) {
   const std::vector<vt::ScenarioTask> batch(64, vt::ScenarioTask{&params, 0});
   const std::atomic<bool> no{false};
   const int rounds = std::max(1, n / 64);
-  double t0 = Now(), c0 = CpuSeconds(CLOCK_THREAD_CPUTIME_ID);
+  t0 = Now();
+  double c0 = CpuSeconds(CLOCK_THREAD_CPUTIME_ID);
   for (int i = 0; i < rounds; ++i) queue.Run(batch, false, no);
   const double queue_us = (Now() - t0) / (rounds * 64.0) * 1e6;
   const double cpu_us = (CpuSeconds(CLOCK_THREAD_CPUTIME_ID) - c0) / (rounds * 64.0) * 1e6;
@@ -88,8 +98,9 @@ int Messages(int n) {
   std::printf(
       "{\"task_bytes\": %zu, \"task_one_way_us\": %.2f, \"answer_bytes\": %zu, \"answer_one_way_us\": %.2f, "
       "\"one_step_task_local_us\": %.2f, \"one_step_task_queue_us\": %.2f, \"coordinator_cpu_us_per_task\": %.2f, "
-      "\"workers\": 1, \"tasks\": %d}\n",
-      task.size(), task_us, answer.size(), answer_us, step_us, queue_us, cpu_us, rounds * 64);
+      "\"encode_task_us\": %.2f, \"decode_answer_us\": %.2f, \"workers\": 1, \"tasks\": %d}\n",
+      task.size(), task_us, answer.size(), answer_us, step_us, queue_us, cpu_us, encode_us, decode_us, rounds * 64);
+  if (sink == 0) std::printf("\n");
   return 0;
 }
 

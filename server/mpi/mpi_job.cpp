@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <deque>
 #include <cstdio>
 #include <cstdlib>
 #include <iostream>
@@ -66,11 +67,47 @@ std::vector<unsigned char> Receive(const MPI_Status& probed) {
   return bytes;
 }
 
+/// Sends that return at once. A blocking MPI_Send may wait, polling a core,
+/// until the receiver next calls into MPI, which a worker does only between
+/// tasks; so the bytes are handed to MPI_Isend and kept here until MPI is done
+/// with them (every probe and test moves them along).
+class Outbox {
+ public:
+  void Send(std::vector<unsigned char> bytes, int to, int tag) {
+    Collect();
+    pending_.push_back({std::move(bytes), MPI_REQUEST_NULL});
+    Pending& p = pending_.back();
+    Check(MPI_Isend(p.bytes.data(), static_cast<int>(p.bytes.size()), MPI_BYTE, to, tag, MPI_COMM_WORLD, &p.request),
+          "MPI_Isend");
+  }
+  /// Forgets the sends MPI has finished (in order: a later one waits for the first).
+  void Collect() {
+    while (!pending_.empty()) {
+      int done = 0;
+      Check(MPI_Test(&pending_.front().request, &done, MPI_STATUS_IGNORE), "MPI_Test");
+      if (!done) return;
+      pending_.pop_front();
+    }
+  }
+  /// Waits for every send (their receivers are known to be listening).
+  void Flush() {
+    for (Pending& p : pending_) MPI_Wait(&p.request, MPI_STATUS_IGNORE);
+    pending_.clear();
+  }
+
+ private:
+  struct Pending {
+    std::vector<unsigned char> bytes;
+    MPI_Request request;
+  };
+  std::deque<Pending> pending_;  ///< a deque: adding one moves none of the others
+};
+
 /// Rank 0's side: the work queue.
 class Coordinator final : public TaskEvaluator {
  public:
-  Coordinator(int size, std::vector<std::string> names)
-      : names_(std::move(names)), workers_(static_cast<size_t>(size)), timeout_(TimeoutSeconds()) {}
+  Coordinator(int size, std::vector<std::string> names, Outbox& outbox)
+      : names_(std::move(names)), workers_(static_cast<size_t>(size)), timeout_(TimeoutSeconds()), outbox_(outbox) {}
 
   std::vector<std::optional<ScenarioOutcome>> Run(const std::vector<ScenarioTask>& tasks, bool keep_records,
                                                   const std::atomic<bool>& cancel) override {
@@ -82,11 +119,8 @@ class Coordinator final : public TaskEvaluator {
     size_t next = 0, answered = 0;
     const auto send = [&](int worker) {
       const ScenarioTask& t = tasks[next];
-      const std::vector<unsigned char> bytes = EncodeTask({base + next, t.scenario, keep_records, *t.params});
+      outbox_.Send(EncodeTask({base + next, t.scenario, keep_records, *t.params}), worker, kTagTask);
       ++next;
-      // Small enough for MPI's eager protocol: returns once the bytes are handed over.
-      Check(MPI_Send(bytes.data(), static_cast<int>(bytes.size()), MPI_BYTE, worker, kTagTask, MPI_COMM_WORLD),
-            "MPI_Send");
       if (workers_[worker].in_flight++ == 0) workers_[worker].since = Clock::now();
     };
     try {
@@ -164,6 +198,7 @@ class Coordinator final : public TaskEvaluator {
   std::vector<std::string> names_;  ///< JobScenarios' names, by index
   std::vector<Worker> workers_;     ///< by rank; 0 is this one
   double timeout_;
+  Outbox& outbox_;
   uint64_t next_id_{0};
   unsigned long probes_{0};
   int overdue_{0};
@@ -176,6 +211,7 @@ class Coordinator final : public TaskEvaluator {
 struct MpiJob::State {
   int rank{0}, size{1};
   bool spec_sent{false};
+  Outbox outbox;  ///< destroyed after MPI_Finalize: no buffer goes while MPI may still read it
   std::unique_ptr<Coordinator> coordinator;
 };
 
@@ -202,7 +238,11 @@ MpiJob::~MpiJob() {
       std::cout.flush();
       MPI_Abort(MPI_COMM_WORLD, 1);  // a worker is gone or hung: finalizing would wait for it
     } else {
-      for (int w = 1; w < state_->size; ++w) MPI_Send(nullptr, 0, MPI_BYTE, w, kTagStop, MPI_COMM_WORLD);
+      try {
+        for (int w = 1; w < state_->size; ++w) state_->outbox.Send({}, w, kTagStop);
+      } catch (const EvaluatorLost&) {  // finalizing still ends this rank's part
+      }
+      state_->outbox.Flush();
     }
   }
   MPI_Finalize();
@@ -219,7 +259,7 @@ TaskEvaluator& MpiJob::Coordinate(const TuningSpec& spec) {
         "MPI_Bcast");
   std::vector<std::string> names;
   for (const Scenario& s : JobScenarios(spec)) names.push_back(s.name);
-  state_->coordinator = std::make_unique<Coordinator>(state_->size, std::move(names));
+  state_->coordinator = std::make_unique<Coordinator>(state_->size, std::move(names), state_->outbox);
   return *state_->coordinator;
 }
 
@@ -240,6 +280,7 @@ int MpiJob::Serve() {
       Check(MPI_Iprobe(0, kTagStop, MPI_COMM_WORLD, &stop, &status), "MPI_Iprobe");
       if (stop) {
         Receive(status);
+        state_->outbox.Flush();  // rank 0 has had every answer it waited for
         return 0;
       }
       Await(0, MPI_ANY_TAG, status, [] { return false; });
@@ -255,9 +296,7 @@ int MpiJob::Serve() {
         answer.status = WireAnswer::Status::kError;
         answer.error = e.what();
       }
-      const std::vector<unsigned char> bytes = EncodeAnswer(answer);
-      Check(MPI_Send(bytes.data(), static_cast<int>(bytes.size()), MPI_BYTE, 0, kTagAnswer, MPI_COMM_WORLD),
-            "MPI_Send");
+      state_->outbox.Send(EncodeAnswer(answer), 0, kTagAnswer);  // and on to the next task at once
     }
   } catch (const std::exception& e) {
     std::fprintf(stderr, "%s%s\n", me.c_str(), e.what());
