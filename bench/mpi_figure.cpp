@@ -108,7 +108,13 @@ int Job(long evals, const std::string& algorithm, bool use_mpi) {
   std::optional<vt::MpiJob> mpi;
   if (use_mpi) {
     mpi.emplace();
-    if (!mpi->coordinator()) return mpi->Serve();
+    if (!mpi->coordinator()) {
+      // A worker's CPU time from MPI_Init's end, idle waits included: what the job cost on this rank.
+      const double c0 = CpuSeconds();
+      const int rc = mpi->Serve();
+      std::printf("{\"mode\": \"worker\", \"process_cpu_s\": %.4f}\n", CpuSeconds() - c0);
+      return rc;
+    }
   }
   vt::TuningSpec spec;
   spec.controller = "tlc";
@@ -126,9 +132,9 @@ int Job(long evals, const std::string& algorithm, bool use_mpi) {
   const double n = static_cast<double>(r.evaluations + 1);  // the baseline is one more evaluation
   std::printf(
       "{\"mode\": \"%s\", \"algorithm\": \"%s\", \"evaluations\": %ld, \"wall_s\": %.3f, \"wall_ms_per_eval\": %.2f, "
-      "\"process_cpu_ms_per_eval\": %.3f, \"main_thread_cpu_ms_per_eval\": %.3f, \"best\": %.17g}\n",
+      "\"process_cpu_ms_per_eval\": %.3f, \"main_thread_cpu_ms_per_eval\": %.3f, \"best\": %.17g, \"n\": %.0f}\n",
       mpi ? "mpi" : "local", algorithm.c_str(), r.evaluations, wall, wall / n * 1e3, cpu / n * 1e3, main_cpu / n * 1e3,
-      r.best ? r.best->objective : 0.0);
+      r.best ? r.best->objective : 0.0, n);
   return 0;
 }
 

@@ -2,8 +2,11 @@
 # The MPI figures of docs/scale.md on this machine: the work queue's message
 # costs (2 ranks), then a tlc job on paper-case1 + paper-case2 run locally on 2
 # threads and under mpirun with 3 ranks (rank 0 searches, 2 workers simulate),
-# alternating, REPEAT times each, for NLopt auto and pagmo's CMA-ES; prints
-# each run's JSON line and the median per-evaluation overhead of MPI.
+# alternating, REPEAT times each, for NLopt auto and pagmo's CMA-ES. Prints
+# each run's JSON lines and, per algorithm, the medians of
+#   wall time per evaluation (what a user waits; moves with the machine's load)
+#   CPU time per evaluation, every rank's summed against the local process's
+#   (what the MPI job costs beyond the simulations; barely moves with load).
 # Usage: bench/mpi_figure.sh [EVALS] [REPEAT]   (build/bench/mpi_figure built)
 # Run it alone: flock /work/wt/heavy.lock bench/mpi_figure.sh
 set -euo pipefail
@@ -18,23 +21,29 @@ echo "# load before: $(uptime)"
 out="$(mktemp)"
 for algorithm in auto pagmo:cmaes; do
   for _ in $(seq "$REPEAT"); do
-    "$BIN" job "$EVALS" "$algorithm" | tee -a "$out"
-    "${MPI[@]}" -np 3 "$BIN" job "$EVALS" "$algorithm" --mpi | tee -a "$out"
+    "$BIN" job "$EVALS" "$algorithm" | tee /dev/stderr | python3 -c 'import json,sys; print(json.dumps([json.loads(l) for l in sys.stdin]))' >> "$out"
+    "${MPI[@]}" -np 3 "$BIN" job "$EVALS" "$algorithm" --mpi | tee /dev/stderr |
+      python3 -c 'import json,sys; print(json.dumps([json.loads(l) for l in sys.stdin]))' >> "$out"
   done
-done
+done 2>&1
 echo "# load after: $(uptime)"
 python3 - "$out" <<'PY'
 import json, statistics, sys
-runs = [json.loads(l) for l in open(sys.argv[1])]
+runs = []
+for line in open(sys.argv[1]):
+    ranks = json.loads(line)
+    main = next(r for r in ranks if r["mode"] in ("local", "mpi"))
+    cpu_s = main["process_cpu_ms_per_eval"] * main["n"] / 1e3 + sum(r["process_cpu_s"] for r in ranks if r["mode"] == "worker")
+    runs.append(dict(main, cpu_ms_per_eval=cpu_s / main["n"] * 1e3))
 for algorithm in sorted({r["algorithm"] for r in runs}):
-    per = {m: [r["wall_ms_per_eval"] for r in runs if r["algorithm"] == algorithm and r["mode"] == m]
-           for m in ("local", "mpi")}
-    local, mpi = statistics.median(per["local"]), statistics.median(per["mpi"])
-    bests = {r["best"] for r in runs if r["algorithm"] == algorithm}
-    cpu = statistics.median(r["main_thread_cpu_ms_per_eval"] for r in runs
-                            if r["algorithm"] == algorithm and r["mode"] == "mpi")
-    print("%-12s local 2 threads %.1f ms/eval, mpirun -np 3 %.1f ms/eval: overhead %+.1f %%; "
-          "rank 0 CPU %.2f ms/eval; same best in every run: %s" %
-          (algorithm, local, mpi, 100 * (mpi / local - 1), cpu, len(bests) == 1))
+    def median(mode, key):
+        return statistics.median(r[key] for r in runs if r["algorithm"] == algorithm and r["mode"] == mode)
+    wl, wm = median("local", "wall_ms_per_eval"), median("mpi", "wall_ms_per_eval")
+    cl, cm = median("local", "cpu_ms_per_eval"), median("mpi", "cpu_ms_per_eval")
+    same = len({r["best"] for r in runs if r["algorithm"] == algorithm}) == 1
+    print("%-12s wall: local 2 threads %.1f ms/eval, mpirun -np 3 %.1f ms/eval (%+.1f %%); "
+          "CPU: local %.1f ms/eval, all ranks %.1f ms/eval (%+.1f %%), rank 0 %.2f ms/eval; same best every run: %s" %
+          (algorithm, wl, wm, 100 * (wm / wl - 1), cl, cm, 100 * (cm / cl - 1),
+           median("mpi", "main_thread_cpu_ms_per_eval"), same))
 PY
 rm -f "$out"
