@@ -57,6 +57,40 @@ double PingPong(int rank, std::vector<unsigned char> bytes, int n) {
   return (Now() - t0) / n / 2 * 1e6;
 }
 
+/// Rank 0's busy time per task when answers wait in line (as with many
+/// workers): rank 1 has sent n answers; rank 0 takes each (probe, receive,
+/// decode) and sends a new task for it (encode, send). Microseconds per task.
+double Busy(int rank, int n, const vt::ParamMap& params, const std::vector<unsigned char>& answer) {
+  std::vector<MPI_Request> requests(static_cast<size_t>(n));
+  std::vector<std::vector<unsigned char>> tasks(static_cast<size_t>(n));
+  if (rank == 1) {
+    for (int i = 0; i < n; ++i)
+      MPI_Isend(answer.data(), static_cast<int>(answer.size()), MPI_BYTE, 0, 8, MPI_COMM_WORLD, &requests[i]);
+  }
+  MPI_Barrier(MPI_COMM_WORLD);
+  double us = 0.0;
+  if (rank == 0) {
+    const double t0 = Now();
+    for (int i = 0; i < n; ++i) {
+      MPI_Status status;
+      MPI_Probe(1, 8, MPI_COMM_WORLD, &status);
+      int count = 0;
+      MPI_Get_count(&status, MPI_BYTE, &count);
+      std::vector<unsigned char> bytes(static_cast<size_t>(count));
+      MPI_Recv(bytes.data(), count, MPI_BYTE, 1, 8, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
+      (void)vt::DecodeAnswer(bytes);
+      tasks[i] = vt::EncodeTask({static_cast<uint64_t>(i), 0, false, params});
+      MPI_Isend(tasks[i].data(), static_cast<int>(tasks[i].size()), MPI_BYTE, 1, 7, MPI_COMM_WORLD, &requests[i]);
+    }
+    us = (Now() - t0) / n * 1e6;
+  } else if (rank == 1) {
+    std::vector<unsigned char> sink(4096);
+    for (int i = 0; i < n; ++i) MPI_Recv(sink.data(), 4096, MPI_BYTE, 0, 7, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
+  }
+  if (rank <= 1) MPI_Waitall(n, requests.data(), MPI_STATUSES_IGNORE);
+  return us;
+}
+
 int Messages(int n) {
   vt::MpiJob mpi;
   int rank = 0;
@@ -72,6 +106,7 @@ int Messages(int n) {
   t0 = Now();
   for (int i = 0; i < n; ++i) sink += static_cast<size_t>(vt::DecodeAnswer(answer).outcome.metrics.steps);
   const double decode_us = (Now() - t0) / n * 1e6;
+  const double busy_us = Busy(rank, n, defaults, answer);
   const double task_us = PingPong(rank, task, n);
   const double answer_us = PingPong(rank, answer, n);
   if (!mpi.coordinator()) return mpi.Serve();
@@ -98,8 +133,10 @@ int Messages(int n) {
   std::printf(
       "{\"task_bytes\": %zu, \"task_one_way_us\": %.2f, \"answer_bytes\": %zu, \"answer_one_way_us\": %.2f, "
       "\"one_step_task_local_us\": %.2f, \"one_step_task_queue_us\": %.2f, \"coordinator_cpu_us_per_task\": %.2f, "
-      "\"encode_task_us\": %.2f, \"decode_answer_us\": %.2f, \"workers\": 1, \"tasks\": %d}\n",
-      task.size(), task_us, answer.size(), answer_us, step_us, queue_us, cpu_us, encode_us, decode_us, rounds * 64);
+      "\"encode_task_us\": %.2f, \"decode_answer_us\": %.2f, \"coordinator_busy_us_per_task\": %.2f, "
+      "\"workers\": 1, \"tasks\": %d}\n",
+      task.size(), task_us, answer.size(), answer_us, step_us, queue_us, cpu_us, encode_us, decode_us, busy_us,
+      rounds * 64);
   if (sink == 0) std::printf("\n");
   return 0;
 }

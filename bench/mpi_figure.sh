@@ -21,8 +21,8 @@ echo "# load before: $(uptime)"
 out="$(mktemp)"
 for algorithm in auto pagmo:cmaes; do
   for _ in $(seq "$REPEAT"); do
-    "$BIN" job "$EVALS" "$algorithm" | tee /dev/stderr | python3 -c 'import json,sys; print(json.dumps([json.loads(l) for l in sys.stdin]))' >> "$out"
-    "${MPI[@]}" -np 3 "$BIN" job "$EVALS" "$algorithm" --mpi | tee /dev/stderr |
+    "$BIN" job "$EVALS" "$algorithm" | tee -a /dev/stderr | python3 -c 'import json,sys; print(json.dumps([json.loads(l) for l in sys.stdin]))' >> "$out"
+    "${MPI[@]}" -np 3 "$BIN" job "$EVALS" "$algorithm" --mpi | tee -a /dev/stderr |
       python3 -c 'import json,sys; print(json.dumps([json.loads(l) for l in sys.stdin]))' >> "$out"
   done
 done 2>&1
