@@ -3,7 +3,8 @@ searches, 2 workers simulate): the result equals the local one with the same
 seed, for NLopt auto and a pagmo algorithm; a worker killed mid-job ends the
 job with a clear error, its evaluations stored, and a local `tune --resume`
 finishes it on the uninterrupted path; a worker that hangs is given up after
-VESSELTUNE_MPI_TIMEOUT. Exits 77 (skipped) without mpirun."""
+VESSELTUNE_MPI_TIMEOUT and the job resumes under mpirun. Exits 77 (skipped)
+without mpirun."""
 import json
 import os
 import re
@@ -170,9 +171,9 @@ with tempfile.TemporaryDirectory() as tmp:
     n, status, error = stored(db, job)
     check(n >= done and status == "interrupted" and "rank 2" in (error or ""),
           "job interrupted with the reason, %d evaluations stored" % n)
-    r = local("--resume", job, "--db", db, "--json")
-    check(r.returncode == 0 and json.loads(r.stdout)["best"] == whole["best"], "resumed locally to the same best",
-          r.stderr[-500:])
+    r = mpi("--resume", job, "--db", db, "--json")
+    check(r.returncode == 0 and json.loads(r.stdout)["best"] == whole["best"],
+          "resumed under mpirun (--resume --mpi) to the same best", r.stderr[-800:])
 
     # 5. Refusals.
     r = local("--spec", os.path.join(tmp, "auto.json"), "--mpi")
