@@ -91,6 +91,14 @@ def finish(p, lines):
     return p.returncode, "".join(lines) + err
 
 
+def wait_gone(pids, seconds=15):
+    """mpirun can return while a rank it killed is still being torn down; a
+    resume right then would find the job's owner alive (and rightly refuse)."""
+    deadline = time.monotonic() + seconds
+    while time.monotonic() < deadline and any(os.path.exists(f"/proc/{p}") for p in pids):
+        time.sleep(0.05)
+
+
 def stored(db, job):
     with sqlite3.connect(db) as c:
         n = c.execute("SELECT COUNT(*) FROM evaluations WHERE job_id = ?", (int(job),)).fetchone()[0]
@@ -119,6 +127,28 @@ with tempfile.TemporaryDirectory() as tmp:
         check(y["evaluations"] == x["evaluations"] == evals, f"{name}: same evaluation count ({y['evaluations']})")
         check(timeless(y) == timeless(x), f"{name}: the whole --json result equal but its wall times")
 
+    # 1b. An ensemble (its held-out samples re-simulated on the workers too)
+    # with two objectives: the Pareto front and the ensemble reports equal.
+    spec = os.path.join(tmp, "ensemble.json")
+    with open(spec, "w") as f:
+        json.dump({"controller": "pid", "scenarios": [
+            {"base": "paper-case1", "T": 6},
+            {"ensemble": {"base": "paper-case2", "samples": 6, "seed": 7,
+                          "vary": {"vessel.m11": {"rel_uniform": 0.2}, "eta0": {"normal": 0.5}}}}],
+            "objectives": [{"metric": "itae"}, {"metric": "effort"}],
+            "algorithm": "pagmo:nsga2", "max_evals": 32, "seed": 5, "threads": 2, "keep_runs": "best"}, f)
+    a = local("--spec", spec, "--json")
+    if a.returncode == 2 and "unknown field" in a.stderr:
+        print("skip ensemble: this build's tuning specs have no ensembles or objectives yet")
+    else:
+        b = mpi("--spec", spec, "--json")
+        check(a.returncode == 0 and b.returncode == 0, "ensemble nsga2: local and mpirun exit 0",
+              a.stderr[-300:] + b.stderr[-800:])
+        if a.returncode == 0 and b.returncode == 0:
+            x, y = json.loads(a.stdout), json.loads(b.stdout)
+            check(timeless(y) == timeless(x) and len(x.get("pareto", [])) > 0 and len(x.get("ensembles", [])) == 1,
+                  "ensemble nsga2: front (%d points), ensemble reports and best equal" % len(x.get("pareto", [])))
+
     # 2. With --db: every evaluation stored by rank 0, the job done.
     db = os.path.join(tmp, "store.db")
     r = mpi("--spec", os.path.join(tmp, "auto.json"), "--db", db, "--json")
@@ -142,8 +172,11 @@ with tempfile.TemporaryDirectory() as tmp:
     rc, err = finish(p, lines)
     print("     after the kill: mpirun exited %d in %.1f s" % (rc, time.monotonic() - t0))
     check(rc != 0, "the MPI job ends with a non-zero status (%d)" % rc)
-    check("rank 1" in err and "MPI job was stopped" in err, "the error names the dead rank and the stop",
-          err[-1500:])
+    # mpirun names the dead rank; rank 0 adds its own line unless mpirun's
+    # SIGKILL came before it could write it.
+    check(re.search(r"rank 1 .* exited on signal 9", err) is not None or
+          ("rank 1" in err and "MPI job was stopped" in err), "the error names the dead rank", err[-1500:])
+    wait_gone(pids.values())
     n, status, _ = stored(db, job)
     check(n >= done and status in ("interrupted", "running"),
           "evaluations stored (%d >= %d seen), job %s" % (n, done, status))
@@ -165,6 +198,7 @@ with tempfile.TemporaryDirectory() as tmp:
         os.kill(pids[2], signal.SIGSTOP)
     rc, err = finish(p, lines)
     elapsed = time.monotonic() - t0
+    wait_gone(pids.values())
     check(rc != 0 and elapsed < 30, "a hung worker ends the job (exit %d after %.1f s)" % (rc, elapsed))
     check(re.search(r"worker rank 2 has not answered for 2 s.*resume with --resume %s --db" % job, err) is not None,
           "the error names the hung rank and how to resume", err[-1500:])
