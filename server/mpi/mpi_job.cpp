@@ -169,7 +169,6 @@ class Coordinator final : public TaskEvaluator {
   }
 
   bool lost() const { return lost_; }
-  size_t workers() const { return workers_.size() - 1; }
 
  private:
   struct Worker {

@@ -153,6 +153,20 @@ class Dockerfile(unittest.TestCase):
         self.assertIn("COPY --from=build /opt/vesseltune/share/vesseltune/web", px)
         self.assertRegex(px, r"(?m)^USER www-data$")
 
+    def mpi_only(self, ldd):
+        """The image is built without Open MPI (VESSELTUNE_NO_MPI=1), this
+        binary perhaps with it: libmpi and what only it brings in are not the
+        image's (a library the binary also needs directly still counts)."""
+        if "VESSELTUNE_NO_MPI=1" not in read("docker", "Dockerfile"):
+            return set()
+        mpi = [line.split() for line in ldd.splitlines() if line.split()[0].startswith("libmpi.so")]
+        if not mpi:
+            return set()
+        needed = set(re.findall(r"\(NEEDED\)\s+Shared library: \[([^\]]+)\]",
+                                subprocess.run(["readelf", "-d", BINARY], capture_output=True, text=True).stdout))
+        closure = subprocess.run(["ldd", mpi[0][2]], capture_output=True, text=True).stdout
+        return {line.split()[0] for line in closure.splitlines() if "=>" in line} - needed | {mpi[0][0]}
+
     @unittest.skipUnless(BINARY, "needs the built binary's path")
     def test_runtime_stage_installs_every_library_the_binary_links(self):
         rt = self.stages["runtime"]
@@ -161,6 +175,8 @@ class Dockerfile(unittest.TestCase):
         libs = [line.split()[0] for line in ldd.splitlines() if "=>" in line]
         self.assertTrue(libs)
         for lib in libs:
+            if lib in self.mpi_only(ldd):
+                continue
             owner = subprocess.run(["dpkg", "-S", "*/" + lib], capture_output=True, text=True)
             self.assertEqual(owner.returncode, 0, "no Debian package owns " + lib)
             packages = {entry.split(":")[0] for entry in owner.stdout.splitlines()}
