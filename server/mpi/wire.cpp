@@ -2,6 +2,7 @@
 
 #include <bit>
 #include <cstring>
+#include <string>
 
 namespace vt {
 namespace {
@@ -126,12 +127,15 @@ std::vector<unsigned char> EncodeAnswer(const WireAnswer& a) {
     w.F64(m.wall_ms);
     w.U8(m.diverged ? 1 : 0);
     w.F64(m.diverged_at);
+    // The record: no channels when it was not kept, else every channel's samples.
     const Record& rec = a.outcome.record;
-    w.U32(static_cast<uint32_t>(rec.channels.size()));
+    const bool kept = rec.samples > 0;
+    w.U32(kept ? static_cast<uint32_t>(kChannelCount) : 0u);
     w.U64(rec.samples);
-    for (const std::vector<double>& channel : rec.channels) {
-      w.U64(channel.size());
-      for (double v : channel) w.F64(v);
+    if (kept) {
+      for (int c = 0; c < kChannelCount; ++c) {
+        for (double v : rec[static_cast<Channel>(c)]) w.F64(v);
+      }
     }
   }
   return w.Take();
@@ -157,12 +161,19 @@ WireAnswer DecodeAnswer(const std::vector<unsigned char>& bytes) {
     m.wall_ms = r.F64();
     m.diverged = r.Bool();
     m.diverged_at = r.F64();
-    Record& rec = a.outcome.record;
-    rec.channels.resize(r.Count(r.U32(), 8));
-    rec.samples = r.U64();
-    for (std::vector<double>& channel : rec.channels) {
-      channel.resize(r.Count(r.U64(), 8));
-      for (double& v : channel) v = r.F64();
+    const uint32_t channels = r.U32();
+    const uint64_t samples = r.U64();
+    if (channels != 0 && channels != static_cast<uint32_t>(kChannelCount)) {
+      throw WireError("wire: a record has " + std::to_string(kChannelCount) + " channels or none");
+    }
+    if (channels == 0 && samples != 0) throw WireError("wire: samples without channels");
+    if (channels != 0) {
+      // Checked against the bytes left before anything is allocated.
+      Record& rec = a.outcome.record;
+      rec.Allocate(r.Count(samples, 8 * static_cast<size_t>(kChannelCount)));
+      for (int c = 0; c < kChannelCount; ++c) {
+        for (double& v : rec.Mutable(static_cast<Channel>(c))) v = r.F64();
+      }
     }
   }
   r.End();

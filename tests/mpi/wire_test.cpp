@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstdint>
 #include <limits>
+#include <span>
 
 #include "server/mpi/wire.h"
 
@@ -46,9 +47,9 @@ WireAnswer SampleAnswer() {
   m.diverged_at = 41.0000001;
   a.outcome.cost = 2e10 - 0.5;
   a.outcome.record.Allocate(3);
-  a.outcome.record.samples = 3;
-  for (size_t c = 0; c < a.outcome.record.channels.size(); ++c) {
-    for (size_t i = 0; i < 3; ++i) a.outcome.record.channels[c][i] = std::sin(static_cast<double>(c * 3 + i));
+  for (int c = 0; c < kChannelCount; ++c) {
+    std::span<double> channel = a.outcome.record.Mutable(static_cast<Channel>(c));
+    for (size_t i = 0; i < 3; ++i) channel[i] = std::sin(static_cast<double>(c * 3 + i));
   }
   return a;
 }
@@ -76,7 +77,11 @@ TEST(Wire, AnswerRoundTripsEveryMetricAndTheRecord) {
   EXPECT_TRUE(y.diverged);
   EXPECT_EQ(Bits(y.diverged_at), Bits(x.diverged_at));
   EXPECT_EQ(b.outcome.record.samples, 3u);
-  EXPECT_EQ(b.outcome.record.channels, a.outcome.record.channels);
+  for (int c = 0; c < kChannelCount; ++c) {
+    const std::span<const double> x = a.outcome.record[static_cast<Channel>(c)], y = b.outcome.record[static_cast<Channel>(c)];
+    ASSERT_EQ(y.size(), x.size());
+    for (size_t i = 0; i < x.size(); ++i) EXPECT_EQ(Bits(y[i]), Bits(x[i])) << ChannelNames()[c] << " " << i;
+  }
 }
 
 TEST(Wire, NanDivergenceTimeKeepsItsBits) {
@@ -84,7 +89,7 @@ TEST(Wire, NanDivergenceTimeKeepsItsBits) {
   a.outcome.metrics.diverged_at = std::numeric_limits<double>::quiet_NaN();  // the "never diverged" value
   const WireAnswer b = DecodeAnswer(EncodeAnswer(a));
   EXPECT_EQ(Bits(b.outcome.metrics.diverged_at), Bits(a.outcome.metrics.diverged_at));
-  EXPECT_TRUE(b.outcome.record.channels.empty());
+  EXPECT_EQ(b.outcome.record.samples, 0u);
 }
 
 TEST(Wire, ErrorAnswerCarriesTheMessage) {
