@@ -58,16 +58,17 @@ int64_t StoreSimulation(db::Database& database, const Scenario& scenario, const 
   return database.InsertRun(run);
 }
 
-json RunToJson(const db::RunRow& run, bool include_scenario) {
-  json j = {
+namespace {
+
+// A run's columns other than its stored JSON texts (params, metrics, scenario).
+json RunColumnsJson(const db::RunRow& run) {
+  return {
       {"id", run.id},
       {"created_at", db::FormatTimeMs(run.created_at_ms)},
       {"label", run.label},
       {"tags", run.tags},
       {"scenario", run.scenario},
       {"controller", run.controller},
-      {"params", ParseStored(run.params_json)},
-      {"metrics", ParseStored(run.metrics_json)},
       {"itae", run.itae},
       {"itae_sum", run.itae_sum},
       {"engine_version", run.engine_version},
@@ -76,26 +77,20 @@ json RunToJson(const db::RunRow& run, bool include_scenario) {
       {"samples", run.samples},
       {"channels", run.channels},
   };
+}
+
+}  // namespace
+
+json RunToJson(const db::RunRow& run, bool include_scenario) {
+  json j = RunColumnsJson(run);
+  j["params"] = ParseStored(run.params_json);
+  j["metrics"] = ParseStored(run.metrics_json);
   if (include_scenario) j["scenario_spec"] = ParseStored(run.scenario_json);
   return j;
 }
 
 std::string RunToJsonText(const db::RunRow& run, bool include_scenario, const json& extra) {
-  json j = {
-      {"id", run.id},
-      {"created_at", db::FormatTimeMs(run.created_at_ms)},
-      {"label", run.label},
-      {"tags", run.tags},
-      {"scenario", run.scenario},
-      {"controller", run.controller},
-      {"itae", run.itae},
-      {"itae_sum", run.itae_sum},
-      {"engine_version", run.engine_version},
-      {"status", run.status},
-      {"wall_ms", run.wall_ms},
-      {"samples", run.samples},
-      {"channels", run.channels},
-  };
+  json j = RunColumnsJson(run);
   for (const auto& [key, value] : extra.items()) j[key] = value;
   struct Raw {
     const char* key;
