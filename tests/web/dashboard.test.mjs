@@ -446,7 +446,9 @@ async function startTuning(maxEvals, algorithm) {
   await page.goto(`${origin}/#/tuning`);
   await page.waitForSelector('.param-table tbody tr');
   await page.selectOption('#tune-controller', controllerName);
-  await page.waitForFunction(() => document.querySelector('.default-spec').textContent.length > 0);
+  // The hint names the controller whose form has loaded: the first controller's
+  // form may land before the chosen one's, which then resets the budget.
+  await page.waitForFunction((name) => document.querySelector('.default-spec').textContent.includes(`for ${name}`), controllerName);
   await page.fill('[data-field=max_evals] input', String(maxEvals));
   if (algorithm) await page.selectOption('#tune-algorithm', algorithm);
   const answer = page.waitForResponse((r) => r.url().endsWith('/api/tunings') && r.request().method() === 'POST');
