@@ -157,8 +157,17 @@ TEST(Sse, StreamsBeyondTheCapAre503AndAStoredJobIsOneEvent) {
   db::Database database(server.db_path());
   const int64_t stored = database.CreateJob(StoredJob());
   ASSERT_TRUE(database.SetJobStatus(stored, db::JobStatus::kInterrupted));
-  auto r = server.Client()->Get(("/api/tunings/" + std::to_string(stored) + "/events").c_str());
+  // The first stream's slot is given back when the server has closed it, which
+  // may come a moment after its client saw the end: until then this is a 503.
+  const std::string path = "/api/tunings/" + std::to_string(stored) + "/events";
+  auto r = server.Client()->Get(path.c_str());
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(5);
+  while (r && r->status == 503 && std::chrono::steady_clock::now() < deadline) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    r = server.Client()->Get(path.c_str());
+  }
   ASSERT_TRUE(r);
+  ASSERT_EQ(r->status, 200) << r->body;
   const auto events = ParseSse(r->body);
   ASSERT_EQ(events.size(), 1u);
   EXPECT_EQ(ParseJson(events[0].data)["state"], "interrupted");
