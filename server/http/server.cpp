@@ -1,5 +1,7 @@
 #include "server/http/server.h"
 
+#include <sys/socket.h>
+
 #include <chrono>
 #include <iostream>
 #include <map>
@@ -288,6 +290,13 @@ void ApiServer::InstallHooks() {
   http_->set_exception_handler([](const Request& req, Response& res, std::exception_ptr) {
     LogServerError(req, "uncaught exception");
     SendError(res, ErrorCode::kInternal, "internal error (logged on the server)");
+  });
+  // httplib's default sets SO_REUSEPORT, so a second server on a taken port
+  // binds too and the kernel splits the clients between the two. SO_REUSEADDR
+  // alone still allows a restart while old connections sit in TIME_WAIT.
+  http_->set_socket_options([](socket_t sock) {
+    int yes = 1;
+    setsockopt(sock, SOL_SOCKET, SO_REUSEADDR, &yes, sizeof(yes));
   });
   http_->set_logger([ctx](const Request& req, const Response& res) {
     try {

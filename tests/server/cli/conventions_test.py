@@ -194,6 +194,20 @@ class Lists(unittest.TestCase):
             self.assertEqual(json.loads(p.stdout), api[name])
             self.assertTrue(api[name]["items"])
 
+    def test_a_second_server_on_a_taken_port_is_refused(self):
+        with tempfile.TemporaryDirectory() as tmp:
+            server = Server(EXE, os.path.join(tmp, "a.db"))
+            try:
+                port = server.url.rsplit(":", 1)[1]
+                p = run("serve", "--host", "127.0.0.1", "--port", port, "--db", os.path.join(tmp, "b.db"),
+                        "--access-log", "off")
+                self.assertEqual(p.returncode, 2, p.stdout + p.stderr)
+                self.assertIn("--port", p.stderr)
+                self.assertIn("in use", p.stderr)
+                self.assertEqual(server.get("/api/health")["status"], "ok")
+            finally:
+                server.stop()
+
     def test_variant_list_has_items(self):
         items = json.loads(run("reproduce", "--variant", "list", "--json").stdout)["items"]
         text = run("reproduce", "--variant", "list").stdout
