@@ -36,7 +36,9 @@ Distribution DistributionFromJson(const json& j, const std::string& field) {
   if (j.size() != 1) {
     throw ConfigError(field, "must have exactly one of rel_uniform, rel_normal, add_uniform, normal, uniform");
   }
-  const auto& [key, value] = *j.items().begin();
+  // Not `*j.items().begin()`: that proxy is a temporary, and its key would dangle.
+  const std::string key = j.begin().key();
+  const json& value = j.begin().value();
   const std::string f = field + "." + key;
   for (const auto& [name, kind] : kDistributions) {
     if (key != name) continue;
