@@ -53,11 +53,13 @@ void DecodeHostile(const uint8_t* data, size_t size) {
 
 void RoundTrip(const uint8_t* data, size_t size) {
   std::vector<double> values(size / 8);
-  std::memcpy(values.data(), data, values.size() * 8);
+  // An empty vector's data() may be null, and memcpy/memcmp take no null even for 0 bytes.
+  if (!values.empty()) std::memcpy(values.data(), data, values.size() * 8);
   const std::vector<uint8_t> blob = db::EncodeChannel(values, db::SeriesEncoding::kZstdFloat64);
   const std::vector<double> back =
       db::DecodeChannel(blob, static_cast<int64_t>(values.size()), db::SeriesEncoding::kZstdFloat64);
-  if (back.size() != values.size() || std::memcmp(back.data(), values.data(), values.size() * 8) != 0) std::abort();
+  if (back.size() != values.size()) std::abort();
+  if (!values.empty() && std::memcmp(back.data(), values.data(), values.size() * 8) != 0) std::abort();
 }
 
 }  // namespace
