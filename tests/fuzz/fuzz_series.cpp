@@ -24,7 +24,7 @@ struct Memory {
 void ReadMemory(void* source, size_t offset, std::span<uint8_t> out) {
   const auto* m = static_cast<Memory*>(source);
   if (offset > m->size || out.size() > m->size - offset) throw db::Error(11, "read past the blob");
-  std::memcpy(out.data(), m->data + offset, out.size());
+  if (!out.empty()) std::memcpy(out.data(), m->data + offset, out.size());
 }
 
 void DecodeHostile(const uint8_t* data, size_t size) {
