@@ -30,7 +30,7 @@ out = json.loads(r.stdout)
 # The original keys, plus those the stored result (and so tune --server --json) has: stop_reason, best_runs,
 # ensembles and pareto (empty for one plain scenario and one objective).
 check(set(out) == {"best", "baseline", "evaluations", "seconds", "id", "stop_reason", "best_runs", "ensembles", "pareto"},
-      "--json has the issue's keys and the stored result's: %s" % sorted(out))
+      "--json has the documented keys (docs/tuning.md) and the stored result's: %s" % sorted(out))
 check(set(out["best"]) == {"objective", "params"} and "objective" in out["baseline"] and
       out["baseline"]["objective"] > 0, "best/baseline shape")
 check(out["stop_reason"] in ("budget", "converged") and out["best_runs"] == [], "stop reason; no runs stored without --db")

@@ -1,4 +1,4 @@
-// The spec's JSON form: the shape parses, prints back the same, and
+// The spec's JSON form: the documented shape (docs/tuning.md) parses, prints back the same, and
 // every bad field is named.
 #include "server/codec/tuning_json.h"
 
