@@ -97,12 +97,13 @@ void CheckAnswers(const std::string& request, const std::string& out) {
     const bool chunked = head.find("\r\nTransfer-Encoding: chunked") != std::string::npos;
     const std::string body = chunked ? std::string() : out.substr(head_end + 4, length);
     const bool head_request = request.compare(0, 5, "HEAD ") == 0;
-    // A HEAD on a later line (the library may take it as the request line,
-    // whatever follows the four letters) is
-    // answered without its body: nothing follows the head, or the next answer
-    // starts where that body would. The answers cannot be framed further
-    // without parsing the requests.
-    if (request.find("\nHEAD") != std::string::npos &&
+    // The library takes a line's first four letters "HEAD" as the method
+    // whatever follows them ("HEAD\r\n" too, on the first line or a later
+    // one), and answers it without its body: nothing follows the head, or the
+    // next answer starts where that body would. The answers cannot be framed
+    // further without parsing the requests.
+    const bool head_somewhere = request.compare(0, 4, "HEAD") == 0 || request.find("\nHEAD") != std::string::npos;
+    if (head_somewhere &&
         (head_end + 4 == out.size() || out.compare(head_end + 4, 9, "HTTP/1.1 ") == 0)) {
       return;
     }
