@@ -30,7 +30,7 @@
 namespace db {
 
 /// The schema version this build writes (PRAGMA user_version).
-inline constexpr int kSchemaVersion = 5;
+inline constexpr int kSchemaVersion = 6;
 /// Used when neither --db nor VESSELTUNE_DB says otherwise.
 inline constexpr const char* kDefaultPath = "./data/vesseltune.db";
 
@@ -81,6 +81,14 @@ class Database {
   std::optional<RunRow> GetRun(int64_t id);
   /// Rows without scenario_json (empty): a listing does not show it.
   Page<RunRow> ListRuns(const RunQuery& query);
+  /// The run's API text (db/run_text.h): the list item, or with the scenario
+  /// spec its own page. nullopt when it does not exist.
+  std::optional<std::string> GetRunText(int64_t id, bool include_scenario);
+  /// ListRuns as API text: the same rows, order and cursor, each item its
+  /// stored list text, joined with commas and appended to `items` (the
+  /// caller's body, so a page is copied once). Reads no other column.
+  /// Returns the next cursor, empty on the last page.
+  std::string AppendRunTexts(const RunQuery& query, std::string& items);
   int64_t CountRuns(const RunFilter& filter = {});
   /// The run's series: every channel, or those named (in that order; an
   /// unknown name is FieldError("channels")). nullopt when the run does not exist.

@@ -10,6 +10,7 @@
 #include "disk_reserve.h"
 #include "database.h"
 #include "decimate.h"
+#include "run_text.h"
 #include "series_codec.h"
 
 namespace db {
@@ -161,7 +162,57 @@ Where FilterClauses(const RunFilter& f) {
   return w;
 }
 
+// A listing's SELECT with its filters, cursor and order, and how to bind it.
+struct ListStatement {
+  SortSpec sort;
+  Where where;
+  std::optional<Cursor> cursor;
+  int limit{0};
+  std::string sql;
+  void Bind(Statement& s) const {
+    int n = where.BindAll(s);
+    if (cursor) {
+      if (sort.column == "created_at" || sort.column == "id") s.Bind(++n, static_cast<int64_t>(cursor->key));
+      else s.Bind(++n, cursor->key);
+      s.Bind(++n, cursor->id);
+    }
+    s.Bind(++n, static_cast<int64_t>(limit) + 1);  // one more: is there a next page
+  }
+};
+
+// columns: the SELECT's columns, or nullptr for id, the sort column and the stored list item text.
+ListStatement PrepareList(const RunQuery& query, const char* columns) {
+  ListStatement l{ParseSort(query.sort), FilterClauses(query.filter), std::nullopt, query.limit, ""};
+  if (query.limit < 1 || query.limit > kMaxPageSize) {
+    throw FieldError("limit", "must be in [1, " + std::to_string(kMaxPageSize) + "]");
+  }
+  if (!query.cursor.empty()) l.cursor = DecodeCursor(query.cursor, l.sort.name);
+  l.sql = "SELECT ";
+  if (columns) l.sql += columns;
+  else l.sql += "id, " + l.sort.column + ", api_item_json";
+  l.sql += " FROM runs" + l.where.sql;
+  if (l.cursor) {
+    l.sql += (l.where.sql.empty() ? " WHERE " : " AND ");
+    l.sql += "(" + l.sort.column + ", id) " + (l.sort.descending ? "<" : ">") + " (?, ?)";
+  }
+  const char* dir = l.sort.descending ? " DESC" : " ASC";
+  l.sql += " ORDER BY " + l.sort.column + dir + ", id" + dir + " LIMIT ?";
+  return l;
+}
+
 }  // namespace
+
+std::optional<RunRow> ReadRunRow(Connection& c, int64_t id) {
+  std::optional<RunRow> row;
+  {
+    auto q = c.Prepare(std::string("SELECT ") + kRunColumns + " FROM runs WHERE id = ?");
+    q->Bind(1, id);
+    if (!q->Step()) return std::nullopt;
+    row = ReadRunColumns(*q);
+  }
+  row->tags = ReadTags(c, id);
+  return row;
+}
 
 int64_t Database::InsertRun(const NewRun& run) {
   Transaction tx(conn_);
@@ -209,6 +260,8 @@ int64_t Database::InsertRunLocked(const NewRun& run) {
     q->Bind(2, tag);
     q->Run();
   }
+  // From the row as stored (the sort keys as they were clamped), like a read would format it.
+  StoreRunTexts(conn_, id);
   std::vector<uint64_t> scratch;
   EncodedSeries encoded_here;
   const EncodedSeries* encoded = run.encoded;
@@ -240,46 +293,19 @@ int64_t Database::InsertRunLocked(const NewRun& run) {
 
 std::optional<RunRow> Database::GetRun(int64_t id) {
   Transaction tx(conn_, Transaction::kRead);
-  std::optional<RunRow> row;
-  {
-    auto q = conn_.Prepare(std::string("SELECT ") + kRunColumns + " FROM runs WHERE id = ?");
-    q->Bind(1, id);
-    if (!q->Step()) return std::nullopt;
-    row = ReadRunColumns(*q);
-  }
-  row->tags = ReadTags(conn_, id);
+  std::optional<RunRow> row = ReadRunRow(conn_, id);
   tx.Commit();
   return row;
 }
 
 Page<RunRow> Database::ListRuns(const RunQuery& query) {
-  const SortSpec sort = ParseSort(query.sort);
-  if (query.limit < 1 || query.limit > kMaxPageSize) {
-    throw FieldError("limit", "must be in [1, " + std::to_string(kMaxPageSize) + "]");
-  }
-  Where where = FilterClauses(query.filter);
-  std::optional<Cursor> cursor;
-  if (!query.cursor.empty()) cursor = DecodeCursor(query.cursor, sort.name);
-  std::string sql = std::string("SELECT ") + kListColumns + " FROM runs" + where.sql;
-  if (cursor) {
-    sql += (where.sql.empty() ? " WHERE " : " AND ");
-    sql += "(" + sort.column + ", id) " + (sort.descending ? "<" : ">") + " (?, ?)";
-  }
-  const char* dir = sort.descending ? " DESC" : " ASC";
-  sql += " ORDER BY " + sort.column + dir + ", id" + dir + " LIMIT ?";
-
+  ListStatement list = PrepareList(query, kListColumns);
   Transaction tx(conn_, Transaction::kRead);
   Page<RunRow> page;
   bool more = false;
   {
-    auto q = conn_.Prepare(sql);
-    int n = where.BindAll(*q);
-    if (cursor) {
-      if (sort.column == "created_at" || sort.column == "id") q->Bind(++n, static_cast<int64_t>(cursor->key));
-      else q->Bind(++n, cursor->key);
-      q->Bind(++n, cursor->id);
-    }
-    q->Bind(++n, static_cast<int64_t>(query.limit) + 1);
+    auto q = conn_.Prepare(list.sql);
+    list.Bind(*q);
     while (q->Step()) {
       if (static_cast<int>(page.items.size()) == query.limit) {
         more = true;
@@ -293,15 +319,78 @@ Page<RunRow> Database::ListRuns(const RunQuery& query) {
   if (more) {
     const RunRow& last = page.items.back();
     double key = 0;
-    if (sort.column == "created_at") key = static_cast<double>(last.created_at_ms);
-    else if (sort.column == "id") key = static_cast<double>(last.id);
-    else if (sort.column == "itae_sum") key = last.itae_sum;
-    else if (sort.column == "itae_x") key = last.itae[0];
-    else if (sort.column == "itae_y") key = last.itae[1];
+    if (list.sort.column == "created_at") key = static_cast<double>(last.created_at_ms);
+    else if (list.sort.column == "id") key = static_cast<double>(last.id);
+    else if (list.sort.column == "itae_sum") key = last.itae_sum;
+    else if (list.sort.column == "itae_x") key = last.itae[0];
+    else if (list.sort.column == "itae_y") key = last.itae[1];
     else key = last.itae[2];
-    page.next_cursor = EncodeCursor(sort.name, key, last.id);
+    page.next_cursor = EncodeCursor(list.sort.name, key, last.id);
   }
   return page;
+}
+
+std::string Database::AppendRunTexts(const RunQuery& query, std::string& items) {
+  // Only what the page returns: the id and sort key (for the cursor) and the stored text.
+  ListStatement list = PrepareList(query, nullptr);
+  const bool whole_key = list.sort.column == "created_at" || list.sort.column == "id";
+  const size_t start = items.size();
+  Transaction tx(conn_, Transaction::kRead);
+  int count = 0;
+  int64_t last_id = 0;
+  double last_key = 0;
+  bool more = false;
+  // Rows without a stored text: where each goes, formatted after the scan.
+  std::vector<std::pair<size_t, int64_t>> unformatted;
+  {
+    auto q = conn_.Prepare(list.sql);
+    list.Bind(*q);
+    while (q->Step()) {
+      if (count == query.limit) {
+        more = true;
+        break;
+      }
+      if (count++) items += ',';
+      last_id = q->Int(0);
+      last_key = whole_key ? static_cast<double>(q->Int(1)) : q->Double(1);
+      const std::string_view text = q->TextView(2);
+      if (text.empty()) unformatted.emplace_back(items.size(), last_id);
+      else items += text;
+    }
+  }
+  if (!unformatted.empty()) {
+    const RunTextFormat format = InstalledRunTextFormat();
+    if (!format) throw std::logic_error("AppendRunTexts: a run has no stored text and no format is installed");
+    std::string filled;
+    size_t copied = start;
+    for (const auto& [at, id] : unformatted) {
+      filled.append(items, copied, at - copied);
+      copied = at;
+      if (const std::optional<RunRow> row = ReadRunRow(conn_, id)) filled += format(*row, false);
+    }
+    filled.append(items, copied, std::string::npos);
+    items.replace(start, std::string::npos, filled);
+  }
+  tx.Commit();
+  return more ? EncodeCursor(list.sort.name, last_key, last_id) : std::string();
+}
+
+std::optional<std::string> Database::GetRunText(int64_t id, bool include_scenario) {
+  {
+    auto q = conn_.Prepare(include_scenario ? "SELECT api_detail_json FROM runs WHERE id = ?"
+                                            : "SELECT api_item_json FROM runs WHERE id = ?");
+    q->Bind(1, id);
+    if (!q->Step()) return std::nullopt;
+    std::string text = q->Text(0);
+    if (!text.empty()) return text;
+  }
+  const RunTextFormat format = InstalledRunTextFormat();
+  if (!format) throw std::logic_error("GetRunText: the run has no stored text and no format is installed");
+  Transaction tx(conn_, Transaction::kRead);
+  const std::optional<RunRow> row = ReadRunRow(conn_, id);
+  tx.Commit();
+  if (!row) return std::nullopt;
+  return format(*row, include_scenario);
 }
 
 int64_t Database::CountRuns(const RunFilter& filter) {
@@ -392,6 +481,7 @@ bool Database::SetRunTags(int64_t id, const std::vector<std::string>& tags) {
     q->Bind(2, tag);
     q->Run();
   }
+  StoreRunTexts(conn_, id);
   tx.Commit();
   return true;
 }

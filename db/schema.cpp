@@ -1,6 +1,7 @@
 #include "schema.h"
 
 #include "database.h"
+#include "run_text.h"
 
 namespace db {
 
@@ -127,6 +128,23 @@ const char* const kMigrationV5 = R"sql(
 ALTER TABLE run_series ADD COLUMN encoding INTEGER NOT NULL DEFAULT 0;
 )sql";
 
+// Version 6: each run's API text stored beside it (db/run_text.h), filled for
+// the runs already stored. A change to a run's columns or tags by any other
+// writer (the program itself rewrites the text afterwards) empties the text,
+// so that it is formatted again when read rather than served stale.
+const char* const kMigrationV6 = R"sql(
+ALTER TABLE runs ADD COLUMN api_item_json TEXT NOT NULL DEFAULT '';
+ALTER TABLE runs ADD COLUMN api_detail_json TEXT NOT NULL DEFAULT '';
+CREATE TRIGGER runs_text_stale
+  AFTER UPDATE OF created_at, label, scenario, scenario_json, controller, params_json, engine_version, status,
+                  metrics_json, itae_x, itae_y, itae_psi, itae_sum, wall_ms, samples, channels ON runs
+  BEGIN UPDATE runs SET api_item_json = '', api_detail_json = '' WHERE id = NEW.id; END;
+CREATE TRIGGER run_tags_added_text_stale AFTER INSERT ON run_tags
+  BEGIN UPDATE runs SET api_item_json = '', api_detail_json = '' WHERE id = NEW.run_id AND api_item_json <> ''; END;
+CREATE TRIGGER run_tags_removed_text_stale AFTER DELETE ON run_tags
+  BEGIN UPDATE runs SET api_item_json = '', api_detail_json = '' WHERE id = OLD.run_id AND api_item_json <> ''; END;
+)sql";
+
 }  // namespace
 
 void Migrate(Connection& c) {
@@ -151,6 +169,10 @@ void Migrate(Connection& c) {
       [[fallthrough]];
     case 4:
       c.Exec(kMigrationV5);
+      [[fallthrough]];
+    case 5:
+      c.Exec(kMigrationV6);
+      FillMissingRunTexts(c);
       [[fallthrough]];
     default:
       break;

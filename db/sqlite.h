@@ -11,6 +11,7 @@
 #include <sqlite3.h>
 
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <span>
@@ -53,6 +54,8 @@ class Statement {
   int64_t Int(int col) const;
   double Double(int col) const;
   std::string Text(int col) const;
+  /// The column's text without a copy: valid until the next Step or Reset.
+  std::string_view TextView(int col) const;
 
   sqlite3_stmt* handle() const { return stmt_; }
 
@@ -97,8 +100,14 @@ class Connection {
   sqlite3* handle() const { return db_; }
 
  private:
+  // Looked up by string_view without building a std::string key (a read
+  // prepares a few statements per request).
+  struct SqlHash {
+    using is_transparent = void;
+    size_t operator()(std::string_view sql) const { return std::hash<std::string_view>{}(sql); }
+  };
   sqlite3* db_{nullptr};
-  std::unordered_map<std::string, std::unique_ptr<Statement>> cache_;
+  std::unordered_map<std::string, std::unique_ptr<Statement>, SqlHash, std::equal_to<>> cache_;
 };
 
 class Transaction {

@@ -1,5 +1,6 @@
 #include "server/store/run_storage.h"
 
+#include "db/run_text.h"
 #include "server/codec/csv_export.h"
 #include "engine/controller_registry.h"
 
@@ -120,6 +121,23 @@ std::string RunToJsonText(const db::RunRow& run, bool include_scenario, const js
   }
   return out;
 }
+
+json RunLinks(int64_t id) {
+  const std::string self = "/api/runs/" + std::to_string(id);
+  return {{"self", self}, {"series", self + "/series"}, {"csv", self + ".csv"}};
+}
+
+std::string RunApiText(const db::RunRow& run, bool include_scenario) {
+  return RunToJsonText(run, include_scenario, {{"links", RunLinks(run.id)}});
+}
+
+namespace {
+
+// Before main: every program that stores runs through this layer (the server,
+// the CLI, the tuner) writes each run's API text beside it.
+[[maybe_unused]] const bool kRunTextInstalled = (db::InstallRunTextFormat(&RunApiText), true);
+
+}  // namespace
 
 bool ExportRunCsv(db::Database& database, int64_t run_id, std::ostream& out) {
   const std::optional<db::Series> series = database.GetSeries(run_id);

@@ -43,6 +43,14 @@ json RunToJson(const db::RunRow& run, bool include_scenario = false);
 /// bytes are the same for columns this program wrote (compact, sorted keys).
 std::string RunToJsonText(const db::RunRow& run, bool include_scenario, const json& extra = json::object());
 
+/// The run's links: self, series, csv.
+json RunLinks(int64_t id);
+
+/// The run as the API sends it: RunToJsonText(run, include_scenario) with its
+/// "links". This is the text stored beside each run (db/run_text.h): a
+/// static initializer of this file installs it as the storage layer's format.
+std::string RunApiText(const db::RunRow& run, bool include_scenario);
+
 /// Writes the stored series as CSV (csv_export.h); false when the run does not exist.
 bool ExportRunCsv(db::Database& database, int64_t run_id, std::ostream& out);
 

@@ -19,16 +19,17 @@
 namespace vt {
 namespace {
 
-json RunLinks(int64_t id) {
-  const std::string self = "/api/runs/" + std::to_string(id);
-  return {{"self", self}, {"series", self + "/series"}, {"csv", self + ".csv"}};
-}
-
 void SendStoredRun(Response& res, db::Database& database, int64_t id, bool include_scenario, int status = 200) {
   const auto row = database.GetRun(id);
   if (!row) throw ApiError(ErrorCode::kNotFound, "no run " + std::to_string(id));
   res.status = status;
-  res.set_content(RunToJsonText(*row, include_scenario, {{"links", RunLinks(id)}}), "application/json");
+  res.set_content(RunApiText(*row, include_scenario), "application/json");
+}
+
+// The body moved in rather than copied (set_content copies): a page is ~100 KB.
+void SendJsonText(Response& res, std::string&& body) {
+  res.body = std::move(body);
+  res.set_header("Content-Type", "application/json");
 }
 
 std::vector<std::string> ChannelList(const Request& req) {
@@ -65,22 +66,22 @@ void HandleCreateRun(ApiContext& ctx, const Request& req, Response& res) {
 
 void HandleListRuns(ApiContext& ctx, const Request& req, Response& res) {
   const db::RunQuery query = db::RunQuery::FromParams(QueryParams(req));
-  const db::Page<db::RunRow> page = ctx.db.Get().ListRuns(query);
-  // Written as text: each item's stored JSON columns are copied in, not re-parsed.
+  // Each item is the run's stored text (db/run_text.h): nothing is parsed or formatted here.
   std::string body = "{\"items\":[";
-  for (size_t i = 0; i < page.items.size(); ++i) {
-    if (i) body += ',';
-    body += RunToJsonText(page.items[i], false, {{"links", RunLinks(page.items[i].id)}});
-  }
+  body.reserve(static_cast<size_t>(query.limit) * 2048 + 64);  // about a tlc run's item each
+  const std::string next_cursor = ctx.db.Get().AppendRunTexts(query, body);
   body += "],\"next_cursor\":";
-  body += page.next_cursor.empty() ? "null" : json(page.next_cursor).dump();
+  body += next_cursor.empty() ? "null" : json(next_cursor).dump();
   body += '}';
-  res.set_content(body, "application/json");
+  SendJsonText(res, std::move(body));
 }
 
 void HandleGetRun(ApiContext& ctx, const Request& req, Response& res) {
   RequireKnownParams(req, {});
-  SendStoredRun(res, ctx.db.Get(), PathId(req, "run"), true);
+  const int64_t id = PathId(req, "run");
+  std::optional<std::string> text = ctx.db.Get().GetRunText(id, true);
+  if (!text) throw ApiError(ErrorCode::kNotFound, "no run " + std::to_string(id));
+  SendJsonText(res, std::move(*text));
 }
 
 void HandleGetRunSeries(ApiContext& ctx, const Request& req, Response& res) {

@@ -12,6 +12,7 @@
 #include "engine/controller_registry.h"
 #include "engine/scenario.h"
 #include "server/codec/tuning_json.h"
+#include "server/store/run_storage.h"
 #include "test_server.h"
 
 namespace vt::testing {
@@ -176,6 +177,40 @@ TEST(Api, ListRunsFiltersSortsAndPaginates) {
   EXPECT_TRUE(rest["next_cursor"].is_null());
   EXPECT_EQ(Body(client->Get("/api/runs?tag=api-test"))["items"].size(), 4u);
   EXPECT_EQ(Body(client->Get("/api/runs?tag=other"))["items"].size(), 0u);
+}
+
+// The reads send each run's stored text (db/run_text.h): byte for byte the
+// stored row formatted, also after new tags and after another program changed
+// a row behind the server's back (then it is formatted when read).
+TEST(Api, RunReadsAreTheStoredRowFormattedByteForByte) {
+  TestServer server;
+  auto client = server.Client();
+  std::vector<long> ids;
+  for (int i = 0; i < 3; ++i) ids.push_back(Body(client->Post("/api/runs", ShortRun().dump(), kJson))["id"].get<long>());
+  ASSERT_EQ(client->Patch(("/api/runs/" + std::to_string(ids[1])).c_str(), R"({"tags":["z","a"]})", kJson)->status, 200);
+  {
+    db::Connection other(server.db_path(), 1000);
+    other.Exec("UPDATE runs SET label = 'edited by hand' WHERE id = " + std::to_string(ids[2]));
+  }
+  db::Database& database = server.context().db.Get();
+  std::string items;
+  for (long id : {ids[2], ids[1], ids[0]}) {  // newest first
+    const auto row = database.GetRun(id);
+    ASSERT_TRUE(row);
+    auto r = client->Get(("/api/runs/" + std::to_string(id)).c_str());
+    ASSERT_TRUE(r);
+    EXPECT_EQ(r->status, 200);
+    EXPECT_EQ(r->get_header_value("Content-Type"), kJson);
+    EXPECT_EQ(r->body, RunApiText(*row, true)) << id;
+    items += (items.empty() ? "" : ",") + RunApiText(*row, false);
+  }
+  auto list = client->Get("/api/runs?limit=50");
+  ASSERT_TRUE(list);
+  EXPECT_EQ(list->get_header_value("Content-Type"), kJson);
+  EXPECT_EQ(list->body, "{\"items\":[" + items + "],\"next_cursor\":null}");
+  EXPECT_EQ(Body(client->Get(("/api/runs/" + std::to_string(ids[2])).c_str()))["label"], "edited by hand");
+  EXPECT_EQ(Body(client->Get(("/api/runs/" + std::to_string(ids[1])).c_str()))["tags"], json::array({"a", "z"}));
+  EXPECT_EQ(client->Get("/api/runs/99999")->status, 404);
 }
 
 TEST(Api, SeriesIsDecimatedPerChannelWithTime) {

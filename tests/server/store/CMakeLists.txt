@@ -1,6 +1,7 @@
 # Engine and study results <-> database rows, on a real SQLite file.
-add_executable(store_tests study_storage_test.cpp run_json_text_test.cpp)
+add_executable(store_tests study_storage_test.cpp run_json_text_test.cpp run_text_test.cpp)
 target_link_libraries(store_tests PRIVATE vesseltune::store GTest::gtest_main)
+target_compile_definitions(store_tests PRIVATE VT_DB_FIXTURES_DIR="${CMAKE_SOURCE_DIR}/tests/db/fixtures")
 gtest_discover_tests(store_tests DISCOVERY_TIMEOUT 60)
 
 # The version stamp: generated at build time, follows commits without cmake.
