@@ -61,7 +61,7 @@ RUN apt-get update \
 # The shared libraries the binary links (tests/deploy/docker_files_test.py checks
 # this list against `ldd vesseltune`), and the time zones for the nightly job.
  && apt-get install -y --no-install-recommends \
-      libsqlite3-0 libnlopt0 libpagmo8 libtbb12 libboost-serialization1.74.0 libcpp-httplib0.11 libssl3 libbrotli1 zlib1g libzstd1 libstdc++6 tzdata \
+      libsqlite3-0 libnlopt0 libtbb12 libboost-serialization1.74.0 libcpp-httplib0.11 libssl3 libbrotli1 zlib1g libzstd1 libstdc++6 tzdata \
  && apt-get clean && rm -rf /var/lib/apt/lists/* \
  && useradd --system --uid 10001 --home-dir /data --shell /usr/sbin/nologin vesseltune \
  && mkdir -p /data && chown vesseltune:vesseltune /data

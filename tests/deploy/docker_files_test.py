@@ -183,6 +183,19 @@ class Dockerfile(unittest.TestCase):
             self.assertTrue(packages & (installed | BASE_PACKAGES),
                             "%s (package %s) is not installed in the runtime stage" % (lib, ", ".join(sorted(packages))))
 
+    @unittest.skipUnless(BINARY, "needs the built binary's path")
+    def test_runtime_stage_installs_no_library_the_binary_does_not_link(self):
+        rt = self.stages["runtime"]
+        installed = set(re.findall(r"\b(lib[\w.+-]+|zlib1g)\b", rt.split("apt-get install", 1)[1].split("&&", 1)[0]))
+        ldd = subprocess.run(["ldd", BINARY], capture_output=True, text=True, check=True).stdout
+        owners = set()
+        for line in ldd.splitlines():
+            if "=>" not in line:
+                continue
+            owner = subprocess.run(["dpkg", "-S", "*/" + line.split()[0]], capture_output=True, text=True)
+            owners |= {entry.split(":")[0] for entry in owner.stdout.splitlines()}
+        self.assertEqual(installed - owners, set(), "installed in the runtime stage but not linked by the binary")
+
 
 if __name__ == "__main__":
     unittest.main(verbosity=2)
