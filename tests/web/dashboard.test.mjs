@@ -8,76 +8,27 @@
 // OUTPUT_DIR. Nothing is skipped: a missing chromium, playwright-core or
 // vendored uPlot fails with a message saying how to get it.
 import assert from 'node:assert/strict';
-import { spawn } from 'node:child_process';
 import fs from 'node:fs';
 import os from 'node:os';
 import path from 'node:path';
 import { after, before, test } from 'node:test';
-import { pathToFileURL } from 'node:url';
+
+import { startHarness } from './harness.mjs';
 
 const [binary, webDir, outDir] = process.argv.slice(2);
-const CHROMIUM = process.env.VESSELTUNE_CHROMIUM || '/usr/bin/chromium';
-const CHROMIUM_ARGS = ['--headless', '--no-sandbox', '--disable-gpu', '--disable-background-networking',
-  '--disable-component-update', '--disable-sync', '--no-first-run'];
-const shotsDir = path.join(outDir || '.', 'screenshots');
 
-let server;
-let serverLog = '';
+let h;
 let origin;
 let browser;
-let context;
 let page;
-let tmp;
-const requests = [];
-const consoleErrors = [];
+let requests;
+let consoleErrors;
+let api;
 const figures = {};
 // Console errors Chromium logs for responses a test provokes on purpose: [status, url suffix].
 const expectedErrors = [];
 let controllerName;
 let dismissNext = false;  // the next dialog is dismissed by the test that expects it
-
-function requireFile(file, hint) {
-  if (!file || !fs.existsSync(file)) throw new Error(`${file || '(missing argument)'} not found: ${hint}`);
-}
-
-/** Starts `vesseltune serve --port 0` and resolves with the origin it prints ("listening on http://..."). */
-function startServer(args) {
-  server = spawn(binary, args, { stdio: ['ignore', 'pipe', 'pipe'], env: { ...process.env, VESSELTUNE_TOKEN: '' } });
-  return new Promise((resolve, reject) => {
-    const timer = setTimeout(() => reject(new Error(`vesseltune serve printed no address within 15 s:\n${serverLog}`)), 15000);
-    const keep = (d) => {
-      serverLog = (serverLog + d).slice(-20000);
-      const m = /listening on (http:\/\/[^\s]+)/.exec(serverLog);
-      if (m) { clearTimeout(timer); resolve(m[1]); }
-    };
-    server.stdout.on('data', keep);
-    server.stderr.on('data', keep);
-    server.once('exit', (code) => { clearTimeout(timer); reject(new Error(`vesseltune serve exited with ${code}:\n${serverLog}`)); });
-  });
-}
-
-async function api(method, p, body) {
-  const r = await fetch(origin + p, {
-    method, headers: body ? { 'Content-Type': 'application/json' } : {}, body: body ? JSON.stringify(body) : undefined,
-  });
-  const text = await r.text();
-  let json = null;
-  try { json = JSON.parse(text); } catch { /* CSV or empty */ }
-  return { status: r.status, json, text };
-}
-
-async function waitForHealth(deadlineMs) {
-  const until = Date.now() + deadlineMs;
-  while (Date.now() < until) {
-    if (server.exitCode !== null) throw new Error(`vesseltune serve exited with ${server.exitCode}:\n${serverLog}`);
-    try {
-      const r = await fetch(`${origin}/api/health`);
-      if (r.ok) return r.json();
-    } catch { /* not listening yet */ }
-    await new Promise((res) => setTimeout(res, 100));
-  }
-  throw new Error(`vesseltune serve did not answer /api/health within ${deadlineMs} ms:\n${serverLog}`);
-}
 
 /** Pixels of `canvas` within `tol` of the colour (r, g, b) (the plotted line). */
 async function countColouredPixels(selector, [r, g, b], tol = 40) {
@@ -92,38 +43,18 @@ async function countColouredPixels(selector, [r, g, b], tol = 40) {
   }, { selector, r, g, b, tol });
 }
 
-async function shot(name) {
-  await page.screenshot({ path: path.join(shotsDir, `${name}.png`), fullPage: true });
-}
+const shot = (name) => h.shot(name);
 
 async function waitDrawn(mark = 'plots-drawn', timeout = 60000) {
   await page.waitForFunction((m) => performance.getEntriesByName(m).length > 0, mark, { timeout });
 }
 
 before(async () => {
-  requireFile(binary, 'pass the vesseltune binary as the first argument (ctest does)');
-  requireFile(path.join(webDir || '', 'index.html'), 'pass the web/ directory as the second argument');
-  requireFile(CHROMIUM, 'the browser test needs Debian\'s chromium: apt-get install chromium (scripts/setup installs it)');
-  const pw = path.join(webDir, 'node_modules', 'playwright-core', 'index.mjs');
-  requireFile(pw, 'run scripts/setup (it runs npm ci in web/) to install playwright-core');
-  requireFile(path.join(webDir, 'vendor', 'uPlot.iife.min.js'), 'run scripts/setup or web/scripts/vendor.sh to copy uPlot into web/vendor/');
-  fs.mkdirSync(shotsDir, { recursive: true });
-  tmp = fs.mkdtempSync(path.join(os.tmpdir(), 'vesseltune-web-'));
-  origin = await startServer(['serve', '--host', '127.0.0.1', '--port', '0', '--db', path.join(tmp, 'test.db'), '--web', webDir,
-    '--access-log', 'off']);
-  await waitForHealth(15000);
-
-  const { chromium } = await import(pathToFileURL(pw).href);
-  // launch() gives chromium a fresh temporary --user-data-dir of its own (it
-  // refuses one in args), removed on close: no state leaks between test runs.
-  browser = await chromium.launch({ executablePath: CHROMIUM, args: CHROMIUM_ARGS });
-  context = await browser.newContext({ viewport: { width: 1280, height: 800 }, acceptDownloads: true });
-  context.on('request', (r) => requests.push(r.url()));
-  page = await context.newPage();
-  page.on('console', (m) => { if (m.type() === 'error') consoleErrors.push({ text: m.text(), url: m.location()?.url }); });
-  page.on('pageerror', (e) => consoleErrors.push({ text: `uncaught: ${e.message}` }));
-  page.on('dialog', (d) => { if (!dismissNext) d.accept(); });
-
+  h = await startHarness({
+    binary, webDir, outDir, viewport: { width: 1280, height: 800 }, contextOptions: { acceptDownloads: true },
+    onDialog: (d) => { if (!dismissNext) d.accept(); },
+  });
+  ({ origin, browser, page, requests, consoleErrors, api } = h);
   const names = (await api('GET', '/api/controllers')).json;
   const list = (Array.isArray(names) ? names : names.controllers || names.items).map((c) => c.name);
   controllerName = list.includes('tlc') ? 'tlc' : 'pid';
@@ -132,12 +63,7 @@ before(async () => {
 
 after(async () => {
   if (outDir) fs.writeFileSync(path.join(outDir, 'figures.json'), `${JSON.stringify(figures, null, 2)}\n`);
-  await browser?.close();
-  if (server && server.exitCode === null) {
-    server.kill('SIGTERM');
-    await new Promise((res) => { const t = setTimeout(() => { server.kill('SIGKILL'); res(); }, 5000); server.once('exit', () => { clearTimeout(t); res(); }); });
-  }
-  if (tmp) fs.rmSync(tmp, { recursive: true, force: true });
+  await h?.close();
 });
 
 let firstRunId;

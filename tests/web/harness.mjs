@@ -18,9 +18,13 @@ function requireFile(file, hint) {
 
 /**
  * Starts the server and the browser. `h.api(method, path, body)` answers {status, json, text};
- * `h.consoleErrors` collects the page's console errors; `h.close()` stops everything.
+ * `h.consoleErrors` collects the page's console errors, `h.requests` every URL the browser
+ * asked for; `onDialog` answers the page's dialogs (accepted by default); `h.close()` stops
+ * everything.
  */
-export async function startHarness({ binary, webDir, outDir, viewport = { width: 1280, height: 900 } }) {
+export async function startHarness({
+  binary, webDir, outDir, viewport = { width: 1280, height: 900 }, contextOptions = {}, onDialog = (d) => d.accept(),
+}) {
   requireFile(binary, 'pass the vesseltune binary as the first argument (ctest does)');
   requireFile(path.join(webDir || '', 'index.html'), 'pass the web/ directory as the second argument');
   requireFile(CHROMIUM, 'the browser test needs Debian\'s chromium: apt-get install chromium (scripts/setup installs it)');
@@ -55,16 +59,18 @@ export async function startHarness({ binary, webDir, outDir, viewport = { width:
   };
   const { chromium } = await import(pathToFileURL(pw).href);
   const browser = await chromium.launch({ executablePath: CHROMIUM, args: CHROMIUM_ARGS });
-  const context = await browser.newContext({ viewport });
+  // launch() gives chromium a fresh temporary --user-data-dir of its own (it
+  // refuses one in args), removed on close: no state leaks between test runs.
+  const context = await browser.newContext({ viewport, ...contextOptions });
   const page = await context.newPage();
   const consoleErrors = [];
   const requests = [];
   context.on('request', (r) => requests.push(r.url()));
   page.on('console', (m) => { if (m.type() === 'error') consoleErrors.push({ text: m.text(), url: m.location()?.url }); });
   page.on('pageerror', (e) => consoleErrors.push({ text: `uncaught: ${e.message}` }));
-  page.on('dialog', (d) => d.accept());
+  page.on('dialog', onDialog);
   return {
-    origin, api, browser, page, consoleErrors, requests,
+    origin, api, browser, context, page, consoleErrors, requests,
     serverLog: () => log,
     shot: (name) => page.screenshot({ path: path.join(shotsDir, `${name}.png`), fullPage: true }),
     async close() {
