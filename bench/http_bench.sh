@@ -6,6 +6,7 @@
 #      POST_SECONDS (20) s each: runs/s, errors, the -wal file's largest size (sampled every 10 ms)
 #   3. GET /api/runs/{id}/series?max_points=2000, all channels: latency
 # Usage: bench/http_bench.sh [BUILD_DIR]   (default build; needs wrk and curl)
+#   GET_ONLY=1: part 1 only (the read figures; seeds with the same 60 runs)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 BUILD_DIR="${1:-build}"
@@ -57,6 +58,8 @@ get list "/api/runs?limit=50"
 echo "server RSS after:  $(rss)"
 awk -v h="$(cat "$tmp/rps_health")" -v r="$(cat "$tmp/rps_run")" -v l="$(cat "$tmp/rps_list")" \
   'BEGIN { printf "GET /api/runs/{id}: %.0f req/s = %.0f %% of health (%.0f req/s); GET /api/runs?limit=50: %.0f req/s\n", r, 100 * r / h, h, l }'
+
+if [ "${GET_ONLY:-0}" = 1 ]; then echo "load at the end: $(load)"; exit 0; fi
 
 cat >"$tmp/post.lua" <<LUA
 wrk.method = "POST"

@@ -5,9 +5,10 @@
 #   cpu: the server's CPU time (perf stat task-clock: waiting for a core does
 #        not count) over READ_CPU_SECONDS (5) s of wrk on 4 keep-alive
 #        connections, divided by the requests wrk completed;
-#   Ir:  the server's instructions per request (callgrind, instrumentation on
-#        only while READ_IR_REQUESTS (200) requests run over one keep-alive
-#        connection), unless READ_IR=0.
+#   Ir:  the server's instructions per request on a worker thread (callgrind,
+#        counting inside ConnectionServer::Serve only: one request's parse,
+#        handler and answer, not the epoll waiting room), READ_IR_REQUESTS (200)
+#        requests over one keep-alive connection, unless READ_IR=0.
 # DB must hold RUN_ID (e.g. runs POSTed by the same binary; bench/http_bench.sh
 # seeds 60). Compare two binaries on the same machine one after the other.
 set -euo pipefail
@@ -43,7 +44,7 @@ cleanup; pid=""
 [ "${READ_IR:-1}" = 0 ] && exit 0
 out="$DB.callgrind"
 rm -f "$out"*
-start valgrind --tool=callgrind --collect-atstart=no --callgrind-out-file="$out"
+start valgrind --tool=callgrind --collect-atstart=no "--toggle-collect=vt::ConnectionServer::Serve*" --callgrind-out-file="$out"
 for path in "${PATHS[@]}"; do
   python3 - "$B$path" 20 <<'PY'  # warm up (statements prepared, connection opened)
 import http.client, sys, urllib.parse
@@ -51,16 +52,14 @@ u = urllib.parse.urlsplit(sys.argv[1]); c = http.client.HTTPConnection(u.hostnam
 for _ in range(int(sys.argv[2])):
     c.request("GET", u.path + ("?" + u.query if u.query else "")); r = c.getresponse(); r.read(); assert r.status == 200
 PY
-  callgrind_control -z "$pid" >/dev/null
-  callgrind_control -i on "$pid" >/dev/null
+  callgrind_control -z "$pid" >/dev/null 2>&1
   python3 - "$B$path" "$IR_REQUESTS" <<'PY'
 import http.client, sys, urllib.parse
 u = urllib.parse.urlsplit(sys.argv[1]); c = http.client.HTTPConnection(u.hostname, u.port)
 for _ in range(int(sys.argv[2])):
     c.request("GET", u.path + ("?" + u.query if u.query else "")); r = c.getresponse(); r.read(); assert r.status == 200
 PY
-  callgrind_control -i off "$pid" >/dev/null
-  callgrind_control -d "$pid" >/dev/null
+  callgrind_control -d "$pid" >/dev/null 2>&1
   sleep 0.5
   last=$(ls -t "$out"* | head -1)
   ir=$(sed -n 's/^summary: *\([0-9]*\).*/\1/p;s/^totals: *\([0-9]*\).*/\1/p' "$last" | head -1)
