@@ -5,21 +5,39 @@
 // A 1,000-evaluation job takes about 1000 / evals_per_s seconds plus the
 // optimiser's own time (negligible next to a simulation).
 //
-// TuneJob: a whole tlc job (48 evaluations, seed 1) per algorithm on
-// paper-case1+2 ("two") or paper-case1 alone ("one"), 1 or 2 threads: the
-// job's evaluations per second, so the 2-thread / 1-thread ratio shows how
-// well the algorithm keeps both cores busy. On a loaded machine the wall
-// ratio says little, so cpu_bound_speedup gives the ratio free cores would
-// allow: the process's CPU time over its busiest thread's (valid for 2
-// threads: the main thread and one worker). Run:
-//   ./build/bench/tuning_bench --benchmark_filter=TuneJob
+// TuneJob/<algorithm>/<two|one>/<evaluations>: a whole tlc job (seed 1) per
+// algorithm on paper-case1+2 ("two") or paper-case1 alone ("one"), run once
+// on 1 thread and once on 2; one row gives both. Counters:
+//   evals_per_s_1t, evals_per_s_2t, wall_ratio: evaluations (+ the baseline)
+//     per second of wall time, and 2 threads over 1 (needs two free cores);
+//   sched_speedup: the wall ratio two free cores would give, from CPU times,
+//     so it holds on a loaded machine: every task's thread CPU time is
+//     measured (LocalEvaluator's observer), each batch is laid on 2 threads in
+//     the order the pool takes its tasks (each to the first free thread), and
+//     the job's non-simulation CPU (optimiser, dry runs) is added as serial:
+//     (1-thread job's CPU) / (sum of 2-thread makespans + its serial CPU);
+//   lpt_speedup: the same with each batch's tasks taken longest first, as if
+//     their costs were known in advance (what cost-ordered scheduling could
+//     give at most);
+//   cpu_bound_speedup: process CPU over the busiest thread's (2-thread job),
+//     an upper bound that ignores when the work happens (looser);
+//   cpu_1t_s, cpu_2t_s: the two jobs' process CPU (the second's extra is the
+//     guessed points NLopt's lookahead simulated in vain);
+//   same_result: 1 when both jobs found the same best, bit for bit.
+// 48 evaluations is a quick check (for auto that is DIRECT's first
+// trisection only: no local stage, every point independent of the others);
+// 500 is a real job's budget (auto: 350 DIRECT + 150 BOBYQA; pagmo P = 22).
+// Run: ./build/bench/tuning_bench --benchmark_filter=TuneJob
 #include <benchmark/benchmark.h>
 #include <time.h>
 
 #include <algorithm>
+#include <chrono>
+#include <functional>
 
 #include "engine/controller_registry.h"
 #include "tuning/objective.h"
+#include "tuning/task_evaluator.h"
 #include "tuning/tuner.h"
 
 namespace {
@@ -44,43 +62,96 @@ double CpuSeconds(clockid_t clock) {
   return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
 }
 
-void BM_TuneJob(benchmark::State& state, vt::Algorithm algorithm, bool two_cases) {
+/// Lays each batch's tasks on `threads` threads in task order, each to the
+/// first free one (what ThreadPool does), and sums the batches' spans.
+class ScheduleModel final : public vt::BatchObserver {
+ public:
+  explicit ScheduleModel(int threads) : free_at_(static_cast<size_t>(threads)) {}
+  void OnBatch(const std::vector<double>& cpu) override {
+    for (double c : cpu) task_cpu += c;
+    span += Span(cpu);
+    std::vector<double> longest_first(cpu);
+    std::sort(longest_first.begin(), longest_first.end(), std::greater<>());
+    span_lpt += Span(longest_first);
+  }
+  double span{0.0}, span_lpt{0.0}, task_cpu{0.0};
+
+ private:
+  double Span(const std::vector<double>& cpu) {
+    std::fill(free_at_.begin(), free_at_.end(), 0.0);
+    for (double c : cpu) *std::min_element(free_at_.begin(), free_at_.end()) += c;
+    return *std::max_element(free_at_.begin(), free_at_.end());
+  }
+  std::vector<double> free_at_;
+};
+
+struct JobFigures {
+  long evaluations{0};
+  double wall{0.0}, process_cpu{0.0}, main_cpu{0.0}, modelled_wall{0.0}, modelled_wall_lpt{0.0}, best{0.0};
+};
+
+JobFigures RunJob(vt::TuningSpec spec, int threads) {
+  spec.threads = threads;
+  vt::LocalEvaluator evaluator(spec.controller, vt::JobScenarios(spec), spec.objective, threads);
+  ScheduleModel model(threads);
+  evaluator.set_observer(&model);
+  vt::TuneControl control;
+  control.evaluator = &evaluator;
+  JobFigures f;
+  const double p0 = CpuSeconds(CLOCK_PROCESS_CPUTIME_ID), m0 = CpuSeconds(CLOCK_THREAD_CPUTIME_ID);
+  const auto w0 = std::chrono::steady_clock::now();
+  const vt::TuningResult r = vt::RunTuning(spec, control);
+  f.wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - w0).count();
+  f.process_cpu = CpuSeconds(CLOCK_PROCESS_CPUTIME_ID) - p0;
+  f.main_cpu = CpuSeconds(CLOCK_THREAD_CPUTIME_ID) - m0;
+  f.evaluations = r.evaluations + 1;  // the baseline too
+  f.best = r.best ? r.best->objective : 0.0;
+  // What is not a simulation runs on the job's thread alone.
+  const double serial = std::max(0.0, f.process_cpu - model.task_cpu);
+  f.modelled_wall = model.span + serial;
+  f.modelled_wall_lpt = model.span_lpt + serial;
+  return f;
+}
+
+void BM_TuneJob(benchmark::State& state, vt::Algorithm algorithm, bool two_cases, long evaluations) {
   vt::TuningSpec spec;
   spec.controller = "tlc";
   spec.scenarios = {vt::FindScenario("paper-case1")};
   if (two_cases) spec.scenarios.push_back(vt::FindScenario("paper-case2"));
   spec.algorithm = algorithm;
-  spec.max_evals = 48;
-  spec.threads = static_cast<int>(state.range(0));
+  spec.max_evals = evaluations;
   spec.keep_runs = vt::KeepRuns::kNone;
-  long evaluations = 0;
-  double process_cpu = 0.0, main_cpu = 0.0;
+  JobFigures one, two;
   for (auto _ : state) {
-    const double p0 = CpuSeconds(CLOCK_PROCESS_CPUTIME_ID), m0 = CpuSeconds(CLOCK_THREAD_CPUTIME_ID);
-    evaluations += vt::RunTuning(spec).evaluations + 1;  // the baseline too
-    process_cpu += CpuSeconds(CLOCK_PROCESS_CPUTIME_ID) - p0;
-    main_cpu += CpuSeconds(CLOCK_THREAD_CPUTIME_ID) - m0;
+    one = RunJob(spec, 1);
+    two = RunJob(spec, 2);
   }
-  state.counters["evals_per_s"] = benchmark::Counter(static_cast<double>(evaluations), benchmark::Counter::kIsRate);
-  // What free cores would give, independent of the machine's load: the job's
-  // CPU over its busiest thread's (the main thread, or with 2 threads the
-  // worker, which does the rest). 1 thread: 1; perfectly split 2 threads: 2.
-  const double busiest = std::max(main_cpu, process_cpu - main_cpu);
-  state.counters["process_cpu_s"] = process_cpu;
-  state.counters["cpu_bound_speedup"] = spec.threads == 1 || busiest <= 0.0 ? 1.0 : process_cpu / busiest;
+  const double rate1 = static_cast<double>(one.evaluations) / one.wall;
+  const double rate2 = static_cast<double>(two.evaluations) / two.wall;
+  state.counters["evals_per_s_1t"] = rate1;
+  state.counters["evals_per_s_2t"] = rate2;
+  state.counters["wall_ratio"] = rate2 / rate1;
+  state.counters["sched_speedup"] = one.process_cpu / two.modelled_wall;
+  state.counters["lpt_speedup"] = one.process_cpu / two.modelled_wall_lpt;
+  // The job's CPU over its busiest thread's (the main thread, or the worker, which does the rest).
+  const double busiest = std::max(two.main_cpu, two.process_cpu - two.main_cpu);
+  state.counters["cpu_bound_speedup"] = busiest > 0.0 ? two.process_cpu / busiest : 1.0;
+  state.counters["cpu_1t_s"] = one.process_cpu;
+  state.counters["cpu_2t_s"] = two.process_cpu;
+  state.counters["same_result"] = one.best == two.best && one.evaluations == two.evaluations ? 1.0 : 0.0;
 }
 
 int Register() {
-  for (vt::Algorithm a : {vt::Algorithm::kAuto, vt::Algorithm::kPagmoCmaes, vt::Algorithm::kPagmoXnes,
-                          vt::Algorithm::kPagmoSade, vt::Algorithm::kPagmoPso}) {
-    for (bool two : {true, false}) {
-      benchmark::RegisterBenchmark(("TuneJob/" + vt::AlgorithmName(a) + (two ? "/two" : "/one")).c_str(),
-                                   [a, two](benchmark::State& st) { BM_TuneJob(st, a, two); })
-          ->Arg(1)
-          ->Arg(2)
-          ->Iterations(1)
-          ->Unit(benchmark::kSecond)
-          ->UseRealTime();
+  for (long evaluations : {48L, 500L}) {
+    for (vt::Algorithm a : {vt::Algorithm::kAuto, vt::Algorithm::kPagmoCmaes, vt::Algorithm::kPagmoXnes,
+                            vt::Algorithm::kPagmoSade, vt::Algorithm::kPagmoPso}) {
+      for (bool two : {true, false}) {
+        const std::string name =
+            "TuneJob/" + vt::AlgorithmName(a) + (two ? "/two/" : "/one/") + std::to_string(evaluations);
+        benchmark::RegisterBenchmark(name.c_str(), [a, two, evaluations](benchmark::State& st) {
+          BM_TuneJob(st, a, two, evaluations);
+        })->Iterations(1)->Unit(benchmark::kSecond)->UseRealTime();
+      }
     }
   }
   for (const char* name : {"tlc", "pid", "backstepping", "adsmc"}) {

@@ -43,6 +43,8 @@ class Objective {
   virtual std::vector<std::optional<EvaluationOutcome>> EvaluateBatch(const std::vector<ParamMap>& candidates,
                                                                       bool keep_records,
                                                                       const std::atomic<bool>& cancel);
+  /// Simulations one evaluation runs (what a batch of one candidate gives the threads to do).
+  virtual size_t TasksPerEvaluation() const { return 1; }
 };
 
 /// The per-axis values of a tracking metric named in ObjectiveMetricNames.
@@ -84,6 +86,7 @@ class SimulationObjective final : public Objective {
   std::vector<std::optional<EvaluationOutcome>> EvaluateBatch(const std::vector<ParamMap>& candidates,
                                                               bool keep_records,
                                                               const std::atomic<bool>& cancel) override;
+  size_t TasksPerEvaluation() const override { return count_; }
 
  private:
   std::unique_ptr<TaskEvaluator> owned_;  ///< the first constructor's local threads

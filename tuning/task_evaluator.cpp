@@ -1,11 +1,22 @@
 #include "task_evaluator.h"
 
+#include <time.h>
+
 #include "engine/controller_registry.h"
 #include "engine/simulator.h"
 #include "ensemble.h"
 #include "objective.h"
 
 namespace vt {
+namespace {
+
+double ThreadCpuSeconds() {
+  timespec t{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+}
+
+}  // namespace
 
 std::vector<Scenario> JobScenarios(const TuningSpec& spec) {
   std::vector<Scenario> all = spec.scenarios;
@@ -57,12 +68,16 @@ LocalEvaluator::LocalEvaluator(std::string controller, std::vector<Scenario> sce
 std::vector<std::optional<ScenarioOutcome>> LocalEvaluator::Run(const std::vector<ScenarioTask>& tasks,
                                                                 bool keep_records, const std::atomic<bool>& cancel) {
   std::vector<std::optional<ScenarioOutcome>> out(tasks.size());
+  std::vector<double> cpu(observer_ ? tasks.size() : 0, 0.0);
   // Each task writes only its own slot, so the result does not depend on which thread ran what.
   pool_.Run(tasks.size(), [&](size_t k) {
     if (cancel.load(std::memory_order_relaxed)) return;
+    const double t0 = observer_ ? ThreadCpuSeconds() : 0.0;
     out[k] = RunScenarioTask(controller_, scenarios_.at(tasks[k].scenario), objective_, *tasks[k].params,
                              keep_records, &cancel);
+    if (observer_) cpu[k] = ThreadCpuSeconds() - t0;
   });
+  if (observer_) observer_->OnBatch(cpu);
   return out;
 }
 

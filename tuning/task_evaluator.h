@@ -65,18 +65,29 @@ std::optional<ScenarioOutcome> RunScenarioTask(const std::string& controller, co
                                                const ObjectiveSpec& objective, const ParamMap& params,
                                                bool keep_records, const std::atomic<bool>* stop);
 
+/// Told the CPU time of every task of each batch, in task order (a benchmark's
+/// model of how the batches would spread over free cores).
+class BatchObserver {
+ public:
+  virtual ~BatchObserver() = default;
+  virtual void OnBatch(const std::vector<double>& task_cpu_seconds) = 0;
+};
+
 /// The tasks on this machine's threads (the calling one included).
 class LocalEvaluator final : public TaskEvaluator {
  public:
   LocalEvaluator(std::string controller, std::vector<Scenario> scenarios, ObjectiveSpec objective, int threads);
   std::vector<std::optional<ScenarioOutcome>> Run(const std::vector<ScenarioTask>& tasks, bool keep_records,
                                                   const std::atomic<bool>& cancel) override;
+  /// Measures every task's thread CPU time from now on and reports each batch (nullptr: stop).
+  void set_observer(BatchObserver* observer) { observer_ = observer; }
 
  private:
   std::string controller_;
   std::vector<Scenario> scenarios_;
   ObjectiveSpec objective_;
   ThreadPool pool_;
+  BatchObserver* observer_{nullptr};
 };
 
 }  // namespace vt

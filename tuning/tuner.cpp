@@ -12,6 +12,7 @@
 
 #include "engine/config_error.h"
 #include "engine/controller_registry.h"
+#include "nlopt_lookahead.h"
 #include "pagmo_stage.h"
 
 namespace vt {
@@ -58,7 +59,9 @@ enum class StopCause { kNone, kBudget, kTime, kCancel, kReplayMismatch, kError }
 class TuningRun final : public GenerationEvaluator {
  public:
   TuningRun(const TuningProblem& problem, Objective& objective, const TuneControl& control)
-      : p_(problem), objective_(objective), control_(control), cancel_(control.cancel ? *control.cancel : no_cancel_) {}
+      : p_(problem), objective_(objective), control_(control), cancel_(control.cancel ? *control.cancel : no_cancel_) {
+    for (size_t i = 0; i < p_.space.constraints().size(); ++i) cctx_.push_back({this, i});
+  }
 
   TuningResult Run() {
     start_ = Clock::now();
@@ -88,13 +91,18 @@ class TuningRun final : public GenerationEvaluator {
 
   /// The NLopt objective: never lets anything but nlopt::forced_stop escape.
   double Objective(unsigned n, const double* x, const std::string& stage, bool native_constraints) {
-    (void)n;
     try {
       if (cancel_.load()) return Stop(StopCause::kCancel);
       if (done_ >= p_.max_evals) return Stop(StopCause::kBudget);
       if (p_.max_seconds > 0.0 && control_.prior_seconds + Seconds(start_) >= p_.max_seconds)
         return Stop(StopCause::kTime);
-      return Next(x, stage, native_constraints).search_value;
+      const double value = Next(x, stage, native_constraints).search_value;
+      if (nlopt_stage_) {
+        nlopt_stage_->xs.emplace_back(x, x + n);
+        nlopt_stage_->values.push_back(value);
+        nlopt_stage_->worst = std::max(nlopt_stage_->worst, value);
+      }
+      return value;
     } catch (const nlopt::forced_stop&) {
       throw;
     } catch (...) {
@@ -199,27 +207,32 @@ class TuningRun final : public GenerationEvaluator {
     if (done_ >= stage.end) return StopCause::kNone;
     if (control_.sink) control_.sink->OnStage(stage.name, AlgorithmName(stage.algorithm), stage.end);
     if (IsPagmo(stage.algorithm)) return RunPagmo(stage, stage_index);
-    const unsigned n = static_cast<unsigned>(p_.space.size());
-    nlopt::opt opt(NloptAlgorithm(stage.algorithm), n);
-    opt.set_lower_bounds(std::vector<double>(n, 0.0));
-    opt.set_upper_bounds(std::vector<double>(n, 1.0));
-    opt.set_maxeval(static_cast<int>(stage.end - done_));
     const bool native = SupportsInequalityConstraints(stage.algorithm) && !p_.space.constraints().empty();
+    const double guess = std::isfinite(result_.baseline.search_value) && result_.baseline.search_value > 0.0
+                             ? result_.baseline.search_value
+                             : 1.0;
+    NloptStage st{&stage,
+                  stage_index,
+                  stage.end - done_,
+                  native,
+                  StartPoint(stage),
+                  LookaheadDepth(MaxLookahead(p_.threads, objective_.TasksPerEvaluation())),
+                  {},
+                  {},
+                  guess,
+                  {},
+                  0};
+    nlopt::opt opt = MakeOpt(st);
     StageContext ctx{this, stage.name, native};
     opt.set_min_objective(&TuningRun::ObjectiveTrampoline, &ctx);
-    std::vector<ConstraintContext> cctx;
-    if (native) {
-      cctx.reserve(p_.space.constraints().size());
-      for (size_t i = 0; i < p_.space.constraints().size(); ++i) cctx.push_back({this, i});
-      for (ConstraintContext& c : cctx) opt.add_inequality_constraint(&TuningRun::ConstraintTrampoline, &c, 1e-9);
-    }
-    if (!IsGlobal(stage.algorithm)) {
-      opt.set_xtol_abs(1e-7);
-      opt.set_initial_step(stage.from_best ? 0.05 : 0.1);
-    }
     if (IsStochastic(stage.algorithm)) nlopt::srand(p_.seed + stage_index);
 
-    std::vector<double> x = StartPoint(stage);
+    nlopt_stage_ = &st;
+    struct Leave {
+      TuningRun* run;
+      ~Leave() { run->EndNloptStage(); }
+    } leave{this};
+    std::vector<double> x = st.x0;
     double f = 0.0;
     stop_ = StopCause::kNone;
     try {
@@ -237,6 +250,93 @@ class TuningRun final : public GenerationEvaluator {
       if (stop_ == StopCause::kError) return stop_;
       throw std::runtime_error(std::string("NLopt ") + AlgorithmName(stage.algorithm) + ": " + e.what());
     }
+  }
+
+  /// What a lookahead needs to rerun an NLopt stage from its start.
+  struct NloptStage {
+    const Stage* stage;
+    unsigned index;
+    long maxeval;
+    bool native;
+    std::vector<double> x0;
+    LookaheadDepth depth;
+    std::vector<std::vector<double>> xs;  ///< every point the real run asked for, in order
+    std::vector<double> values;           ///< what it was answered
+    double worst{1.0};                    ///< the dry run's guess for an unknown point
+    std::vector<std::vector<double>> speculated;  ///< the last lookahead's points
+    size_t used{0};                               ///< how many of them the real run took
+  };
+
+  /// The stage's optimiser without its objective: the real run and every dry
+  /// run are configured by this one function, so they take the same path.
+  nlopt::opt MakeOpt(const NloptStage& st) {
+    const Stage& stage = *st.stage;
+    const unsigned n = static_cast<unsigned>(p_.space.size());
+    nlopt::opt opt(NloptAlgorithm(stage.algorithm), n);
+    opt.set_lower_bounds(std::vector<double>(n, 0.0));
+    opt.set_upper_bounds(std::vector<double>(n, 1.0));
+    opt.set_maxeval(static_cast<int>(st.maxeval));
+    if (st.native) {
+      for (ConstraintContext& c : cctx_) opt.add_inequality_constraint(&TuningRun::ConstraintTrampoline, &c, 1e-9);
+    }
+    if (!IsGlobal(stage.algorithm)) {
+      opt.set_xtol_abs(1e-7);
+      opt.set_initial_step(stage.from_best ? 0.05 : 0.1);
+    }
+    return opt;
+  }
+
+  /// The dry run's view of request `position` of the stage: what the real run
+  /// was answered there, or what it would be answered without simulating.
+  DryAnswer Oracle(const NloptStage& st, size_t position, const std::vector<double>& x) const {
+    if (position < st.xs.size()) {
+      if (x != st.xs[position]) return {std::nullopt, true};
+      return {st.values[position], false};
+    }
+    const Candidate c = Resolve(x.data());
+    if (!c.feasible) return {MakeRecord(c, nullptr, st.stage->name, st.native).search_value, false};
+    const auto it = prefetched_.find(x);
+    if (it == prefetched_.end()) return {};
+    return {SearchValue(c, it->second.outcome, st.native), false};
+  }
+
+  /// Called when the real run asks for x and nothing has it: finds the points
+  /// the run will ask for next and simulates them with x. False when x is to
+  /// be simulated alone.
+  bool Lookahead(const std::vector<double>& x) {
+    NloptStage& st = *nlopt_stage_;
+    SettleSpeculation(st);
+    const size_t want = st.depth.Next();
+    if (want < 2) return false;
+    const DryOracle oracle = [&](size_t position, const std::vector<double>& y) { return Oracle(st, position, y); };
+    const std::optional<unsigned> seed =
+        IsStochastic(st.stage->algorithm) ? std::optional<unsigned>(p_.seed + st.index) : std::nullopt;
+    std::vector<std::vector<double>> misses = DryRun(MakeOpt(st), st.x0, oracle, want, st.worst, seed);
+    if (misses.empty() || misses.front() != x) return false;
+    std::vector<std::vector<double>> unique;
+    for (std::vector<double>& m : misses) {
+      if (std::find(unique.begin(), unique.end(), m) == unique.end()) unique.push_back(std::move(m));
+    }
+    Prefetch(unique);
+    st.speculated = std::move(unique);
+    st.used = 0;
+    return true;
+  }
+
+  /// Tells the depth how the last lookahead fared and drops the points the
+  /// real run did not take (the guesses led elsewhere).
+  void SettleSpeculation(NloptStage& st) {
+    if (st.speculated.empty()) return;
+    st.depth.Report(st.speculated.size(), st.used);
+    for (const std::vector<double>& y : st.speculated) prefetched_.erase(y);
+    st.speculated.clear();
+  }
+
+  void EndNloptStage() {
+    if (nlopt_stage_) {
+      for (const std::vector<double>& y : nlopt_stage_->speculated) prefetched_.erase(y);
+    }
+    nlopt_stage_ = nullptr;
   }
 
   /// A refinement starts from the best point so far, or from the defaults
@@ -314,6 +414,11 @@ class TuningRun final : public GenerationEvaluator {
     return stored.params == p_.space.Searched(c.params) && stored.objectives.size() == p_.objectives;
   }
 
+  /// The value the optimiser is given for a simulated feasible point.
+  static double SearchValue(const Candidate& c, const EvaluationOutcome& out, bool native_constraints) {
+    return native_constraints ? out.objective : out.objective * (1.0 + kConstraintPenalty * c.violation);
+  }
+
   /// Everything but the index, timing and best-so-far fields.
   EvaluationRecord MakeRecord(const Candidate& c, const EvaluationOutcome* out, const std::string& stage,
                               bool native_constraints) const {
@@ -327,7 +432,7 @@ class TuningRun final : public GenerationEvaluator {
       e.objectives = out->objectives;
       e.diverged = out->diverged;
       e.scenarios = out->scenarios;
-      e.search_value = native_constraints ? e.objective : e.objective * (1.0 + kConstraintPenalty * c.violation);
+      e.search_value = SearchValue(c, *out, native_constraints);
     } else {
       e.objective = e.search_value = 2.0 * kDivergencePenalty * (1.0 + c.violation);
       e.objectives.assign(p_.objectives, e.objective);
@@ -363,8 +468,14 @@ class TuningRun final : public GenerationEvaluator {
     if (c.feasible) {
       std::optional<EvaluationOutcome> out;
       double seconds = 0.0;
-      const auto it = prefetched_.find(std::vector<double>(x, x + p_.space.size()));
+      const std::vector<double> key(x, x + p_.space.size());
+      auto it = prefetched_.find(key);
+      if (it == prefetched_.end() && nlopt_stage_ && Lookahead(key)) it = prefetched_.find(key);
       if (it != prefetched_.end()) {
+        if (nlopt_stage_ &&
+            std::find(nlopt_stage_->speculated.begin(), nlopt_stage_->speculated.end(), key) !=
+                nlopt_stage_->speculated.end())
+          ++nlopt_stage_->used;
         out = std::move(it->second.outcome);
         seconds = it->second.seconds;
         prefetched_.erase(it);
@@ -483,6 +594,8 @@ class TuningRun final : public GenerationEvaluator {
   std::map<std::vector<double>, Prefetched> prefetched_;  ///< by unit-cube point
   std::string pagmo_stage_;
   std::vector<ParetoPoint> front_;
+  std::vector<ConstraintContext> cctx_;  ///< one per constraint, for every optimiser of the job
+  NloptStage* nlopt_stage_{nullptr};     ///< the NLopt stage running now
 };
 
 }  // namespace

@@ -15,9 +15,12 @@
 /// objective x (1 + kConstraintPenalty x violation) instead.
 ///
 /// Determinism. NLopt asks for one point at a time; the scenarios of a point
-/// run in parallel and are combined in scenario order, and the engine is
-/// bit-deterministic, so the sequence of points and values, and so the result,
-/// is the same for a seed whatever the thread count. nlopt::srand(seed + stage)
+/// run in parallel and are combined in scenario order, and with more than one
+/// thread a lookahead (nlopt_lookahead.h) simulates the points NLopt will ask
+/// for next together with the one it asks for now. The engine is
+/// bit-deterministic and NLopt only ever sees exact values in its own request
+/// order, so the sequence of points and values, and so the result, is the
+/// same for a seed whatever the thread count. nlopt::srand(seed + stage)
 /// is called on the job's thread right before each stochastic stage: Debian's
 /// libnlopt keeps its Mersenne-Twister state thread-local (.tbss), so
 /// concurrent jobs on other threads do not disturb it. A max_seconds limit is

@@ -1,0 +1,196 @@
+// NLopt stages simulate several points at once when the job has threads
+// (tuning/nlopt_lookahead.h): the evaluations and the result stay bit for bit
+// those of a one-thread job, and DIRECT's and BOBYQA's value-independent
+// points really are simulated together.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cstdio>
+
+#include "test_objectives.h"
+#include "tuning/nlopt_lookahead.h"
+
+namespace vt {
+namespace {
+
+/// The bowl, recording the size of every batch it is given and every point it simulates.
+class BatchRecordingBowl final : public Objective {
+ public:
+  std::optional<EvaluationOutcome> Evaluate(const ParamMap& p, bool keep, const std::atomic<bool>& c) override {
+    return bowl.Evaluate(p, keep, c);
+  }
+  std::vector<std::optional<EvaluationOutcome>> EvaluateBatch(const std::vector<ParamMap>& candidates, bool keep,
+                                                              const std::atomic<bool>& cancel) override {
+    batches.push_back(candidates.size());
+    return Objective::EvaluateBatch(candidates, keep, cancel);
+  }
+  size_t Simulated() const { return bowl.points.size(); }
+  size_t InBatchesOfAtLeastTwo() const {
+    size_t n = 0;
+    for (size_t b : batches) n += b >= 2 ? b : 0;
+    return n;
+  }
+  testing::BowlObjective bowl;
+  std::vector<size_t> batches;
+};
+
+struct Run {
+  TuningResult result;
+  testing::RecordingSink sink;
+  BatchRecordingBowl objective;
+};
+
+std::unique_ptr<Run> TuneBowl(Algorithm a, long budget, int threads, std::vector<RatioConstraint> constraints = {}) {
+  auto run = std::make_unique<Run>();
+  TuningProblem p = testing::BowlProblem(a, budget, std::move(constraints));
+  p.threads = threads;
+  TuneControl control;
+  control.sink = &run->sink;
+  run->result = Tune(p, run->objective, control);
+  return run;
+}
+
+void ExpectSamePath(const Run& a, const Run& b, const std::string& what) {
+  ASSERT_TRUE(a.result.best && b.result.best) << what;
+  EXPECT_EQ(a.result.best->params, b.result.best->params) << what;
+  EXPECT_EQ(a.result.best->objective, b.result.best->objective) << what;
+  EXPECT_EQ(a.result.evaluations, b.result.evaluations) << what;
+  EXPECT_EQ(a.result.stop_reason, b.result.stop_reason) << what;
+  ASSERT_EQ(a.sink.evaluations.size(), b.sink.evaluations.size()) << what;
+  for (size_t i = 0; i < a.sink.evaluations.size(); ++i) {
+    EXPECT_EQ(a.sink.evaluations[i].params, b.sink.evaluations[i].params) << what << " evaluation " << i;
+    EXPECT_EQ(a.sink.evaluations[i].search_value, b.sink.evaluations[i].search_value) << what << " evaluation " << i;
+    EXPECT_EQ(a.sink.evaluations[i].stage, b.sink.evaluations[i].stage) << what << " evaluation " << i;
+  }
+}
+
+TEST(Lookahead, NloptPathsDoNotDependOnTheThreadCount) {
+  for (Algorithm a : {Algorithm::kAuto, Algorithm::kDirectL, Algorithm::kBobyqa, Algorithm::kNelderMead,
+                      Algorithm::kSbplx, Algorithm::kCobyla, Algorithm::kCrs2Lm, Algorithm::kIsres,
+                      Algorithm::kEsch}) {
+    const auto one = TuneBowl(a, 150, 1);
+    for (int threads : {2, 4}) {
+      const auto many = TuneBowl(a, 150, threads);
+      ExpectSamePath(*one, *many, AlgorithmName(a) + " on " + std::to_string(threads) + " threads");
+    }
+    // One thread: nothing speculative, each point simulated once (+ the baseline).
+    EXPECT_EQ(one->objective.Simulated(), static_cast<size_t>(one->result.evaluations) + 1) << AlgorithmName(a);
+    EXPECT_EQ(one->objective.InBatchesOfAtLeastTwo(), 0u) << AlgorithmName(a);
+  }
+}
+
+TEST(Lookahead, ConstrainedPathsDoNotDependOnTheThreadCount) {
+  // The bowl's minimum violates a / c >= 1: projections, penalties and COBYLA's and ISRES's native constraints.
+  const std::vector<RatioConstraint> a_over_c{{"a", "c", 1.0, true, "a/c>=1"}};
+  for (Algorithm a : {Algorithm::kAuto, Algorithm::kCobyla, Algorithm::kIsres, Algorithm::kDirectL}) {
+    const auto one = TuneBowl(a, 120, 1, a_over_c);
+    const auto two = TuneBowl(a, 120, 2, a_over_c);
+    ExpectSamePath(*one, *two, AlgorithmName(a) + " constrained");
+  }
+}
+
+TEST(Lookahead, AutoSimulatesDirectAndBobyqaStartInBatches) {
+  const auto two = TuneBowl(Algorithm::kAuto, 150, 2);
+  const long evaluations = two->result.evaluations;
+  // Most of DIRECT's points (and BOBYQA's first model) do not depend on each
+  // other's values: the bulk of the job is simulated in batches.
+  EXPECT_GT(two->objective.InBatchesOfAtLeastTwo(), static_cast<size_t>(evaluations) / 2);
+  // What was simulated in vain (guessed points never asked for) stays a small share.
+  EXPECT_LT(two->objective.Simulated(), static_cast<size_t>(evaluations) * 3 / 2);
+  std::printf("auto on the bowl, 2 threads: %ld evaluations, %zu simulated, %zu in batches of 2 or more, %zu batches\n",
+              evaluations, two->objective.Simulated(), two->objective.InBatchesOfAtLeastTwo(),
+              two->objective.batches.size());
+}
+
+TEST(Lookahead, ResumedSpeculativeJobFollowsTheUninterruptedPath) {
+  const auto whole = TuneBowl(Algorithm::kAuto, 150, 2);
+  const size_t n = whole->sink.evaluations.size();  // BOBYQA converges before the budget
+  ASSERT_GT(n, 115u);
+  ASSERT_EQ(whole->result.evaluations, static_cast<long>(n));
+  TuningProblem p = testing::BowlProblem(Algorithm::kAuto, 150);
+  p.threads = 2;
+  for (size_t cut : {std::size_t{7}, std::size_t{110}}) {  // inside DIRECT, inside BOBYQA
+    std::vector<EvaluationRecord> stored(whole->sink.evaluations.begin(), whole->sink.evaluations.begin() + cut);
+    testing::RecordingSink second;
+    BatchRecordingBowl objective;
+    TuneControl resume;
+    resume.sink = &second;
+    resume.prior = stored;
+    resume.prior_baseline = whole->sink.baseline;
+    const TuningResult r = Tune(p, objective, resume);
+    EXPECT_EQ(r.evaluations, static_cast<long>(n));
+    EXPECT_EQ(r.replayed, static_cast<long>(cut));
+    EXPECT_FALSE(r.restarted_from_best);
+    ASSERT_EQ(second.evaluations.size(), n - cut);
+    for (size_t i = 0; i < second.evaluations.size(); ++i) {
+      EXPECT_EQ(second.evaluations[i].params, whole->sink.evaluations[cut + i].params) << cut << " " << i;
+      EXPECT_EQ(second.evaluations[i].objective, whole->sink.evaluations[cut + i].objective) << cut << " " << i;
+    }
+    EXPECT_EQ(r.best->params, whole->result.best->params);
+  }
+}
+
+TEST(Lookahead, CancelledSpeculativeJobStopsAndCountsNothingUnasked) {
+  std::atomic<bool> cancel{false};
+  struct CancelAt : testing::RecordingSink {
+    std::atomic<bool>* flag;
+    void OnEvaluation(const EvaluationRecord& e, const TuningProgress& p) override {
+      RecordingSink::OnEvaluation(e, p);
+      if (evaluations.size() == 20) *flag = true;
+    }
+  } sink;
+  sink.flag = &cancel;
+  BatchRecordingBowl objective;
+  TuningProblem p = testing::BowlProblem(Algorithm::kAuto, 150);
+  p.threads = 2;
+  TuneControl control;
+  control.sink = &sink;
+  control.cancel = &cancel;
+  const TuningResult r = Tune(p, objective, control);
+  EXPECT_EQ(r.status, TuningStatus::kCancelled);
+  EXPECT_EQ(r.evaluations, 20);
+  EXPECT_EQ(sink.evaluations.size(), 20u);
+  const auto whole = TuneBowl(Algorithm::kAuto, 150, 1);
+  for (size_t i = 0; i < 20; ++i) EXPECT_EQ(sink.evaluations[i].params, whole->sink.evaluations[i].params);
+}
+
+TEST(LookaheadDepth, GrowsWhileGuessesAreUsedAndBacksOffWhenNoneIs) {
+  LookaheadDepth d(8);
+  EXPECT_EQ(d.Next(), 2u);
+  d.Report(2, 2);
+  EXPECT_EQ(d.Next(), 4u);
+  d.Report(4, 4);
+  EXPECT_EQ(d.Next(), 8u);
+  d.Report(8, 8);
+  EXPECT_EQ(d.Next(), 8u);  // capped
+  d.Report(8, 3);           // the iteration ended after three
+  EXPECT_EQ(d.Next(), 3u);
+  d.Report(3, 1);  // only the asked point: one single point, then guess again
+  EXPECT_EQ(d.Next(), 1u);
+  EXPECT_EQ(d.Next(), 2u);
+  d.Report(2, 1);  // again in vain: three single points
+  EXPECT_EQ(d.Next(), 1u);
+  EXPECT_EQ(d.Next(), 1u);
+  EXPECT_EQ(d.Next(), 1u);
+  EXPECT_EQ(d.Next(), 2u);
+  d.Report(2, 2);  // a used guess ends the back-off
+  EXPECT_EQ(d.Next(), 4u);
+  d.Report(4, 1);
+  EXPECT_EQ(d.Next(), 1u);
+  EXPECT_EQ(d.Next(), 2u);
+}
+
+TEST(LookaheadDepth, OneThreadOrFullEvaluationsNeverGuess) {
+  EXPECT_EQ(MaxLookahead(1, 1), 1u);
+  EXPECT_EQ(MaxLookahead(2, 1), 8u);
+  EXPECT_EQ(MaxLookahead(2, 2), 4u);
+  EXPECT_EQ(MaxLookahead(2, 64), 1u);
+  LookaheadDepth d(1);
+  for (int i = 0; i < 5; ++i) {
+    EXPECT_EQ(d.Next(), 1u);
+    d.Report(1, 1);
+  }
+}
+
+}  // namespace
+}  // namespace vt

@@ -1,0 +1,85 @@
+#include "nlopt_lookahead.h"
+
+#include <algorithm>
+#include <thread>
+
+namespace vt {
+namespace {
+
+struct DryContext {
+  const DryOracle* oracle;
+  size_t want;
+  double guess;
+  size_t position{0};
+  bool off_path{false};
+  std::vector<std::vector<double>> misses;
+};
+
+double DryObjective(unsigned n, const double* x, double* grad, void* data) {
+  (void)grad;
+  auto* ctx = static_cast<DryContext*>(data);
+  std::vector<double> point(x, x + n);
+  const DryAnswer a = (*ctx->oracle)(ctx->position++, point);
+  if (a.off_path) {
+    ctx->off_path = true;
+    throw nlopt::forced_stop();
+  }
+  if (a.value) return *a.value;
+  ctx->misses.push_back(std::move(point));
+  if (ctx->misses.size() >= ctx->want) throw nlopt::forced_stop();
+  return ctx->guess;
+}
+
+}  // namespace
+
+std::vector<std::vector<double>> DryRun(nlopt::opt opt, std::vector<double> x0, const DryOracle& oracle,
+                                        size_t want, double guess, std::optional<unsigned> seed) {
+  DryContext ctx{&oracle, std::max<size_t>(want, 1), guess, 0, false, {}};
+  std::thread dry([&] {
+    try {
+      if (seed) nlopt::srand(*seed);
+      opt.set_min_objective(&DryObjective, &ctx);
+      double f = 0.0;
+      opt.optimize(x0, f);
+    } catch (...) {
+      // Stopped on purpose, converged, or failed on a guess: what was
+      // recorded up to there is all the dry run is for.
+    }
+  });
+  dry.join();
+  if (ctx.off_path) return {};
+  return std::move(ctx.misses);
+}
+
+size_t LookaheadDepth::Next() {
+  if (max_ < 2) return 1;
+  if (pause_ > 0) {
+    --pause_;
+    return 1;
+  }
+  return depth_;
+}
+
+void LookaheadDepth::Report(size_t asked, size_t used) {
+  if (asked < 2) return;
+  if (used >= asked) {
+    depth_ = std::min(2 * depth_, max_);
+    backoff_ = 0;
+  } else if (used >= 2) {
+    depth_ = std::clamp<size_t>(used, 2, max_);
+    backoff_ = 0;
+  } else {
+    backoff_ = std::min(backoff_ + 1, 4);
+    pause_ = (1 << backoff_) - 1;
+    depth_ = std::min<size_t>(2, max_);
+  }
+}
+
+size_t MaxLookahead(int threads, size_t tasks) {
+  if (threads < 2) return 1;
+  const size_t target = 4 * static_cast<size_t>(threads);
+  const size_t per = std::max<size_t>(tasks, 1);
+  return std::max<size_t>(1, (target + per - 1) / per);
+}
+
+}  // namespace vt
