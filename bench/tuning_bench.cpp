@@ -12,17 +12,21 @@
 //     per second of wall time, and 2 threads over 1 (needs two free cores);
 //   sched_speedup: the wall ratio two free cores would give, from CPU times,
 //     so it holds on a loaded machine: every task's thread CPU time is
-//     measured (LocalEvaluator's observer), each batch is laid on 2 threads in
-//     the order the pool takes its tasks (each to the first free thread), and
-//     the job's non-simulation CPU (optimiser, dry runs) is added as serial:
-//     (1-thread job's CPU) / (sum of 2-thread makespans + its serial CPU);
+//     measured (LocalEvaluator's observer), each batch of the 2-thread job is
+//     laid on 2 threads in the order the pool takes its tasks (each to the
+//     first free thread), and its non-simulation CPU (optimiser, dry runs) is
+//     added as serial. The 1-thread job is priced with the same task times
+//     (its simulation count x the 2-thread job's mean CPU per simulation,
+//     plus its own non-simulation CPU), since CPU times taken minutes apart
+//     on a loaded machine differ by 10-20 %;
 //   lpt_speedup: the same with each batch's tasks taken longest first, as if
 //     their costs were known in advance (what cost-ordered scheduling could
 //     give at most);
 //   cpu_bound_speedup: process CPU over the busiest thread's (2-thread job),
 //     an upper bound that ignores when the work happens (looser);
-//   cpu_1t_s, cpu_2t_s: the two jobs' process CPU (the second's extra is the
+//   sims_1t, sims_2t: simulations each job ran (the second's extra are the
 //     guessed points NLopt's lookahead simulated in vain);
+//   cpu_1t_s, cpu_2t_s: the two jobs' process CPU;
 //   same_result: 1 when both jobs found the same best, bit for bit.
 // 48 evaluations is a quick check (for auto that is DIRECT's first
 // trisection only: no local stage, every point independent of the others);
@@ -69,12 +73,14 @@ class ScheduleModel final : public vt::BatchObserver {
   explicit ScheduleModel(int threads) : free_at_(static_cast<size_t>(threads)) {}
   void OnBatch(const std::vector<double>& cpu) override {
     for (double c : cpu) task_cpu += c;
+    tasks += static_cast<long>(cpu.size());
     span += Span(cpu);
     std::vector<double> longest_first(cpu);
     std::sort(longest_first.begin(), longest_first.end(), std::greater<>());
     span_lpt += Span(longest_first);
   }
   double span{0.0}, span_lpt{0.0}, task_cpu{0.0};
+  long tasks{0};
 
  private:
   double Span(const std::vector<double>& cpu) {
@@ -86,7 +92,8 @@ class ScheduleModel final : public vt::BatchObserver {
 };
 
 struct JobFigures {
-  long evaluations{0};
+  long evaluations{0}, tasks{0};
+  double task_cpu{0.0};
   double wall{0.0}, process_cpu{0.0}, main_cpu{0.0}, modelled_wall{0.0}, modelled_wall_lpt{0.0}, best{0.0};
 };
 
@@ -106,6 +113,8 @@ JobFigures RunJob(vt::TuningSpec spec, int threads) {
   f.main_cpu = CpuSeconds(CLOCK_THREAD_CPUTIME_ID) - m0;
   f.evaluations = r.evaluations + 1;  // the baseline too
   f.best = r.best ? r.best->objective : 0.0;
+  f.tasks = model.tasks;
+  f.task_cpu = model.task_cpu;
   // What is not a simulation runs on the job's thread alone.
   const double serial = std::max(0.0, f.process_cpu - model.task_cpu);
   f.modelled_wall = model.span + serial;
@@ -131,11 +140,19 @@ void BM_TuneJob(benchmark::State& state, vt::Algorithm algorithm, bool two_cases
   state.counters["evals_per_s_1t"] = rate1;
   state.counters["evals_per_s_2t"] = rate2;
   state.counters["wall_ratio"] = rate2 / rate1;
-  state.counters["sched_speedup"] = one.process_cpu / two.modelled_wall;
-  state.counters["lpt_speedup"] = one.process_cpu / two.modelled_wall_lpt;
+  // The 1-thread job's work priced with the 2-thread job's own task CPU
+  // times (both jobs' times from one run would differ by the machine's load):
+  // its simulations at the 2-thread job's mean cost per simulation, plus its
+  // non-simulation CPU.
+  const double one_priced = two.task_cpu * static_cast<double>(one.tasks) / static_cast<double>(two.tasks) +
+                            std::max(0.0, one.process_cpu - one.task_cpu);
+  state.counters["sched_speedup"] = one_priced / two.modelled_wall;
+  state.counters["lpt_speedup"] = one_priced / two.modelled_wall_lpt;
   // The job's CPU over its busiest thread's (the main thread, or the worker, which does the rest).
   const double busiest = std::max(two.main_cpu, two.process_cpu - two.main_cpu);
   state.counters["cpu_bound_speedup"] = busiest > 0.0 ? two.process_cpu / busiest : 1.0;
+  state.counters["sims_1t"] = static_cast<double>(one.tasks);
+  state.counters["sims_2t"] = static_cast<double>(two.tasks);
   state.counters["cpu_1t_s"] = one.process_cpu;
   state.counters["cpu_2t_s"] = two.process_cpu;
   state.counters["same_result"] = one.best == two.best && one.evaluations == two.evaluations ? 1.0 : 0.0;

@@ -77,7 +77,7 @@ void LookaheadDepth::Report(size_t asked, size_t used) {
 
 size_t MaxLookahead(int threads, size_t tasks) {
   if (threads < 2) return 1;
-  const size_t target = 4 * static_cast<size_t>(threads);
+  const size_t target = 8 * static_cast<size_t>(threads);
   const size_t per = std::max<size_t>(tasks, 1);
   return std::max<size_t>(1, (target + per - 1) / per);
 }

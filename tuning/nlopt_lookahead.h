@@ -65,7 +65,7 @@ class LookaheadDepth {
 };
 
 /// The depth that keeps `threads` busy when an evaluation is `tasks`
-/// simulations: about four tasks per thread per batch, one point when a
+/// simulations: about eight tasks per thread per batch, one point when a
 /// single point already fills the threads (or there is one thread).
 size_t MaxLookahead(int threads, size_t tasks);
 

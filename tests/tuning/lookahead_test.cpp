@@ -182,8 +182,9 @@ TEST(LookaheadDepth, GrowsWhileGuessesAreUsedAndBacksOffWhenNoneIs) {
 
 TEST(LookaheadDepth, OneThreadOrFullEvaluationsNeverGuess) {
   EXPECT_EQ(MaxLookahead(1, 1), 1u);
-  EXPECT_EQ(MaxLookahead(2, 1), 8u);
-  EXPECT_EQ(MaxLookahead(2, 2), 4u);
+  EXPECT_EQ(MaxLookahead(2, 1), 16u);
+  EXPECT_EQ(MaxLookahead(2, 2), 8u);
+  EXPECT_EQ(MaxLookahead(2, 3), 6u);
   EXPECT_EQ(MaxLookahead(2, 64), 1u);
   LookaheadDepth d(1);
   for (int i = 0; i < 5; ++i) {
