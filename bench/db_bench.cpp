@@ -11,6 +11,7 @@
 #include <memory>
 
 #include "db/database.h"
+#include "db/series_codec.h"
 #include "engine/controller_registry.h"
 #include "engine/simulator.h"
 #include "server/store/run_storage.h"
@@ -96,6 +97,36 @@ void BM_InsertFullRun(benchmark::State& state) {
   state.counters["MB"] = static_cast<double>(row.series.channels.size() * r.result.record.samples * 8) / 1e6;
 }
 BENCHMARK(BM_InsertFullRun)->Apply(PageSizesAndEncodings)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+// Encoding alone (what the server does on the request's thread before the
+// write is queued): every channel of the record. Arg: the encoding.
+void BM_EncodeFullRun(benchmark::State& state) {
+  const RealRun& r = TheRun();
+  const db::NewRun row = Row(r, state.range(0));
+  size_t bytes = 0;
+  for (auto _ : state) {
+    const db::EncodedSeries encoded = db::EncodeSeries(row.series, row.series_encoding);
+    bytes = encoded.bytes();
+    benchmark::DoNotOptimize(bytes);
+  }
+  state.counters["MB_in"] = static_cast<double>(row.series.channels.size() * r.result.record.samples * 8) / 1e6;
+  state.counters["MB_out"] = static_cast<double>(bytes) / 1e6;
+}
+BENCHMARK(BM_EncodeFullRun)->Arg(1)->Arg(2)->ArgName("encoding")->Unit(benchmark::kMillisecond);
+
+// Decoding every channel of one stored record from memory. Arg: the encoding.
+void BM_DecodeFullRun(benchmark::State& state) {
+  const RealRun& r = TheRun();
+  const db::NewRun row = Row(r, state.range(0));
+  const db::EncodedSeries encoded = db::EncodeSeries(row.series, row.series_encoding);
+  const auto samples = static_cast<int64_t>(r.result.record.samples);
+  for (auto _ : state) {
+    for (size_t c = 0; c < encoded.blobs.size(); ++c) {
+      benchmark::DoNotOptimize(db::DecodeChannel(encoded.blobs[c], samples, encoded.encodings[c]).data());
+    }
+  }
+}
+BENCHMARK(BM_DecodeFullRun)->Arg(1)->Arg(2)->ArgName("encoding")->Unit(benchmark::kMillisecond);
 
 void BM_BytesPerFullRun(benchmark::State& state) {
   const RealRun& r = TheRun();

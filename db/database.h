@@ -26,6 +26,7 @@
 #include "run.h"
 #include "sqlite.h"
 #include "write_queue.h"
+#include "writer.h"
 
 namespace db {
 
@@ -56,6 +57,11 @@ struct OpenOptions {
   /// wal_limit_bytes + one batch.
   size_t batch_bytes{size_t{16} << 20};
   int batch_jobs{64};
+  /// The server's writer runs a PASSIVE checkpoint after a commit once the
+  /// WAL holds this many bytes (and at wal_limit_bytes / 2 if that is less):
+  /// a 300 s lossless run is about 5 MB, so one checkpoint (two fsyncs) per
+  /// three such runs when they come one at a time.
+  int64_t checkpoint_bytes{int64_t{16} << 20};
   /// How long the writer's TRUNCATE checkpoint (WAL over its limit only) waits
   /// for readers still reading the WAL before it is skipped.
   int wal_truncate_wait_ms{100};

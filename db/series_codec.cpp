@@ -52,6 +52,80 @@ ZSTD_CCtx* ThreadCCtx() {
   return holder.c;
 }
 
+// Transposes an 8 x 8 byte matrix held as 8 little-endian words (byte j of
+// w[i] becomes byte i of w[j]): 4-byte, then 2-byte, then 1-byte blocks
+// swapped across the diagonal. 24 word operations instead of 64 byte moves.
+// Its own inverse, so the encoder's shuffle and the decoder's unshuffle.
+inline void Transpose8x8(uint64_t w[8]) {
+  for (int i = 0; i < 4; ++i) {
+    const uint64_t a = w[i], b = w[i + 4];
+    w[i] = (a & 0x00000000ffffffffULL) | (b << 32);
+    w[i + 4] = (a >> 32) | (b & 0xffffffff00000000ULL);
+  }
+  for (int i : {0, 1, 4, 5}) {
+    const uint64_t a = w[i], b = w[i + 2];
+    w[i] = (a & 0x0000ffff0000ffffULL) | ((b & 0x0000ffff0000ffffULL) << 16);
+    w[i + 2] = ((a >> 16) & 0x0000ffff0000ffffULL) | (b & 0xffff0000ffff0000ULL);
+  }
+  for (int i : {0, 2, 4, 6}) {
+    const uint64_t a = w[i], b = w[i + 1];
+    w[i] = (a & 0x00ff00ff00ff00ffULL) | ((b & 0x00ff00ff00ff00ffULL) << 8);
+    w[i + 1] = ((a >> 8) & 0x00ff00ff00ff00ffULL) | (b & 0xff00ff00ff00ff00ULL);
+  }
+}
+
+constexpr bool kLittleEndian = std::endian::native == std::endian::little;
+
+// The delta + byte-shuffle of one block: planes[j * count + i] is byte j of
+// the i-th difference. Float64 on a little-endian host goes 8 values at a
+// time through Transpose8x8 (the same bytes as the loop after it).
+void ShuffleBlock(const double* values, size_t count, size_t width, uint8_t* planes) {
+  uint64_t prev = 0;
+  size_t i = 0;
+  if (kLittleEndian && width == 8) {
+    for (; i + 8 <= count; i += 8) {
+      uint64_t w[8];
+      for (int k = 0; k < 8; ++k) {
+        const uint64_t x = std::bit_cast<uint64_t>(values[i + k]);
+        w[k] = x - prev;  // wrapping: exact in both directions
+        prev = x;
+      }
+      Transpose8x8(w);
+      for (int j = 0; j < 8; ++j) std::memcpy(planes + j * count + i, &w[j], 8);
+    }
+  }
+  for (; i < count; ++i) {
+    const uint64_t x = StoredBits(values[i], width);
+    const uint64_t d = x - prev;
+    prev = x;
+    for (size_t j = 0; j < width; ++j) planes[j * count + i] = static_cast<uint8_t>(d >> (8 * j));
+  }
+}
+
+// The inverse of ShuffleBlock: the differences summed back into values.
+void UnshuffleBlock(const uint8_t* planes, size_t count, size_t width, double* values) {
+  uint64_t prev = 0;
+  size_t i = 0;
+  if (kLittleEndian && width == 8) {
+    for (; i + 8 <= count; i += 8) {
+      uint64_t w[8];
+      for (int j = 0; j < 8; ++j) std::memcpy(&w[j], planes + j * count + i, 8);
+      Transpose8x8(w);
+      for (int k = 0; k < 8; ++k) {
+        prev += w[k];
+        values[i + k] = std::bit_cast<double>(prev);
+      }
+    }
+  }
+  for (; i < count; ++i) {
+    uint64_t d = 0;
+    for (size_t j = 0; j < width; ++j) d |= static_cast<uint64_t>(planes[j * count + i]) << (8 * j);
+    prev += d;
+    if (width == 4) prev &= 0xffffffffu;
+    values[i] = FromBits(prev, width);
+  }
+}
+
 }  // namespace
 
 std::vector<uint8_t> EncodeChannel(std::span<const double> values, SeriesEncoding encoding) {
@@ -69,23 +143,20 @@ std::vector<uint8_t> EncodeChannel(std::span<const double> values, SeriesEncodin
   PutU64(&out[8], n);
   PutU32(&out[16], kBlockSamples);
   PutU32(&out[20], static_cast<uint32_t>(blocks));
-  std::vector<uint8_t> planes(kBlockSamples * width);
-  const size_t bound = ZSTD_compressBound(planes.size());
+  // Scratch of the thread, reused from call to call: the planes of one block
+  // and zstd's output for it (the blob grows by what it wrote, nothing is
+  // zero-filled first).
+  thread_local std::vector<uint8_t> planes, packed;
+  planes.resize(kBlockSamples * width);
+  packed.resize(ZSTD_compressBound(planes.size()));
+  out.reserve(out.size() + n * width / 2);  // about what a record's channels take (2x)
   for (size_t b = 0; b < blocks; ++b) {
     const size_t first = b * kBlockSamples, count = std::min<size_t>(kBlockSamples, n - first);
-    uint64_t prev = 0;
-    for (size_t i = 0; i < count; ++i) {
-      const uint64_t x = StoredBits(values[first + i], width);
-      const uint64_t d = x - prev;  // wrapping: exact in both directions
-      prev = x;
-      for (size_t j = 0; j < width; ++j) planes[j * count + i] = static_cast<uint8_t>(d >> (8 * j));
-    }
-    const size_t at = out.size();
-    out.resize(at + bound);
-    const size_t written = ZSTD_compressCCtx(ThreadCCtx(), out.data() + at, bound, planes.data(), count * width,
-                                             kZstdLevel);
+    ShuffleBlock(values.data() + first, count, width, planes.data());
+    const size_t written = ZSTD_compressCCtx(ThreadCCtx(), packed.data(), packed.size(), planes.data(),
+                                             count * width, kZstdLevel);
     if (ZSTD_isError(written)) throw Error(SQLITE_ERROR, std::string("zstd: ") + ZSTD_getErrorName(written));
-    out.resize(at + written);
+    out.insert(out.end(), packed.begin(), packed.begin() + static_cast<ptrdiff_t>(written));
     PutU32(&out[kHeaderBytes + 4 * b], static_cast<uint32_t>(written));
   }
   return out;
@@ -157,14 +228,7 @@ void ChannelDecoder::Load(size_t b) {
   if (ZSTD_isError(got)) Corrupt(std::string("zstd: ") + ZSTD_getErrorName(got));
   if (got != planes_.size()) Corrupt("a block of " + std::to_string(got) + " bytes");
   block_.resize(count);
-  uint64_t prev = 0;
-  for (size_t i = 0; i < count; ++i) {
-    uint64_t d = 0;
-    for (size_t j = 0; j < width_; ++j) d |= static_cast<uint64_t>(planes_[j * count + i]) << (8 * j);
-    prev += d;
-    if (width_ == 4) prev &= 0xffffffffu;
-    block_[i] = FromBits(prev, width_);
-  }
+  UnshuffleBlock(planes_.data(), count, width_, block_.data());
   loaded_ = b;
 }
 

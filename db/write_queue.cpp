@@ -25,6 +25,13 @@ struct Item {
   std::promise<void> done;
 };
 
+// SQLite calls this after every commit with the frames now in the WAL (since
+// it last restarted): what a checkpoint would have to copy.
+int OnCommit(void* frames, sqlite3*, const char*, int n) {
+  *static_cast<int*>(frames) = n;
+  return SQLITE_OK;
+}
+
 int64_t FileSize(const std::string& path) {
   std::error_code ec;
   const auto n = std::filesystem::file_size(path, ec);
@@ -42,6 +49,8 @@ struct WriteQueue::Impl {
   bool stopping{false};
   WriteQueueStats stats;
   std::exception_ptr open_error;  // set when the writer's connection could not be opened
+  int wal_frames{0};              // frames in the WAL after the last commit (the WAL hook)
+  int64_t page_size{0};
   std::thread thread;
 
   void Loop();
@@ -112,8 +121,12 @@ void WriteQueue::Impl::Loop() {
   std::unique_ptr<Database> d;
   try {
     d = std::make_unique<Database>(path, options);
-    // This connection checkpoints after its own commits (Checkpoint below).
+    // This connection checkpoints after its own commits (Checkpoint below),
+    // off the callers' path; the hook (which replaces the automatic one)
+    // tells it how much the WAL holds.
     d->connection().Exec("PRAGMA wal_autocheckpoint = 0");
+    sqlite3_wal_hook(d->connection().handle(), OnCommit, &wal_frames);
+    page_size = d->connection().QueryInt("PRAGMA page_size");
   } catch (...) {
     std::lock_guard<std::mutex> lock(mutex);
     open_error = std::current_exception();
@@ -125,17 +138,21 @@ void WriteQueue::Impl::Loop() {
     std::vector<std::unique_ptr<Item>> batch = TakeBatch(lock);
     lock.unlock();
     std::vector<std::exception_ptr> errors(batch.size(), open_error);
-    if (d) {
-      errors = RunBatch(*d, batch);
-      Checkpoint(*d);  // before the callers return: what they wrote is checkpointed as far as it can be
+    if (d) errors = RunBatch(*d, batch);
+    {
+      std::lock_guard<std::mutex> counting(mutex);
+      ++stats.batches;
+      stats.jobs += static_cast<int64_t>(batch.size());
     }
-    lock.lock();
-    ++stats.batches;
-    stats.jobs += static_cast<int64_t>(batch.size());
+    // The callers go on once their writes are committed; the checkpoint
+    // (file writes and fsyncs) runs meanwhile, before the next batch.
     for (size_t i = 0; i < batch.size(); ++i) {
       if (errors[i]) batch[i]->done.set_exception(errors[i]);
       else batch[i]->done.set_value();
     }
+    batch.clear();
+    if (d) Checkpoint(*d);
+    lock.lock();
   }
 }
 
@@ -185,8 +202,18 @@ std::vector<std::exception_ptr> WriteQueue::Impl::RunBatch(Database& d, std::vec
 
 void WriteQueue::Impl::Checkpoint(Database& d) {
   sqlite3* h = d.connection().handle();
-  // PASSIVE copies what no reader still needs and never waits.
-  sqlite3_wal_checkpoint_v2(h, nullptr, SQLITE_CHECKPOINT_PASSIVE, nullptr, nullptr);
+  // PASSIVE copies what no reader still needs and never waits. Only once the
+  // WAL holds checkpoint_bytes (at most half its limit): one checkpoint, and
+  // its two fsyncs, serve several small batches.
+  const int64_t passive_at = std::min(options.checkpoint_bytes, options.wal_limit_bytes / 2);
+  if (int64_t{wal_frames} * page_size >= passive_at) {
+    int log = 0, done = 0;
+    if (sqlite3_wal_checkpoint_v2(h, nullptr, SQLITE_CHECKPOINT_PASSIVE, &log, &done) == SQLITE_OK && log == done) {
+      wal_frames = 0;  // all copied: the next commit restarts the WAL from its start
+    }
+    std::lock_guard<std::mutex> lock(mutex);
+    ++stats.passive_checkpoints;
+  }
   if (FileSize(path + "-wal") <= options.wal_limit_bytes) return;
   // Over the limit: TRUNCATE empties the file once the readers that still
   // read frames of the WAL have ended (readers starting meanwhile read the
@@ -195,6 +222,7 @@ void WriteQueue::Impl::Checkpoint(Database& d) {
   sqlite3_busy_timeout(h, options.wal_truncate_wait_ms);
   const int rc = sqlite3_wal_checkpoint_v2(h, nullptr, SQLITE_CHECKPOINT_TRUNCATE, nullptr, nullptr);
   sqlite3_busy_timeout(h, options.busy_timeout_ms);
+  if (rc == SQLITE_OK) wal_frames = 0;
   std::lock_guard<std::mutex> lock(mutex);
   if (rc == SQLITE_OK) ++stats.truncate_checkpoints;
   else ++stats.truncate_skipped;

@@ -13,12 +13,15 @@
 /// many runs.
 ///
 /// Checkpoint policy (docs/storage.md): the writer connection does not
-/// auto-checkpoint; after every commit it runs a PASSIVE checkpoint (never
-/// waits for anyone); only when the -wal file is still larger than
-/// wal_limit_bytes, a TRUNCATE checkpoint that waits at most
-/// wal_truncate_wait_ms for the readers still reading the WAL (skipped, and
-/// tried after the next commit, when they last longer). journal_size_limit
-/// truncates the file when the WAL restarts.
+/// auto-checkpoint. After a commit, once the batch's callers are released,
+/// it runs a PASSIVE checkpoint (never waits for anyone) when the WAL holds
+/// at least checkpoint_bytes (at most wal_limit_bytes / 2); only when the
+/// -wal file is still larger than wal_limit_bytes, a TRUNCATE checkpoint that
+/// waits at most wal_truncate_wait_ms for the readers still reading the WAL
+/// (skipped, and tried after the next commit, when they last longer).
+/// journal_size_limit truncates the file when the WAL restarts. The next
+/// batch starts after the checkpoint, so the bound is the same as with a
+/// checkpoint before the callers return.
 #include <cstddef>
 #include <cstdint>
 #include <functional>
@@ -33,6 +36,7 @@ struct OpenOptions;
 struct WriteQueueStats {
   int64_t batches{0};
   int64_t jobs{0};
+  int64_t passive_checkpoints{0};   ///< PASSIVE checkpoints run (the WAL held checkpoint_bytes)
   int64_t truncate_checkpoints{0};  ///< TRUNCATE checkpoints that emptied the WAL
   int64_t truncate_skipped{0};      ///< TRUNCATE checkpoints skipped because a reader held the WAL
   double max_wait_ms{0};            ///< the longest a Run took from queued to committed

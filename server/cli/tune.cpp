@@ -160,7 +160,7 @@ void PrepareResume(const Args& args, std::unique_ptr<db::Database>& database, Tu
   database->RecoverInterruptedJobs();  // a killed job still says running; its dead owner makes it interrupted
   db::JobRow job;
   try {
-    job = ClaimTuningJobForResume(*database, run.id);
+    job = ClaimTuningJobForResume(db::Writer::Direct(*database), run.id);
   } catch (const JobError& e) {
     throw ConfigError("--resume", e.what());
   }
@@ -181,7 +181,7 @@ void PrepareNew(const Args& args, std::unique_ptr<db::Database>& database, Tunin
   run.tuning = request.tuning;
   if (!args.Has("db")) return;
   database = std::make_unique<db::Database>(DatabasePath(args));
-  run.id = CreateTuningJob(*database, run.tuning.spec, request.label);
+  run.id = CreateTuningJob(db::Writer::Direct(*database), run.tuning.spec, request.label);
   progress.Message("tune: job " + std::to_string(run.id));
 }
 
@@ -233,7 +233,9 @@ int Run(const Args& args) {
   signal(SIGINT, OnSignal);
   signal(SIGTERM, OnSignal);
 
-  const TuningJobOutcome outcome = RunTuningJob(database.get(), run);
+  std::optional<db::Writer> store;
+  if (database) store = db::Writer::Direct(*database);  // this command owns its connection
+  const TuningJobOutcome outcome = RunTuningJob(store ? &*store : nullptr, run);
   const TuningResult& result = outcome.result;
   if (outcome.status == db::JobStatus::kInterrupted && !outcome.error.empty()) {  // the MPI job lost a worker
     progress.Finish("");

@@ -1,5 +1,10 @@
 #include "server/jobs/tuning_job.h"
 
+#include <algorithm>
+#include <vector>
+
+#include "db/series_codec.h"
+
 #include "engine/controller_registry.h"
 #include "server/codec/tuning_json.h"
 #include "server/store/run_storage.h"
@@ -9,13 +14,17 @@ namespace vt {
 namespace {
 
 /// Stores what the tuner reports (when there is a database), on the job's
-/// thread, and passes it on to the observer.
+/// thread, and passes it on to the observer. Each write is built here and
+/// handed to the store whole (the writer thread only writes it).
 class StoringSink final : public TuningSink {
  public:
-  StoringSink(db::Database* database, const TuningJobRun& run) : db_(database), run_(run) {}
+  StoringSink(const db::Writer* store, const TuningJobRun& run) : store_(store), run_(run) {}
 
   void OnBaseline(const EvaluationRecord& b) override {
-    if (db_) db_->SetJobResult(run_.id, json{{"baseline", EvaluationToJson(b)}}.dump());
+    if (store_) {
+      const std::string result = json{{"baseline", EvaluationToJson(b)}}.dump();
+      store_->Write([&](db::Database& d) { d.SetJobResult(run_.id, result); }, result.size());
+    }
     if (run_.observer) run_.observer->OnBaseline(b);
   }
 
@@ -24,32 +33,51 @@ class StoringSink final : public TuningSink {
   }
 
   void OnEvaluation(const EvaluationRecord& e, const TuningProgress& p) override {
-    if (db_) db_->AppendEvaluation(run_.id, EvaluationRow(e));
+    if (store_) {
+      const db::NewEvaluation row = EvaluationRow(e);
+      store_->Write([&](db::Database& d) { d.AppendEvaluation(run_.id, row); },
+                    row.params_json.size() + row.metrics_json.size());
+    }
     if (run_.observer) run_.observer->OnEvaluation(e, p);
   }
 
   /// keep_runs "best": the best point's runs, one per scenario, stored and
-  /// tagged with the job so the dashboard can open them.
+  /// tagged with the job so the dashboard can open them (all in one write).
   void OnBestRuns(const EvaluationRecord& best) override {
-    if (!db_) return;
+    if (!store_) return;
     ControllerConfig config;
     const TuningSpec& spec = run_.tuning.spec;
     config.name = spec.controller;
     config.params = best.params;
     for (const auto& [name, value] : spec.fixed) config.params[name] = value;
-    for (size_t i = 0; i < best.scenarios.size() && i < spec.scenarios.size(); ++i) {
-      SimResult result;
-      result.record = best.scenarios[i].record;
-      result.metrics = best.scenarios[i].metrics;
-      best_runs_.push_back(StoreSimulation(*db_, spec.scenarios[i], config, result,
-                                           {"tuning", "tuning-job-" + std::to_string(run_.id)}, "tuning best"));
+    const size_t n = std::min(best.scenarios.size(), spec.scenarios.size());
+    std::vector<SimResult> results(n);
+    std::vector<db::NewRun> rows;
+    std::vector<db::EncodedSeries> encoded(n);
+    size_t bytes = 0;
+    for (size_t i = 0; i < n; ++i) {
+      results[i].record = best.scenarios[i].record;
+      results[i].metrics = best.scenarios[i].metrics;
+      rows.push_back(MakeNewRun(spec.scenarios[i], config, results[i],
+                                {"tuning", "tuning-job-" + std::to_string(run_.id)}, "tuning best"));
+      encoded[i] = db::EncodeSeries(rows[i].series, rows[i].series_encoding);
+      rows[i].encoded = &encoded[i];
+      bytes += encoded[i].bytes();
     }
+    std::vector<int64_t> ids;
+    store_->Write(
+        [&](db::Database& d) {
+          ids.clear();  // a batch that failed as a whole runs its jobs again, one by one
+          for (const db::NewRun& row : rows) ids.push_back(d.InsertRun(row));
+        },
+        bytes);
+    best_runs_.insert(best_runs_.end(), ids.begin(), ids.end());
   }
 
   const std::vector<int64_t>& best_runs() const { return best_runs_; }
 
  private:
-  db::Database* db_;
+  const db::Writer* store_;
   const TuningJobRun& run_;
   std::vector<int64_t> best_runs_;
 };
@@ -86,7 +114,8 @@ void Submit(TuningJobs jobs, int64_t id, ResolvedTuning tuning, bool resume) {
   auto job = jobs.pool.Submit(id, "tuning", [jobs, id, tuning = std::move(tuning), resume](Job& j) {
     EventObserver observer(j);
     TuningJobRun run{id, tuning, resume, &j.stop_flag(), [&j] { return j.cancel_requested(); }, &observer};
-    RunTuningJob(&jobs.db.Get(), run);  // this worker thread's connection
+    const db::Writer store = db::Writer::Queued(jobs.db);
+    RunTuningJob(&store, run);
   });
   if (!job) {
     throw JobError(JobError::Kind::kUnavailable, "the tuning queue is full or the server is stopping; retry later");
@@ -95,34 +124,42 @@ void Submit(TuningJobs jobs, int64_t id, ResolvedTuning tuning, bool resume) {
 
 }  // namespace
 
-int64_t CreateTuningJob(db::Database& database, const TuningSpec& spec, const std::string& label) {
+int64_t CreateTuningJob(const db::Writer& store, const TuningSpec& spec, const std::string& label) {
   db::NewJob row;
   row.label = label;
   row.spec_json = TuningSpecToJson(spec).dump();
   row.status = db::JobStatus::kQueued;
-  return database.CreateJob(row);
+  int64_t id = 0;
+  store.Write([&](db::Database& d) { id = d.CreateJob(row); }, row.spec_json.size());
+  return id;
 }
 
-db::JobRow ClaimTuningJobForResume(db::Database& database, int64_t job_id) {
-  auto job = database.GetJob(job_id);
+db::JobRow ClaimTuningJobForResume(const db::Writer& store, int64_t job_id) {
+  auto job = store.Read().GetJob(job_id);
   if (!job) throw JobError(JobError::Kind::kNotFound, "no tuning job " + std::to_string(job_id));
   const db::JobStatus from[] = {db::JobStatus::kInterrupted};
-  if (!database.SetJobStatus(job_id, db::JobStatus::kQueued, from)) {
+  bool claimed = false;
+  // Compare-and-set on the writer: the status is read and changed in one transaction.
+  store.Write([&](db::Database& d) { claimed = d.SetJobStatus(job_id, db::JobStatus::kQueued, from); });
+  if (!claimed) {
     throw JobError(JobError::Kind::kConflict,
                    "only an interrupted job can be resumed; job " + std::to_string(job_id) + " is " +
-                       std::string(db::ToString(database.GetJob(job_id).value_or(*job).status)),
+                       std::string(db::ToString(store.Read().GetJob(job_id).value_or(*job).status)),
                    "status");
   }
   job->status = db::JobStatus::kQueued;
   return *job;
 }
 
-TuningJobOutcome RunTuningJob(db::Database* database, const TuningJobRun& run) {
+TuningJobOutcome RunTuningJob(const db::Writer* store, const TuningJobRun& run) {
   TuningJobOutcome out;
+  const auto set_status = [&](db::JobStatus status, const std::string& error = "") {
+    if (store) store->Write([&](db::Database& d) { d.SetJobStatus(run.id, status, {}, error); });
+  };
   const auto finish = [&](db::JobStatus status, const std::string& error = "") {
     out.status = status;
     out.error = error;
-    if (database) database->SetJobStatus(run.id, status, {}, error);
+    set_status(status, error);
     if (run.observer) run.observer->OnStatus(status, error);
     return out;
   };
@@ -130,15 +167,16 @@ TuningJobOutcome RunTuningJob(db::Database* database, const TuningJobRun& run) {
   if (IsSet(run.stop)) return finish(stopped());  // stopped before its turn came
 
   TuneControl control;
-  if (run.resume && database) {
-    LoadPriorEvaluations(*database, *database->GetJob(run.id), control);
+  if (run.resume && store) {
+    db::Database& reader = store->Read();
+    LoadPriorEvaluations(reader, *reader.GetJob(run.id), control);
     if (run.observer) run.observer->OnReplay(control.prior.size());
   }
-  StoringSink sink(database, run);
+  StoringSink sink(store, run);
   control.sink = &sink;
   control.cancel = run.stop;
   control.evaluator = run.evaluator;
-  if (database) database->SetJobStatus(run.id, db::JobStatus::kRunning);  // records this process as the owner
+  set_status(db::JobStatus::kRunning);  // records this process as the owner
 
   try {
     out.result = RunTuning(run.tuning, control);
@@ -147,34 +185,37 @@ TuningJobOutcome RunTuningJob(db::Database* database, const TuningJobRun& run) {
   } catch (const std::exception& e) {
     return finish(db::JobStatus::kFailed, e.what());
   }
-  out.result_json = TuningResultToJson(out.result, database ? json(run.id) : json());
+  out.result_json = TuningResultToJson(out.result, store ? json(run.id) : json());
   out.result_json["baseline"] = EvaluationToJson(out.result.baseline);
   out.result_json["stop_reason"] = out.result.stop_reason;
   out.result_json["best_runs"] = sink.best_runs();
-  if (database) database->SetJobResult(run.id, out.result_json.dump());
+  if (store) {
+    const std::string result = out.result_json.dump();
+    store->Write([&](db::Database& d) { d.SetJobResult(run.id, result); }, result.size());
+  }
   if (out.result.status == TuningStatus::kDone) return finish(db::JobStatus::kDone);
   return finish(stopped());
 }
 
 int64_t SubmitTuningJob(TuningJobs jobs, const ResolvedTuning& tuning, const std::string& label) {
-  db::Database& database = jobs.db.Get();
-  const int64_t id = CreateTuningJob(database, tuning.spec, label);
+  const db::Writer store = db::Writer::Queued(jobs.db);
+  const int64_t id = CreateTuningJob(store, tuning.spec, label);
   try {
     Submit(jobs, id, tuning, false);
   } catch (const JobError&) {
-    database.DeleteJob(id);
+    store.Write([&](db::Database& d) { d.DeleteJob(id); });
     throw;
   }
   return id;
 }
 
 void ResumeTuningJob(TuningJobs jobs, int64_t job_id) {
-  db::Database& database = jobs.db.Get();
-  const db::JobRow job = ClaimTuningJobForResume(database, job_id);
+  const db::Writer store = db::Writer::Queued(jobs.db);
+  const db::JobRow job = ClaimTuningJobForResume(store, job_id);
   try {
     Submit(jobs, job_id, ResolvedTuningFromJson(json::parse(job.spec_json)), true);
   } catch (...) {
-    database.SetJobStatus(job_id, db::JobStatus::kInterrupted);
+    store.Write([&](db::Database& d) { d.SetJobStatus(job_id, db::JobStatus::kInterrupted); });
     throw;
   }
 }

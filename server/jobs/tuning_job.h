@@ -55,19 +55,23 @@ struct TuningJobOutcome {
 };
 
 /// The job row for `spec` (queued); its id.
-int64_t CreateTuningJob(db::Database& database, const TuningSpec& spec, const std::string& label);
+int64_t CreateTuningJob(const db::Writer& store, const TuningSpec& spec, const std::string& label);
 
 /// An interrupted job made queued again; its row (with the stored spec).
 /// JobError kNotFound, or kConflict (field "status") unless it is interrupted.
-db::JobRow ClaimTuningJobForResume(db::Database& database, int64_t job_id);
+db::JobRow ClaimTuningJobForResume(const db::Writer& store, int64_t job_id);
 
 /// Runs the job on this thread to its end: done, cancelled, interrupted or
 /// failed (the tuner's error in `error`), each recorded. An EvaluatorLost
 /// (a lost MPI worker) ends it interrupted, with the reason in `error`. Without a database
 /// (`vesseltune tune` without --db) it runs and reports the same, storing nothing.
-TuningJobOutcome RunTuningJob(db::Database* database, const TuningJobRun& run);
+/// Every write (status, evaluations, best runs, result) goes through `store`:
+/// on the server its writer queue; the rows and the best runs' series are
+/// built and encoded on this thread first, so the writer only writes.
+TuningJobOutcome RunTuningJob(const db::Writer* store, const TuningJobRun& run);
 
-/// Where the server's tuning jobs run and are stored (a connection per thread).
+/// Where the server's tuning jobs run and are stored (reads on a connection
+/// per thread, every write through the pool's writer queue).
 struct TuningJobs {
   db::DatabasePool& db;
   JobPool& pool;

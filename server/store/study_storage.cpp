@@ -2,6 +2,7 @@
 
 #include <cstdio>
 
+#include "db/series_codec.h"
 #include "db/sqlite.h"
 #include "server/codec/json_io.h"
 #include "server/store/run_storage.h"
@@ -10,31 +11,49 @@
 namespace vt {
 namespace {
 
-StoredStudy StoreTogether(db::Database& database, const std::vector<StudyRun>& runs, const std::string& label,
-                          const std::vector<std::string>& tags, const json& spec,
-                          db::SeriesEncoding encoding = db::SeriesEncoding::kZstdFloat64) {
-  StoredStudy out;
-  // The simulations ran before: the write lock is held only for the writes.
-  db::Transaction tx(database.connection());
-  for (const StudyRun& r : runs) {
-    out.run_ids.push_back(StoreSimulation(database, r.scenario, r.config, r.result, tags, label, encoding));
+PreparedStudy Prepare(const std::vector<StudyRun>& runs, const std::string& label,
+                      const std::vector<std::string>& tags, const json& spec, db::SeriesEncoding encoding) {
+  PreparedStudy out;
+  out.label = label;
+  out.spec_json = spec.dump();
+  out.rows.reserve(runs.size());
+  out.encoded.resize(runs.size());
+  for (size_t i = 0; i < runs.size(); ++i) {
+    const StudyRun& r = runs[i];
+    out.rows.push_back(MakeNewRun(r.scenario, r.config, r.result, tags, label));
+    out.rows[i].series_encoding = encoding;
+    out.encoded[i] = db::EncodeSeries(out.rows[i].series, encoding);
+    out.rows[i].encoded = &out.encoded[i];
+    out.bytes += out.encoded[i].bytes();
   }
-  out.comparison_id = database.InsertComparison(label, spec.dump(), out.run_ids);
-  tx.Commit();
   return out;
 }
 
 }  // namespace
 
+PreparedStudy PrepareComparison(const std::vector<StudyRun>& runs, const std::string& label,
+                                const std::vector<std::string>& tags, db::SeriesEncoding encoding) {
+  return Prepare(runs, label, tags, ComparisonSpecJson(runs), encoding);
+}
+
+StoredStudy StorePrepared(db::Database& database, const PreparedStudy& study) {
+  StoredStudy out;
+  db::Transaction tx(database.connection());
+  for (const db::NewRun& row : study.rows) out.run_ids.push_back(database.InsertRun(row));
+  out.comparison_id = database.InsertComparison(study.label, study.spec_json, out.run_ids);
+  tx.Commit();
+  return out;
+}
+
 StoredStudy StoreComparison(db::Database& database, const std::vector<StudyRun>& runs, const std::string& label,
                             const std::vector<std::string>& tags, db::SeriesEncoding encoding) {
-  return StoreTogether(database, runs, label, tags, ComparisonSpecJson(runs), encoding);
+  return StorePrepared(database, PrepareComparison(runs, label, tags, encoding));
 }
 
 StoredStudy StoreStudy(db::Database& database, const std::vector<StudyRun>& runs, const std::string& label) {
   json spec = json::array();
   for (const StudyRun& r : runs) spec.push_back({{"scenario", r.scenario.name}, {"controller", r.config.name}});
-  return StoreTogether(database, runs, label, {label}, spec);
+  return StorePrepared(database, Prepare(runs, label, {label}, spec, db::SeriesEncoding::kZstdFloat64));
 }
 
 void PrintStoredStudy(const StoredStudy& stored, const std::string& path) {

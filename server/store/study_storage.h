@@ -16,6 +16,33 @@ struct StoredStudy {
   int64_t comparison_id{0};
 };
 
+/// A study's rows ready to write: every run's row with its series encoded,
+/// and the comparison's spec. Built on the caller's thread (the encoding is
+/// most of the cost), so that the server's writer thread only writes it.
+/// The rows view into the runs' records, which must outlive it.
+struct PreparedStudy {
+  PreparedStudy() = default;
+  PreparedStudy(PreparedStudy&&) = default;  // moving keeps the rows' pointers to `encoded` valid
+  PreparedStudy& operator=(PreparedStudy&&) = default;
+  PreparedStudy(const PreparedStudy&) = delete;
+  PreparedStudy& operator=(const PreparedStudy&) = delete;
+
+  std::vector<db::NewRun> rows;
+  std::vector<db::EncodedSeries> encoded;  ///< rows[i].encoded points at encoded[i]
+  std::string label;
+  std::string spec_json;
+  size_t bytes{0};  ///< the encoded series, for the writer's batching
+};
+
+/// The rows of a comparison (what StoreComparison stores).
+PreparedStudy PrepareComparison(const std::vector<StudyRun>& runs, const std::string& label,
+                                const std::vector<std::string>& tags,
+                                db::SeriesEncoding encoding = db::SeriesEncoding::kZstdFloat64);
+
+/// Writes the prepared runs and their comparison row in one transaction (a
+/// savepoint when the caller, e.g. the writer queue, has one open).
+StoredStudy StorePrepared(db::Database& database, const PreparedStudy& study);
+
 /// A comparison of controllers on one scenario (`vesseltune compare --db`,
 /// POST /api/compare): its spec is ComparisonSpecJson(runs), every run tagged `tags`.
 StoredStudy StoreComparison(db::Database& database, const std::vector<StudyRun>& runs, const std::string& label,

@@ -5,6 +5,7 @@
 // wrong answer.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <bit>
 #include <cmath>
 #include <cstring>
@@ -48,6 +49,33 @@ TEST(SeriesCodec, LosslessIsBitExactAtEveryBlockBoundary) {
     const auto blob = db::EncodeChannel(v, db::SeriesEncoding::kZstdFloat64);
     EXPECT_TRUE(BitEqual(db::DecodeChannel(blob, static_cast<int64_t>(n), db::SeriesEncoding::kZstdFloat64), v))
         << n << " samples";
+  }
+}
+
+// The stored planes, decompressed with zstd alone, are the documented layout
+// (byte j of the i-th wrapping difference at j * count + i), whatever the
+// encoder does to get there faster: files written before stay readable and
+// files written now read with the format's description.
+TEST(SeriesCodec, StoredPlanesAreTheDocumentedDeltaByteShuffle) {
+  for (size_t n : {size_t{1}, size_t{7}, size_t{8}, size_t{13}, size_t{8192}, size_t{8195}}) {
+    const std::vector<double> v = Awkward(n, 7 * n);
+    const auto blob = db::EncodeChannel(v, db::SeriesEncoding::kZstdFloat64);
+    ASSERT_GE(blob.size(), 28u);
+    const size_t count = std::min<size_t>(n, db::kBlockSamples);
+    const size_t blocks = (n + db::kBlockSamples - 1) / db::kBlockSamples;
+    const size_t first_block_at = 24 + 4 * blocks;
+    const uint32_t first_block_bytes = blob[24] | blob[25] << 8 | blob[26] << 16 | uint32_t{blob[27]} << 24;
+    std::vector<uint8_t> planes(count * 8);
+    const size_t got = ZSTD_decompress(planes.data(), planes.size(), blob.data() + first_block_at, first_block_bytes);
+    ASSERT_EQ(got, planes.size()) << n << " samples";
+    uint64_t prev = 0;
+    size_t wrong = 0;
+    for (size_t i = 0; i < count; ++i) {
+      const uint64_t x = std::bit_cast<uint64_t>(v[i]), d = x - prev;
+      prev = x;
+      for (size_t j = 0; j < 8; ++j) wrong += planes[j * count + i] != static_cast<uint8_t>(d >> (8 * j));
+    }
+    EXPECT_EQ(wrong, 0u) << n << " samples";
   }
 }
 

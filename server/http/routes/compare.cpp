@@ -1,7 +1,8 @@
 // Comparisons: several controllers on one scenario. Every controller's
 // configuration is validated before the first simulation, so a bad request
 // stores nothing; the controllers then run in parallel (the study runner) and
-// the runs and the comparison are stored in one transaction (the store).
+// the runs and the comparison are stored in one transaction (the store), on
+// the server's one writer thread.
 #include <set>
 
 #include "engine/config_error.h"
@@ -113,8 +114,12 @@ void HandleCompare(ApiContext& ctx, const Request& req, Response& res) {
   // whose workers belong to tuning jobs that run for minutes.
   const std::vector<StudyRun> runs = RunStudy(jobs, sim);
   for (const StudyRun& r : runs) ctx.metrics.CountSimulation(r.result.metrics.steps, r.result.metrics.wall_ms / 1e3);
+  // Encoded here; the writer queue (shared with every other write of the
+  // server) writes the runs and the comparison in one transaction.
+  const PreparedStudy prepared = PrepareComparison(runs, label, tags);
+  StoredStudy stored;
+  ctx.db.Write([&](db::Database& writer) { stored = StorePrepared(writer, prepared); }, prepared.bytes);
   db::Database& database = ctx.db.Get();
-  const StoredStudy stored = StoreComparison(database, runs, label, tags);
   res.set_header("Location", "/api/comparisons/" + std::to_string(stored.comparison_id));
   SendJson(res, ComparisonJson(database, *database.GetComparison(stored.comparison_id)), 201);
 }

@@ -50,12 +50,14 @@ void HandleGetScenario(ApiContext& ctx, const Request& req, Response& res) {
 void HandleCreateScenario(ApiContext& ctx, const Request& req, Response& res) {
   const json body = ParseJsonObjectBody(req);
   const Scenario s = StoredScenarioFromBody(body);
-  db::Database& database = ctx.db.Get();
-  if (!db::InsertScenario(database.connection(), s.name, ScenarioToJson(s).dump())) {
+  const std::string text = ScenarioToJson(s).dump();
+  bool inserted = false;
+  ctx.db.Write([&](db::Database& writer) { inserted = db::InsertScenario(writer.connection(), s.name, text); });
+  if (!inserted) {
     throw ApiError(ErrorCode::kConflict, "a scenario '" + s.name + "' exists already (PUT replaces it)", "name");
   }
   res.set_header("Location", "/api/scenarios/" + s.name);
-  SendJson(res, StoredItem(database, s.name), 201);
+  SendJson(res, StoredItem(ctx.db.Get(), s.name), 201);
 }
 
 void HandleReplaceScenario(ApiContext& ctx, const Request& req, Response& res) {
@@ -67,7 +69,10 @@ void HandleReplaceScenario(ApiContext& ctx, const Request& req, Response& res) {
     throw ApiError(ErrorCode::kNotFound, "no scenario '" + name + "' (POST /api/scenarios creates one)", "name");
   }
   const Scenario s = StoredScenarioFromBody(body, name);
-  if (!db::UpdateScenario(database.connection(), name, ScenarioToJson(s).dump())) {
+  const std::string text = ScenarioToJson(s).dump();
+  bool updated = false;
+  ctx.db.Write([&](db::Database& writer) { updated = db::UpdateScenario(writer.connection(), name, text); });
+  if (!updated) {
     throw ApiError(ErrorCode::kNotFound, "no scenario '" + name + "'", "name");
   }
   SendJson(res, StoredItem(database, name));
@@ -76,7 +81,9 @@ void HandleReplaceScenario(ApiContext& ctx, const Request& req, Response& res) {
 void HandleDeleteScenario(ApiContext& ctx, const Request& req, Response& res) {
   const std::string name = req.matches[1];
   RefuseBuiltin(name, "DELETE");
-  if (!db::DeleteScenario(ctx.db.Get().connection(), name)) {
+  bool deleted = false;
+  ctx.db.Write([&](db::Database& writer) { deleted = db::DeleteScenario(writer.connection(), name); });
+  if (!deleted) {
     throw ApiError(ErrorCode::kNotFound, "no scenario '" + name + "'", "name");
   }
   res.status = 204;

@@ -112,7 +112,9 @@ void HandleCancelTuning(ApiContext& ctx, const Request& req, Response& res) {
   }
   // Queued or interrupted with nothing running it here: cancelled at once.
   const db::JobStatus from[] = {db::JobStatus::kQueued, db::JobStatus::kInterrupted};
-  if (!ctx.db.Get().SetJobStatus(id, db::JobStatus::kCancelled, from)) {
+  bool cancelled = false;
+  ctx.db.Write([&](db::Database& writer) { cancelled = writer.SetJobStatus(id, db::JobStatus::kCancelled, from); });
+  if (!cancelled) {
     throw ApiError(ErrorCode::kConflict, "the job changed state meanwhile; read it again", "status");
   }
   SendJson(res, {{"id", id}, {"status", "cancelled"}}, 202);
