@@ -12,7 +12,12 @@ namespace db {
 namespace {
 
 constexpr size_t kHeaderBytes = 24;
-constexpr int kZstdLevel = 1;  // level 1: the ratio of level 3 within 2 %, at a fraction of its time
+// Level -1 (zstd's fast mode, literals stored as they are): on a 300 s tlc
+// record 26 % less compression time than level 1 at the same size (4.998
+// against 5.010 MB; level 3: 4.961 MB at 7 % more time). The low byte planes
+// are noise that Huffman coding of literals cannot shrink. Any level decodes
+// the same way: files written at level 1 read as before.
+constexpr int kZstdLevel = -1;
 constexpr uint64_t kMaxBlockSamples = uint64_t{1} << 20;
 
 size_t Width(SeriesEncoding e) { return e == SeriesEncoding::kZstdFloat32 ? 4 : 8; }

@@ -6,7 +6,7 @@
 ///   each on its own: the float64 bit patterns as unsigned integers, each the
 ///   difference to the previous one (wrapping), the 8 bytes of every value
 ///   split into 8 planes (byte shuffle: the high bytes of neighbouring samples
-///   are mostly equal), then zstd level 1.
+///   are mostly equal), then zstd level -1 (rows written at level 1 read the same).
 /// - kZstdFloat32 (2): the same over float32 (each value rounded to the nearest
 ///   float32; lossy, chosen per run).
 /// Blob layout (little-endian): "VTZ1", u8 bytes per value (8 or 4), 3 zero
