@@ -5,23 +5,10 @@
 
 #include "config_error.h"
 #include "heading_rotation.h"
+#include "record_stager.h"
 #include "rk4.h"
 
 namespace vt {
-namespace {
-
-/// Writes one sample of a record: `sample` points at channel 0's value of the
-/// sample, the same sample of channel c is `stride` doubles further per channel.
-struct SampleWriter {
-  double* sample;
-  size_t stride;
-  void Put(Channel c, double v) const { sample[static_cast<size_t>(c) * stride] = v; }
-  void Put(Channel first, const Vec3& v) const {
-    for (int a = 0; a < 3; ++a) sample[static_cast<size_t>(first + a) * stride] = v(a);
-  }
-};
-
-}  // namespace
 
 Vec3 Saturate(const Vec3& tau_o, const Vec3& tau_min, const Vec3& tau_max, std::array<bool, 3>* saturated) {
   Vec3 tau;
@@ -74,6 +61,7 @@ SimResult Simulate(const Scenario& scenario, Controller& controller, const SimOp
   DisturbanceGenerator disturbance(scenario.disturbance, h, scenario.T);
   MetricsAccumulator acc(scenario.settle_time);
   size_t recorded = 0;
+  RecordStager w(record_base, record_stride);
 
   for (long k = 0; k <= n_steps; ++k) {
     if (options.stop != nullptr && k % kStopCheckSteps == 0 && options.stop->load(std::memory_order_relaxed)) {
@@ -96,7 +84,6 @@ SimResult Simulate(const Scenario& scenario, Controller& controller, const SimOp
     acc.AddSample(t, TrackingError(in.ref.eta, in.eta), TrackingError(tel.eta_d_filtered, in.eta));
 
     if (options.record && static_cast<size_t>(k) % every == 0) {
-      const SampleWriter w{record_base + recorded++, record_stride};
       w.Put(kT, t);
       w.Put(kX, in.eta);
       w.Put(kXd, in.ref.eta);
@@ -117,6 +104,8 @@ SimResult Simulate(const Scenario& scenario, Controller& controller, const SimOp
       w.Put(kZeta1, tel.zeta);
       w.Put(kPhiHat, tel.phi_hat);
       w.Put(kOmegaHat1, tel.omega_hat);
+      w.EndSample();
+      ++recorded;
     }
 
     controller.Advance(in, tau);
@@ -147,7 +136,10 @@ SimResult Simulate(const Scenario& scenario, Controller& controller, const SimOp
   }
 
   acc.Finish();
-  if (options.record) result.record.Truncate(recorded);
+  if (options.record) {
+    w.Finish();
+    result.record.Truncate(recorded);
+  }
   result.final_state = x;
   result.metrics = acc.metrics();
   result.metrics.wall_ms =

@@ -3,23 +3,18 @@
 #include <cmath>
 
 namespace vt::tlc {
-namespace {
-
-double Sgn(double x) { return (x > 0.0) - (x < 0.0); }
-double Fsg(double x, double d) { return 0.5 * (Sgn(x + d) - Sgn(x - d)); }
-
-}  // namespace
 
 double Fhan(double x1, double x2, double r, double h0) {
+  using K = FhanKernel;
   const double d = r * h0 * h0;
   const double a0 = h0 * x2;
   const double y = x1 + a0;
   const double a1 = std::sqrt(d * (d + 8.0 * std::abs(y)));
-  const double a2 = a0 + Sgn(y) * (a1 - d) / 2.0;
-  const double fy = Fsg(y, d);
+  const double a2 = a0 + K::Sgn(y) * (a1 - d) / 2.0;
+  const double fy = K::Fsg(y, d);
   const double a = (a0 + y) * fy + a2 * (1.0 - fy);
-  const double fa = Fsg(a, d);
-  return -r * (a / d) * fa - r * Sgn(a) * (1.0 - fa);
+  const double fa = K::Fsg(a, d);
+  return -r * (a / d) * fa - r * K::Sgn(a) * (1.0 - fa);
 }
 
 }  // namespace vt::tlc

@@ -9,9 +9,57 @@
 ///   fhan = -r (a / d) fsg(a, d) - r sgn(a) (1 - fsg(a, d)),
 ///   fsg(x, d) = (sgn(x + d) - sgn(x - d)) / 2.
 /// Inside its linear zone (|y| <= d, |a| <= d) fhan = -(x1 + 2 h0 x2) / h0^2.
+#include <cmath>
+
 namespace vt::tlc {
 
 /// |result| <= r always. Requires r > 0 and h0 > 0.
 double Fhan(double x1, double x2, double r, double h0);
+
+/// fhan with r and h0 fixed, for the NTD's sub-step loop: the same value as
+/// Fhan(x1, x2, r, h0) bit for bit (tests/tlc/ntd_substep_test.cpp), but d is
+/// computed once and each zone computes only its own branch of the formula,
+/// leaving out the terms it multiplies by an exact 0 or 1:
+///   |y| < d:  a = a0 + y (no square root);   |y| > d:  a = a2;
+///   |a| > d:  fhan = -r sgn(a) (no division); |a| < d:  fhan = -r a / d.
+/// Adding an exact 0 changes nothing but the sign of a zero, so where the
+/// kept term is 0 (and at the zone edges, and where a term would overflow:
+/// the formula's inf * 0 is NaN) it returns Fhan itself.
+class FhanKernel {
+ public:
+  FhanKernel() = default;
+  FhanKernel(double r, double h0) : r_(r), h0_(h0), d_(r * h0 * h0), no_overflow_(d_ * 1e300) {}
+
+  double operator()(double x1, double x2) const {
+    const double a0 = h0_ * x2;
+    const double y = x1 + a0;
+    const double abs_y = std::abs(y);
+    double a = a0 + y;
+    if (abs_y < d_ && a != 0.0) {
+      // fsg(y, d) = 1: a = (a0 + y) 1 + a2 0.
+    } else if (abs_y > d_ && std::isfinite(a)) {
+      // fsg(y, d) = 0: a = (a0 + y) 0 + a2 1.
+      a = a0 + Sgn(y) * (std::sqrt(d_ * (d_ + 8.0 * abs_y)) - d_) / 2.0;
+      if (a == 0.0) return Fhan(x1, x2, r_, h0_);
+    } else {
+      return Fhan(x1, x2, r_, h0_);
+    }
+    const double abs_a = std::abs(a);
+    // fsg(a, d) = 0: -r (a / d) 0 - r sgn(a) 1; a / d finite.
+    if (abs_a > d_ && abs_a < no_overflow_) return -r_ * Sgn(a);
+    if (abs_a < d_) {
+      // fsg(a, d) = 1: -r (a / d) 1 - r sgn(a) 0.
+      const double linear = -r_ * (a / d_);
+      if (linear != 0.0) return linear;
+    }
+    return Fhan(x1, x2, r_, h0_);
+  }
+
+  static double Sgn(double x) { return (x > 0.0) - (x < 0.0); }
+  static double Fsg(double x, double d) { return 0.5 * (Sgn(x + d) - Sgn(x - d)); }
+
+ private:
+  double r_{1.0}, h0_{1.0}, d_{1.0}, no_overflow_{1e300};
+};
 
 }  // namespace vt::tlc

@@ -11,6 +11,8 @@
 /// lie on the diagonal of nu-space, spread over [-s, s] (c_0 = 0 when l = 1).
 /// Phi_hat is advanced with the exact first-order step (exact_decay.h): it
 /// starts at 0 and can never become negative.
+#include <array>
+
 #include "../types.h"
 #include "exact_decay.h"
 
@@ -27,8 +29,9 @@ class MlpNetwork {
     double width{1.0};        ///< b: Gaussian width
   };
 
-  MlpNetwork() = default;
-  explicit MlpNetwork(const Params& p) : p_(p) {}
+  MlpNetwork() : MlpNetwork(Params{}) {}
+  /// Computes the centres c_i and 1 / b^2 once.
+  explicit MlpNetwork(const Params& p);
   void Reset(double h);
   /// Theta(Z)^T Theta(Z).
   double BasisNormSquared(const Vec3& z) const;
@@ -43,6 +46,9 @@ class MlpNetwork {
   Params p_;
   ExactDecay law_;
   double phi_hat_{0.0};
+  int nodes_{0};  ///< p_.nodes within [0, kMaxNodes] (the schema bounds it)
+  std::array<double, kMaxNodes> centre_{};
+  double inv_b2_{1.0};
 };
 
 }  // namespace vt::tlc

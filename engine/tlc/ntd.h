@@ -16,10 +16,14 @@
 /// is then h + h1 (measured, tests/tlc/reference_filter_test.cpp) instead of 2 h. With h1 = h (the default) this is exactly
 /// eq. (18), one step per sample on eta_d(k).
 ///
-/// With n >= 2 an axis whose sub-steps all stay in fhan's linear zone is
-/// advanced by the closed form of NtdLinearMap (equal to sub-stepping up to
-/// rounding); the others are sub-stepped.
+/// With n >= 2 and closed_form (the default) an axis whose sub-steps all stay
+/// in fhan's linear zone is advanced by the closed form of NtdLinearMap (equal
+/// to sub-stepping up to rounding, not bit for bit); the others are
+/// sub-stepped. The sub-stepped axes of a sample run in one loop, interleaved
+/// (their sub-steps are independent chains, so the CPU overlaps them), with
+/// FhanKernel: bit for bit the per-axis loop of StepBySubsteps.
 #include "../types.h"
+#include "fhan.h"
 #include "ntd_linear_map.h"
 
 namespace vt::tlc {
@@ -29,6 +33,7 @@ class Ntd {
   struct Params {
     double r1{20.0};   ///< acceleration factor (m/s^2 or rad/s^2): bound on |fh|
     double h1{0.01};   ///< NTD step and fhan filter factor (s)
+    bool closed_form{true};  ///< n >= 2: linear-zone samples by NtdLinearMap (false: every sub-step)
   };
   struct Telemetry {
     Vec3 acceleration{Vec3::Zero()};  ///< mean d/dt deta_d* over the last sample
@@ -42,7 +47,9 @@ class Ntd {
   void Reset(const Vec3& eta0, const Vec3& deta0, double h);
   /// One controller sample: the states to k+1 with the reference eta_d(k).
   void Step(const Vec3& eta_d);
-  /// Step by sub-stepping every axis (the reference the closed form is checked against).
+  /// Step by sub-stepping every axis, one after the other with Fhan: eq. (18)
+  /// as written, the reference the closed form and the interleaved loop are
+  /// checked against.
   void StepBySubsteps(const Vec3& eta_d);
   const Vec3& position() const { return x1_; }    ///< eta_d*(k)
   const Vec3& derivative() const { return x2_; }  ///< deta_d*(k)
@@ -51,6 +58,8 @@ class Ntd {
 
  private:
   void SubstepAxis(int i, const Vec3& eta_d);
+  template <int kCount>
+  void SubstepInterleaved(const int* axes, const Vec3& eta_d);
   void Finish(const Vec3& eta_d, const Vec3& x2_start);
 
   Params p_;
@@ -61,6 +70,7 @@ class Ntd {
   double h_{0.01};
   Telemetry tel_;
   NtdLinearMap linear_map_;
+  FhanKernel fhan_;
 };
 
 }  // namespace vt::tlc

@@ -19,6 +19,15 @@ void NtdLinearMap::Configure(int n, double hs, double h1, double d) {
   n_lambda_n1_ = n * std::pow(lambda_, n - 1);
   lambda_last_ = std::pow(lambda_, n - 1);
   stationary_shift_ = lambda_ > 0.0 ? -1.0 / std::log(lambda_) : 0.0;
+  powers_.clear();
+  if (n <= kMaxTable) {
+    powers_.resize(static_cast<size_t>(n));
+    for (int s = 0; s < n; ++s) powers_[static_cast<size_t>(s)] = std::pow(lambda_, s);
+  }
+}
+
+double NtdLinearMap::Power(int s) const {
+  return powers_.empty() ? std::pow(lambda_, s) : powers_[static_cast<size_t>(s)];
 }
 
 double NtdLinearMap::LargestA(double a0, double y0) const {
@@ -26,7 +35,7 @@ double NtdLinearMap::LargestA(double a0, double y0) const {
   const double q = -(hs_ / h1_) * y0;
   const auto at = [&](int s) {
     if (s == 0) return a0;
-    return std::pow(lambda_, s - 1) * (lambda_ * a0 + s * q);
+    return Power(s - 1) * (lambda_ * a0 + s * q);
   };
   double largest = std::max(std::abs(a0), std::abs(at(n_ - 1)));
   if (lambda_ == 0.0) return std::max(largest, std::abs(q));  // a(1) = q, a(s >= 2) = 0

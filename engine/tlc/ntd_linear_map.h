@@ -16,6 +16,10 @@
 /// end or next to the one stationary point: the zone is checked exactly in O(1).
 /// The result equals sub-stepping up to rounding (not bit for bit: the
 /// operations differ); tests/tlc/ntd_linear_map_test.cpp states the tolerance.
+/// The powers lambda^s the zone test needs are tabulated at Configure (for
+/// n <= kMaxTable; std::pow beyond), the same values std::pow gives.
+#include <vector>
+
 namespace vt::tlc {
 
 class NtdLinearMap {
@@ -30,7 +34,9 @@ class NtdLinearMap {
   bool Advance(double& x1, double& x2, double from, double to) const;
 
  private:
+  static constexpr int kMaxTable = 1 << 16;
   double LargestA(double a0, double y0) const;
+  double Power(int s) const;  ///< lambda^s, 0 <= s < n
 
   bool valid_{false};
   int n_{0};
@@ -39,6 +45,7 @@ class NtdLinearMap {
   double lambda_n_{0.0}, n_lambda_n1_{0.0};  ///< lambda^n and n lambda^(n-1)
   double lambda_last_{0.0};                  ///< lambda^(n-1)
   double stationary_shift_{0.0};             ///< -1 / ln(lambda)
+  std::vector<double> powers_;               ///< lambda^s for s = 0..n-1 (n <= kMaxTable)
 };
 
 }  // namespace vt::tlc

@@ -92,6 +92,9 @@ ParamSchema TlcController::Schema(const GainContext& ctx) {
   s.push_back(Gain("r1", r1, 0.01, 1e4, "m/s^2", "NTD acceleration factor r1 (bound on |fh|), eq. (18)", true));
   s.push_back(Gain("h1", 0.01, 1e-4, 1.0, "s",
                    "NTD step and fhan filter factor h1; h1 < h sub-steps the NTD (ceil(h/h1) per sample)", true));
+  s.push_back(Switch("ntd_closed_form", 1,
+                     "h1 < h: 1 = samples inside fhan's linear zone as one closed-form map (equal to sub-stepping "
+                     "to rounding), 0 = every sub-step (bit for bit)"));
   s.push_back(Gain("t_m", 0.5, 1e-3, 10.0, "s", "SOLD time constant T_m, eq. (17) (used when ntd = 0)", true));
   s.push_back(Switch("sold_form", 1, "SOLD (17): 1 = critically damped T_m^2 z2' form, 0 = as printed T_m z2'"));
   s.push_back(Switch("ref_bypass", 0, "beyond the paper: 1 = no filter, eta_d and its analytic derivative"));
@@ -140,7 +143,7 @@ TlcController::TlcController(const ParamValues& p) {
 
   using Kind = tlc::ReferenceFilter::Kind;
   filter_params_.kind = FlagOf(p, "ref_bypass") ? Kind::kBypass : (FlagOf(p, "ntd") ? Kind::kNtd : Kind::kSold);
-  filter_params_.ntd = {p.Get("r1"), p.Get("h1")};
+  filter_params_.ntd = {p.Get("r1"), p.Get("h1"), FlagOf(p, "ntd_closed_form")};
   filter_params_.sold = {p.Get("t_m"),
                          FlagOf(p, "sold_form") ? tlc::Sold::Form::kCriticallyDamped : tlc::Sold::Form::kAsPrinted};
   filter_params_.lag_compensation = FlagOf(p, "lag_comp");
@@ -225,7 +228,8 @@ void TlcController::Advance(const ControllerInput& in, const Vec3& tau_applied) 
   pseudo_.Advance(kinematic_.telemetry().command);
   kinetic_.Advance(h_, dtau);
   if (on_.eso) {
-    const Vec3 phi = NominalDrift(model_, in.nu) + MassSolve(model_, tau_applied) + internals_.v_n;
+    const DriftAndSolve q = NominalDriftAndMassSolve(model_, in.nu, tau_applied);
+    const Vec3 phi = q.drift + q.solved + internals_.v_n;
     eso_.Advance(in.nu, phi);
   }
   if (on_.nn) nn_.Advance(internals_.psi, internals_.theta_sq);

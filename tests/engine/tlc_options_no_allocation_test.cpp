@@ -34,6 +34,7 @@ TEST(NoAllocation, TlcOptionsStepLoopAllocatesNothing) {
       {{"ntd", 0}},
       {{"ntd", 0}, {"sold_form", 0}, {"lag_comp", 1}},
       {{"h1", 0.001}, {"r1", 500}, {"lag_comp", 1}},
+      {{"h1", 1e-4}, {"r1", 20}, {"ntd_closed_form", 0}},
       {{"ref_bypass", 1}},
       {{"robust_eps", 0}, {"aux_ball", 0}, {"anti_windup", 0}, {"damping_rule", 0}},
       {{"eso", 0}, {"nn", 0}, {"robust", 0}, {"aux", 0}},
