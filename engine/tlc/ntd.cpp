@@ -16,6 +16,10 @@ void Ntd::Reset(const Vec3& eta0, const Vec3& deta0, double h) {
   tel_ = {};
   tel_.substeps = std::max(1, static_cast<int>(std::ceil(h / p_.h1 - 1e-9)));
   hs_ = h / tel_.substeps;
+  // The same quotients the sub-step loop would divide out each time (a
+  // division per sub-step competes with fhan's for the divider).
+  fractions_.resize(static_cast<size_t>(tel_.substeps));
+  for (int s = 1; s <= tel_.substeps; ++s) fractions_[static_cast<size_t>(s - 1)] = static_cast<double>(s) / tel_.substeps;
   fhan_ = FhanKernel(p_.r1, p_.h1);
   linear_map_.Configure(tel_.substeps, hs_, p_.h1, p_.r1 * p_.h1 * p_.h1);
 }
@@ -46,7 +50,7 @@ void Ntd::SubstepInterleaved(const int* axes, const Vec3& eta_d) {
   const int n = tel_.substeps;
   const double hs = hs_;
   for (int s = 1; s <= n; ++s) {
-    const double fraction = static_cast<double>(s) / n;
+    const double fraction = fractions_[static_cast<size_t>(s - 1)];
     for (int j = 0; j < kCount; ++j) {
       const double input = s == n ? to[j] : from[j] + span[j] * fraction;
       const double fh = fhan_(x1[j] - input, x2[j]);

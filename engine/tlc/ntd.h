@@ -22,6 +22,8 @@
 /// sub-stepped. The sub-stepped axes of a sample run in one loop, interleaved
 /// (their sub-steps are independent chains, so the CPU overlaps them), with
 /// FhanKernel: bit for bit the per-axis loop of StepBySubsteps.
+#include <vector>
+
 #include "../types.h"
 #include "fhan.h"
 #include "ntd_linear_map.h"
@@ -71,6 +73,7 @@ class Ntd {
   Telemetry tel_;
   NtdLinearMap linear_map_;
   FhanKernel fhan_;
+  std::vector<double> fractions_;  ///< s / n for s = 1..n, the interpolation's weights (computed at Reset)
 };
 
 }  // namespace vt::tlc
