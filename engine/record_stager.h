@@ -3,8 +3,8 @@
 /// channel (one 64-byte cache line each) are collected in a small block that
 /// stays in L1, and each full line is then written to the record at once with
 /// non-temporal stores. A plain store into a record line first reads the line
-/// from memory (a 300 s record, 9.8 MB, never stays in cache), so this halves
-/// the memory traffic of recording and takes its misses off the step loop.
+/// from memory (a 300 s record, 9.8 MB, does not stay in cache); a streamed
+/// whole line is written without that read.
 /// Where the stores cannot stream (no SSE2, a record not 16-byte aligned) the
 /// lines are copied with plain stores. Finish() writes a partial last line and
 /// orders the streamed stores before the record is handed on.
