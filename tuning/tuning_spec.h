@@ -32,7 +32,7 @@ enum class Algorithm {
   kPagmoMoead,
 };
 
-/// "GN_DIRECT_L", ..., "auto": the names of the spec, in the order.
+/// "GN_DIRECT_L", ..., "auto": the names of the spec, in the documented order (docs/tuning.md).
 const std::vector<std::pair<Algorithm, std::string>>& AlgorithmNames();
 const std::string& AlgorithmName(Algorithm a);
 /// ConfigError(field) listing the known names.

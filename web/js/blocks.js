@@ -8,7 +8,7 @@
 const TLC_BLOCKS = [
   ['Kinematic loop', /^(omega_1|xi_1)\d$/],
   ['Kinetic loop', /^(omega_2|xi_2)\d$/],
-  ['NTD / reference filter', /^(ntd|r1|h1|t_m|sold_form|ref_bypass|lag_comp)$/],
+  ['NTD / reference filter', /^(ntd|ntd_closed_form|r1|h1|t_m|sold_form|ref_bypass|lag_comp)$/],
   ['ESO', /^(eso|beta1|k_pd)$/],
   ['NN', /^(nn|gamma1|kappa|nn_nodes|nn_span|nn_width|q2)$/],
   ['Robust term', /^(robust|gamma2|gamma|robust_eps)$/],
