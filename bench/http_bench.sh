@@ -16,20 +16,8 @@ POST_SECONDS="${POST_SECONDS:-20}"
 SERIES_SECONDS="${SERIES_SECONDS:-10}"
 THREADS="${SERVER_THREADS:-80}"   # > 64: each keep-alive connection holds one server thread
 
-tmp="$(mktemp -d)"
-server_pid=""
-cleanup() {
-  if [ -n "$server_pid" ]; then kill -TERM "$server_pid" 2>/dev/null || true; wait "$server_pid" 2>/dev/null || true; fi
-  rm -rf "$tmp"
-}
-trap cleanup EXIT
-
-"$EXE" serve --host 127.0.0.1 --port 0 --db "$tmp/bench.db" --threads "$THREADS" \
-  --access-log off >"$tmp/stdout" 2>"$tmp/stderr" &
-server_pid=$!
-for _ in $(seq 100); do grep -q "listening on" "$tmp/stdout" 2>/dev/null && break; sleep 0.1; done
-base="$(sed -n 's/^listening on //p' "$tmp/stdout")"
-[ -n "$base" ] || { echo "server did not start" >&2; cat "$tmp/stderr" >&2; exit 1; }
+. bench/bench_server.sh
+start_bench_server "$EXE" "$THREADS"
 rss() { awk '/VmRSS/ {print $2 " kB"}' "/proc/$server_pid/status"; }
 load() { cut -d' ' -f1-3 /proc/loadavg; }
 

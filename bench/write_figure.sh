@@ -21,22 +21,8 @@ CONNECTIONS="${CONNECTIONS:-2 16 64}"
 THREADS="${SERVER_THREADS:-80}"   # more than the 64 connections
 [ -x "$EXE" ] || { echo "no $EXE (cmake --build $BUILD_DIR --target vesseltune)" >&2; exit 2; }
 
-tmp="$(mktemp -d)"
-server_pid=""
-sampler_pid=""
-cleanup() {
-  if [ -n "$sampler_pid" ]; then kill "$sampler_pid" 2>/dev/null || true; fi
-  if [ -n "$server_pid" ]; then kill -TERM "$server_pid" 2>/dev/null || true; wait "$server_pid" 2>/dev/null || true; fi
-  rm -rf "$tmp"
-}
-trap cleanup EXIT
-
-"$EXE" serve --host 127.0.0.1 --port 0 --db "$tmp/bench.db" --threads "$THREADS" \
-  --access-log off >"$tmp/stdout" 2>"$tmp/stderr" &
-server_pid=$!
-for _ in $(seq 100); do grep -q "listening on" "$tmp/stdout" 2>/dev/null && break; sleep 0.1; done
-base="$(sed -n 's/^listening on //p' "$tmp/stdout")"
-[ -n "$base" ] || { echo "server did not start" >&2; cat "$tmp/stderr" >&2; exit 1; }
+. bench/bench_server.sh
+start_bench_server "$EXE" "$THREADS"
 load() { cut -d' ' -f1-3 /proc/loadavg; }
 cpu_ticks() { awk '{print $14 + $15}' "/proc/$server_pid/stat"; }
 stored() { curl -sf "$base/metrics" | sed -n 's/^vesseltune_runs_stored //p'; }
@@ -71,10 +57,11 @@ while True:
     time.sleep(0.005)
 PY
   sampler_pid=$!
+  extra_pids="$sampler_pid"
   before="$(stored)"; ticks0="$(cpu_ticks)"; load_at="$(load)"
   wrk -t2 -c"$c" -d"${SECONDS_EACH}s" --timeout 60s --latency -s "$tmp/post.lua" "$base/api/runs" >"$tmp/wrk_$c.txt"
   ticks1="$(cpu_ticks)"; after="$(stored)"
-  kill "$sampler_pid"; wait "$sampler_pid" 2>/dev/null || true; sampler_pid=""
+  kill "$sampler_pid"; wait "$sampler_pid" 2>/dev/null || true; extra_pids=""
   n=$((after - before))
   errors="$(awk '/Non-2xx or 3xx responses:/ {e += $NF} /Socket errors:/ {for (i = 1; i <= NF; i++) if ($i ~ /^[0-9]+,?$/) e += $i} END {print e + 0}' "$tmp/wrk_$c.txt")"
   p50="$(awk '$1 == "50%" {print $2}' "$tmp/wrk_$c.txt")"
