@@ -117,10 +117,25 @@ export function mount(main, query) {
     } catch (e) { showError(e, 'scenario'); }
   }
 
-  async function showSchema(values) {
-    const info = await api.controller(controllerSel.value);
-    page.querySelector('.controller-summary').textContent = info.summary || '';
-    params = schemaFields(page.querySelector('.params-grid'), info, values);
+  // The form of the chosen controller, once its schema has loaded. A Run
+  // pressed meanwhile waits for it: the fields on screen are still the
+  // previous controller's, and their values would be sent for the new one.
+  let schemaLoad = Promise.resolve();
+  function showSchema(values) {
+    const name = controllerSel.value;
+    schemaLoad = (async () => {
+      const info = await api.controller(name);
+      if (controllerSel.value !== name) return;  // a later choice loads its own form
+      page.querySelector('.controller-summary').textContent = info.summary || '';
+      params = schemaFields(page.querySelector('.params-grid'), info, values);
+    })();
+    return schemaLoad;
+  }
+  async function schemaLoaded() {
+    for (let seen; seen !== schemaLoad;) {
+      seen = schemaLoad;
+      await seen.catch(() => {});  // its error is shown where it was started
+    }
   }
 
   function clearResult() {
@@ -179,6 +194,7 @@ export function mount(main, query) {
 
   form.addEventListener('submit', async (ev) => {
     ev.preventDefault();
+    await schemaLoaded();
     clearErrors();
     const p = params.read();
     const o = overrides.read();
