@@ -135,13 +135,20 @@ test('Scenarios page: the editor follows the schema, the preview follows the edi
   await page.click('#scen-run');
   await page.waitForFunction(() => location.hash === '#/run?scenario=my-line');
   await page.waitForFunction(() => document.querySelector('#run-scenario')?.value === 'my-line');
-  await page.selectOption('#run-controller', 'pid');
   await page.waitForSelector('.params-grid .field input');
+  // Run pressed while pid's form is still loading (its schema held back 800 ms)
+  // waits for that form: the fields on screen are the previous controller's.
+  const slowSchema = async (route) => { await new Promise((res) => setTimeout(res, 800)); await route.continue(); };
+  await page.route('**/api/controllers/pid', slowSchema);
+  await page.selectOption('#run-controller', 'pid');
   await page.click('#run-submit');
   await page.waitForFunction(() => /^#\/run\?run=\d+/.test(location.hash), null, { timeout: 60000 });
+  await page.unroute('**/api/controllers/pid', slowSchema);
   const runId = await page.evaluate(() => Number(new URLSearchParams(location.hash.split('?')[1]).get('run')));
   const run = await h.api('GET', `/api/runs/${runId}`);
   assert.equal(run.json.scenario, 'my-line');
+  assert.equal(run.json.controller, 'pid');
+  assert.ok('kp_1' in run.json.params, 'the run has pid\'s parameters');
   assert.equal(run.json.scenario_spec.reference.kind, 'line');
   // Use in tuning and compare pick it too.
   await page.goto(`${h.origin}/#/scenarios?name=my-line`);
