@@ -31,9 +31,9 @@ const TEMPLATE = `
       <div class="actions">
         <button type="submit" class="primary" id="scen-save">Save</button>
         <button type="button" class="danger" id="scen-delete" hidden>Delete</button>
-        <button type="button" id="scen-run">Use in run</button>
-        <button type="button" id="scen-compare">Use in compare</button>
-        <button type="button" id="scen-tune">Use in tuning</button>
+        <button type="button" id="scen-run" disabled>Use in run</button>
+        <button type="button" id="scen-compare" disabled>Use in compare</button>
+        <button type="button" id="scen-tune" disabled>Use in tuning</button>
         <span class="form-note" aria-live="polite"></span>
       </div>
     </form>
