@@ -78,7 +78,7 @@ std::string PaperVariant::Convention() const {
   std::string out = itae == ItaeConvention::kAgainstFiltered ? "ITAE against eta_d* (the loop's error E1)"
                                                              : "ITAE against eta_d (eq. (65) as printed)";
   const std::vector<std::string> items = overrides.Describe();
-  if (items.empty()) out += "; STUDY.md set-up";
+  if (items.empty()) out += "; the built-in paper cases' set-up";
   for (const std::string &item : items) out += "; " + item;
   return out;
 }
@@ -89,7 +89,7 @@ const std::vector<PaperVariant> &PaperVariants() {
   // with 1 / h1.
   static const std::vector<PaperVariant> variants = {
       {"faithful",
-       "STUDY.md's stand-ins, ITAE against the true reference eta_d (eq. (65) "
+       "the built-in paper cases (stand-ins for the paper's missing tables), ITAE against the true reference eta_d (eq. (65) "
        "as printed)",
        {},
        kAgainstReference},
