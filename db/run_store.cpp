@@ -107,6 +107,8 @@ struct SortSpec {
   std::string name;    // as given, with its '-'
   std::string column;  // whitelisted column: never user text in SQL
   bool descending;
+  // created_at and id are integer columns: their cursor keys bind as integers.
+  bool IntegerKey() const { return column == "created_at" || column == "id"; }
 };
 
 SortSpec ParseSort(const std::string& sort) {
@@ -172,7 +174,7 @@ struct ListStatement {
   void Bind(Statement& s) const {
     int n = where.BindAll(s);
     if (cursor) {
-      if (sort.column == "created_at" || sort.column == "id") s.Bind(++n, static_cast<int64_t>(cursor->key));
+      if (sort.IntegerKey()) s.Bind(++n, static_cast<int64_t>(cursor->key));
       else s.Bind(++n, cursor->key);
       s.Bind(++n, cursor->id);
     }
@@ -333,7 +335,7 @@ Page<RunRow> Database::ListRuns(const RunQuery& query) {
 std::string Database::AppendRunTexts(const RunQuery& query, std::string& items) {
   // Only what the page returns: the id and sort key (for the cursor) and the stored text.
   ListStatement list = PrepareList(query, nullptr);
-  const bool whole_key = list.sort.column == "created_at" || list.sort.column == "id";
+  const bool whole_key = list.sort.IntegerKey();
   const size_t start = items.size();
   Transaction tx(conn_, Transaction::kRead);
   int count = 0;
