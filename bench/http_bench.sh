@@ -61,9 +61,10 @@ for c in 2 16 64; do
   : >"$tmp/wal_sizes"
   ( while :; do stat -c %s "$tmp/bench.db-wal" 2>/dev/null >>"$tmp/wal_sizes" || true; sleep 0.01; done ) &
   sampler=$!
+  extra_pids="$sampler"
   wrk -t2 -c"$c" -d"${POST_SECONDS}s" --timeout 30s --latency -s "$tmp/post.lua" "$base/api/runs" | tee "$tmp/post.txt" |
     sed -n '/Latency Distribution/,$p'
-  kill "$sampler"; wait "$sampler" 2>/dev/null || true
+  kill "$sampler"; wait "$sampler" 2>/dev/null || true; extra_pids=""
   grep -qE "Non-2xx|Socket errors" "$tmp/post.txt" || echo "errors: none (no Non-2xx responses, no socket errors)"
   after="$(curl -sf "$base/metrics" | sed -n 's/^vesseltune_runs_stored //p')"
   echo "stored $((after - before)) runs: $(awk -v n=$((after - before)) -v s="$POST_SECONDS" 'BEGIN { printf "%.1f", n / s }') runs/s;" \
