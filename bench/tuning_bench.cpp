@@ -19,9 +19,14 @@
 //     (its simulation count x the 2-thread job's mean CPU per simulation,
 //     plus its own non-simulation CPU), since CPU times taken minutes apart
 //     on a loaded machine differ by 10-20 %;
+//     Tasks are handed out longest predicted first (LocalEvaluator's
+//     TaskCostModel), so that order is the one modelled;
 //   lpt_speedup: the same with each batch's tasks taken longest first, as if
 //     their costs were known in advance (what cost-ordered scheduling could
 //     give at most);
+//   cost_rank_corr: Spearman's rank correlation of the predicted and the
+//     measured task costs, averaged over the 2-thread job's batches of 3 or
+//     more tasks that had a prediction (1: the order was exactly right);
 //   cpu_bound_speedup: process CPU over the busiest thread's (2-thread job),
 //     an upper bound that ignores when the work happens (looser);
 //   sims_1t, sims_2t: simulations each job ran (the second's extra are the
@@ -71,18 +76,38 @@ double CpuSeconds(clockid_t clock) {
 class ScheduleModel final : public vt::BatchObserver {
  public:
   explicit ScheduleModel(int threads) : free_at_(static_cast<size_t>(threads)) {}
-  void OnBatch(const std::vector<double>& cpu) override {
+  void OnBatch(const std::vector<double>& cpu, const std::vector<double>& predicted) override {
     for (double c : cpu) task_cpu += c;
     tasks += static_cast<long>(cpu.size());
     span += Span(cpu);
     std::vector<double> longest_first(cpu);
     std::sort(longest_first.begin(), longest_first.end(), std::greater<>());
     span_lpt += Span(longest_first);
+    if (cpu.size() >= 3 && *std::max_element(predicted.begin(), predicted.end()) > 0.0) {
+      rank_correlation_sum += RankCorrelation(cpu, predicted);
+      ++ranked_batches;
+    }
   }
-  double span{0.0}, span_lpt{0.0}, task_cpu{0.0};
-  long tasks{0};
+  double span{0.0}, span_lpt{0.0}, task_cpu{0.0}, rank_correlation_sum{0.0};
+  long tasks{0}, ranked_batches{0};
 
  private:
+  /// Spearman's rho of two equally long series (ties ranked by position).
+  static double RankCorrelation(const std::vector<double>& a, const std::vector<double>& b) {
+    const auto ranks = [](const std::vector<double>& v) {
+      std::vector<size_t> order(v.size());
+      for (size_t i = 0; i < order.size(); ++i) order[i] = i;
+      std::stable_sort(order.begin(), order.end(), [&](size_t x, size_t y) { return v[x] < v[y]; });
+      std::vector<double> r(v.size());
+      for (size_t i = 0; i < order.size(); ++i) r[order[i]] = static_cast<double>(i);
+      return r;
+    };
+    const std::vector<double> ra = ranks(a), rb = ranks(b);
+    const double n = static_cast<double>(a.size());
+    double d2 = 0.0;
+    for (size_t i = 0; i < ra.size(); ++i) d2 += (ra[i] - rb[i]) * (ra[i] - rb[i]);
+    return 1.0 - 6.0 * d2 / (n * (n * n - 1.0));
+  }
   double Span(const std::vector<double>& cpu) {
     std::fill(free_at_.begin(), free_at_.end(), 0.0);
     for (double c : cpu) *std::min_element(free_at_.begin(), free_at_.end()) += c;
@@ -93,7 +118,7 @@ class ScheduleModel final : public vt::BatchObserver {
 
 struct JobFigures {
   long evaluations{0}, tasks{0};
-  double task_cpu{0.0};
+  double task_cpu{0.0}, cost_rank_correlation{0.0};
   double wall{0.0}, process_cpu{0.0}, main_cpu{0.0}, modelled_wall{0.0}, modelled_wall_lpt{0.0}, best{0.0};
 };
 
@@ -115,6 +140,7 @@ JobFigures RunJob(vt::TuningSpec spec, int threads) {
   f.best = r.best ? r.best->objective : 0.0;
   f.tasks = model.tasks;
   f.task_cpu = model.task_cpu;
+  if (model.ranked_batches > 0) f.cost_rank_correlation = model.rank_correlation_sum / model.ranked_batches;
   // What is not a simulation runs on the job's thread alone.
   const double serial = std::max(0.0, f.process_cpu - model.task_cpu);
   f.modelled_wall = model.span + serial;
@@ -153,6 +179,7 @@ void BM_TuneJob(benchmark::State& state, vt::Algorithm algorithm, bool two_cases
   state.counters["cpu_bound_speedup"] = busiest > 0.0 ? two.process_cpu / busiest : 1.0;
   state.counters["sims_1t"] = static_cast<double>(one.tasks);
   state.counters["sims_2t"] = static_cast<double>(two.tasks);
+  state.counters["cost_rank_corr"] = two.cost_rank_correlation;
   state.counters["cpu_1t_s"] = one.process_cpu;
   state.counters["cpu_2t_s"] = two.process_cpu;
   state.counters["same_result"] = one.best == two.best && one.evaluations == two.evaluations ? 1.0 : 0.0;

@@ -67,17 +67,33 @@ LocalEvaluator::LocalEvaluator(std::string controller, std::vector<Scenario> sce
 
 std::vector<std::optional<ScenarioOutcome>> LocalEvaluator::Run(const std::vector<ScenarioTask>& tasks,
                                                                 bool keep_records, const std::atomic<bool>& cancel) {
+  std::vector<double> predicted(tasks.size());
+  for (size_t k = 0; k < tasks.size(); ++k) predicted[k] = costs_.Predict(*tasks[k].params, tasks[k].scenario);
+  const std::vector<size_t> order = LongestFirst(predicted);
   std::vector<std::optional<ScenarioOutcome>> out(tasks.size());
-  std::vector<double> cpu(observer_ ? tasks.size() : 0, 0.0);
-  // Each task writes only its own slot, so the result does not depend on which thread ran what.
-  pool_.Run(tasks.size(), [&](size_t k) {
+  std::vector<double> cpu(tasks.size(), 0.0);
+  // The pool hands out its items in index order; item i is task order[i].
+  // Each task writes only its own slot, so the result does not depend on
+  // which thread ran what, nor on the order.
+  pool_.Run(tasks.size(), [&](size_t i) {
+    const size_t k = order[i];
     if (cancel.load(std::memory_order_relaxed)) return;
-    const double t0 = observer_ ? ThreadCpuSeconds() : 0.0;
+    const double t0 = ThreadCpuSeconds();
     out[k] = RunScenarioTask(controller_, scenarios_.at(tasks[k].scenario), objective_, *tasks[k].params,
                              keep_records, &cancel);
-    if (observer_) cpu[k] = ThreadCpuSeconds() - t0;
+    cpu[k] = ThreadCpuSeconds() - t0;
   });
-  if (observer_) observer_->OnBatch(cpu);
+  for (size_t k = 0; k < tasks.size(); ++k) {
+    if (out[k]) costs_.Add(*tasks[k].params, tasks[k].scenario, cpu[k]);
+  }
+  if (observer_) {
+    std::vector<double> cpu_handed, predicted_handed;
+    for (size_t k : order) {
+      cpu_handed.push_back(cpu[k]);
+      predicted_handed.push_back(predicted[k]);
+    }
+    observer_->OnBatch(cpu_handed, predicted_handed);
+  }
   return out;
 }
 

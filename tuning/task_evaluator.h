@@ -16,6 +16,7 @@
 #include "engine/record.h"
 #include "engine/scenario.h"
 #include "search_space.h"
+#include "task_cost_model.h"
 #include "thread_pool.h"
 #include "tuning_spec.h"
 
@@ -65,21 +66,24 @@ std::optional<ScenarioOutcome> RunScenarioTask(const std::string& controller, co
                                                const ObjectiveSpec& objective, const ParamMap& params,
                                                bool keep_records, const std::atomic<bool>* stop);
 
-/// Told the CPU time of every task of each batch, in task order (a benchmark's
-/// model of how the batches would spread over free cores).
+/// Told, for every batch, each task's thread CPU time and its predicted cost
+/// (TaskCostModel; 0 when unknown), both in the order the tasks were handed
+/// out (a benchmark's model of how the batches would spread over free cores).
 class BatchObserver {
  public:
   virtual ~BatchObserver() = default;
-  virtual void OnBatch(const std::vector<double>& task_cpu_seconds) = 0;
+  virtual void OnBatch(const std::vector<double>& cpu_seconds, const std::vector<double>& predicted) = 0;
 };
 
-/// The tasks on this machine's threads (the calling one included).
+/// The tasks on this machine's threads (the calling one included), handed out
+/// longest predicted first (TaskCostModel, learnt from this evaluator's own
+/// tasks), so that a long task does not start last and run alone.
 class LocalEvaluator final : public TaskEvaluator {
  public:
   LocalEvaluator(std::string controller, std::vector<Scenario> scenarios, ObjectiveSpec objective, int threads);
   std::vector<std::optional<ScenarioOutcome>> Run(const std::vector<ScenarioTask>& tasks, bool keep_records,
                                                   const std::atomic<bool>& cancel) override;
-  /// Measures every task's thread CPU time from now on and reports each batch (nullptr: stop).
+  /// Reports every batch from now on (nullptr: stop).
   void set_observer(BatchObserver* observer) { observer_ = observer; }
 
  private:
@@ -87,6 +91,7 @@ class LocalEvaluator final : public TaskEvaluator {
   std::vector<Scenario> scenarios_;
   ObjectiveSpec objective_;
   ThreadPool pool_;
+  TaskCostModel costs_;
   BatchObserver* observer_{nullptr};
 };
 
