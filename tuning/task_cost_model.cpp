@@ -59,12 +59,19 @@ void TaskCostModel::Add(const ParamMap& params, size_t scenario, double cpu_seco
   }
   s.sum_y += y;
   s.sum_yy += y * y;
-  s.points.push_back(std::move(f));
-  s.log_seconds.push_back(y);
+  s.count += 1.0;
+  if (s.points.size() < kMaxPoints) {
+    s.points.push_back(std::move(f));
+    s.log_seconds.push_back(y);
+  } else {
+    s.points[s.next] = std::move(f);
+    s.log_seconds[s.next] = y;
+    s.next = (s.next + 1) % kMaxPoints;
+  }
 }
 
 std::vector<double> TaskCostModel::Samples::Weights() const {
-  const double n = static_cast<double>(points.size());
+  const double n = count;
   const double var_y = sum_yy / n - (sum_y / n) * (sum_y / n);
   std::vector<double> w(low.size(), 0.0);
   for (size_t a = 0; a < w.size(); ++a) {

@@ -32,13 +32,17 @@ class TaskCostModel {
 
  private:
   static constexpr size_t kNeighbours = 3;
+  /// Points kept per scenario (the newest; the correlations count all): bounds
+  /// the memory and the time of a prediction for long jobs over large ensembles.
+  static constexpr size_t kMaxPoints = 1024;
   struct Samples {
     std::vector<std::vector<double>> points;
     std::vector<double> log_seconds;
     std::vector<double> low, high;  ///< per axis, over the points
     // Running sums for each axis's correlation with the log time.
     std::vector<double> sum_f, sum_ff, sum_fy;
-    double sum_y{0.0}, sum_yy{0.0};
+    double sum_y{0.0}, sum_yy{0.0}, count{0.0};
+    size_t next{0};  ///< the slot the next point replaces once kMaxPoints are kept
     /// Per axis: squared correlation over squared range (0: ignored).
     std::vector<double> Weights() const;
   };

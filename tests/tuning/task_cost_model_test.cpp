@@ -44,6 +44,20 @@ TEST(TaskCostModel, LearnsTheParameterThatDrivesTheCost) {
   EXPECT_EQ(model.Predict({{"h1", 2e-4}}, 0), 0.0);                    // another parameter set
 }
 
+TEST(TaskCostModel, PredictsFromTheNewestPointsOnceFull) {
+  TaskCostModel model;
+  const auto add_ladder = [&](double scale) {
+    for (int i = 0; i < 1024; ++i) {
+      const double h1 = std::pow(10.0, -4.0 + 2.0 * i / 1023.0);
+      model.Add({{"h1", h1}}, 0, scale * 0.01 / h1);
+    }
+  };
+  add_ladder(1e-3);
+  EXPECT_NEAR(model.Predict({{"h1", 1e-3}}, 0), 1e-2, 1e-3);
+  add_ladder(1e-2);  // the machine got ten times slower: the old points are gone
+  EXPECT_NEAR(model.Predict({{"h1", 1e-3}}, 0), 1e-1, 1e-2);
+}
+
 class Recorder final : public BatchObserver {
  public:
   void OnBatch(const std::vector<double>& cpu, const std::vector<double>& predicted) override {
