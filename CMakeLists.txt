@@ -52,6 +52,11 @@ if(VESSELTUNE_WITH_MPI)
   endif()
 endif()
 
+# Empty (the default): link Debian's split libcpp-httplib.so. A folder holding
+# cpp-httplib's single-header httplib.h: compile the library into our code
+# instead (scripts/sanitize, so that the sanitizers instrument it too).
+set(VESSELTUNE_HTTPLIB_HEADER_ONLY_DIR "" CACHE PATH "folder of a single-header httplib.h compiled in instead of libcpp-httplib.so")
+
 include(CTest)
 
 add_subdirectory(engine)

@@ -22,8 +22,23 @@ target_link_libraries(vesseltune_http PUBLIC vesseltune::jobs vesseltune::codec 
 # header must be compiled with the same CPPHTTPLIB_* defines as the library:
 # pkg-config gives both, keeping the class layouts identical on both sides.
 find_package(PkgConfig REQUIRED)
-pkg_check_modules(HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)
-target_link_libraries(vesseltune_http PUBLIC PkgConfig::HTTPLIB)
+if(VESSELTUNE_HTTPLIB_HEADER_ONLY_DIR)
+  # The sanitizer builds: the single-header httplib.h of Debian's source package
+  # (same version and patches as the .so), so that the library's code is
+  # compiled here with our -fsanitize flags and ThreadSanitizer sees its
+  # memory accesses and atomics too; linked with the .so's own dependencies.
+  if(NOT EXISTS ${VESSELTUNE_HTTPLIB_HEADER_ONLY_DIR}/httplib.h)
+    message(FATAL_ERROR "VESSELTUNE_HTTPLIB_HEADER_ONLY_DIR: no httplib.h in '${VESSELTUNE_HTTPLIB_HEADER_ONLY_DIR}'")
+  endif()
+  pkg_check_modules(HTTPLIB_DEPS REQUIRED IMPORTED_TARGET openssl zlib libbrotlidec libbrotlienc)
+  target_include_directories(vesseltune_http BEFORE PUBLIC ${VESSELTUNE_HTTPLIB_HEADER_ONLY_DIR})
+  target_compile_definitions(vesseltune_http PUBLIC CPPHTTPLIB_OPENSSL_SUPPORT CPPHTTPLIB_ZLIB_SUPPORT
+                             CPPHTTPLIB_BROTLI_SUPPORT)
+  target_link_libraries(vesseltune_http PUBLIC PkgConfig::HTTPLIB_DEPS)
+else()
+  pkg_check_modules(HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)
+  target_link_libraries(vesseltune_http PUBLIC PkgConfig::HTTPLIB)
+endif()
 
 # docs/openapi.yaml compiled in, served at /api/openapi.yaml (CMake re-runs the
 # generation whenever the file changes).
