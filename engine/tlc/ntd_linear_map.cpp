@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace vt::tlc {
 
@@ -19,11 +20,26 @@ void NtdLinearMap::Configure(int n, double hs, double h1, double d) {
   n_lambda_n1_ = n * std::pow(lambda_, n - 1);
   lambda_last_ = std::pow(lambda_, n - 1);
   stationary_shift_ = lambda_ > 0.0 ? -1.0 / std::log(lambda_) : 0.0;
+  step_ratio_ = hs / h1;
   powers_.clear();
+  jordan_bound_ = std::numeric_limits<double>::infinity();
   if (n <= kMaxTable) {
     powers_.resize(static_cast<size_t>(n));
     for (int s = 0; s < n; ++s) powers_[static_cast<size_t>(s)] = std::pow(lambda_, s);
+    double largest = 0.0;
+    for (int s = 1; s < n; ++s) largest = std::max(largest, s * powers_[static_cast<size_t>(s - 1)]);
+    jordan_bound_ = largest;
   }
+}
+
+bool NtdLinearMap::AInZone(double a0, double y0) const {
+  // at(s) = lambda^(s-1) (lambda a0 + s q) rounds three times, so it is at
+  // most (|a0| + M |q|)(1 + 3 eps) with lambda^(s-1) lambda <= 1; the sum
+  // below rounds twice more. 1e-12 covers these relative errors with room.
+  const double q = -step_ratio_ * y0;
+  const double bound = std::abs(a0) + jordan_bound_ * std::abs(q);
+  if (bound * (1.0 + 1e-12) < d_) return true;
+  return LargestA(a0, y0) < d_;
 }
 
 double NtdLinearMap::Power(int s) const {
@@ -32,7 +48,7 @@ double NtdLinearMap::Power(int s) const {
 
 double NtdLinearMap::LargestA(double a0, double y0) const {
   // a(s) = lambda^s a0 + s lambda^(s-1) q over s = 0..n-1 (0^0 = 1).
-  const double q = -(hs_ / h1_) * y0;
+  const double q = -step_ratio_ * y0;
   const auto at = [&](int s) {
     if (s == 0) return a0;
     return Power(s - 1) * (lambda_ * a0 + s * q);
@@ -59,9 +75,9 @@ bool NtdLinearMap::Advance(double& x1, double& x2, double from, double to) const
   const double y0 = e + h1_ * v, a0 = e + 2.0 * h1_ * v;
   const double y_offset = -h1_ * ramp_speed;
   const double largest_y = std::max(std::abs(y0 + y_offset), std::abs(lambda_last_ * y0 + y_offset));
-  if (!(largest_y < d_) || !(LargestA(a0, y0) < d_)) return false;
+  if (!(largest_y < d_) || !AInZone(a0, y0)) return false;
   // [e~; v](n) = lambda^n [e~; v] + n lambda^(n-1) N [e~; v], N [e~; v] = (hs/h1) y0 [1; -1/h1].
-  const double jordan = n_lambda_n1_ * (hs_ / h1_) * y0;
+  const double jordan = n_lambda_n1_ * step_ratio_ * y0;
   const double e_n = lambda_n_ * e + jordan;
   const double v_n = lambda_n_ * v - jordan / h1_;
   // e~(n) refers to the input of a sub-step n+1, to + delta.

@@ -18,6 +18,10 @@
 /// operations differ); tests/tlc/ntd_linear_map_test.cpp states the tolerance.
 /// The powers lambda^s the zone test needs are tabulated at Configure (for
 /// n <= kMaxTable; std::pow beyond), the same values std::pow gives.
+/// Before the exact test of |a|, a bound |a0| + M |q| >= |a(s)| (M the largest
+/// s lambda^(s-1), q the Jordan term's factor) accepts the sample without the
+/// stationary point's division and powers when it is below d by more than the
+/// rounding of the exact test: the decision is the exact test's, cheaper.
 #include <vector>
 
 namespace vt::tlc {
@@ -33,9 +37,13 @@ class NtdLinearMap {
   /// and leaves (x1, x2) unchanged.
   bool Advance(double& x1, double& x2, double from, double to) const;
 
+  /// max |a(s)| over s = 0..n-1 as the sub-steps would round it (the exact test).
+  double LargestA(double a0, double y0) const;
+  /// LargestA(a0, y0) < d, decided first by the bound where it suffices.
+  bool AInZone(double a0, double y0) const;
+
  private:
   static constexpr int kMaxTable = 1 << 16;
-  double LargestA(double a0, double y0) const;
   double Power(int s) const;  ///< lambda^s, 0 <= s < n
 
   bool valid_{false};
@@ -45,6 +53,8 @@ class NtdLinearMap {
   double lambda_n_{0.0}, n_lambda_n1_{0.0};  ///< lambda^n and n lambda^(n-1)
   double lambda_last_{0.0};                  ///< lambda^(n-1)
   double stationary_shift_{0.0};             ///< -1 / ln(lambda)
+  double step_ratio_{0.0};                   ///< hs / h1
+  double jordan_bound_{0.0};                 ///< >= max s lambda^(s-1) as tabulated (inf without a table)
   std::vector<double> powers_;               ///< lambda^s for s = 0..n-1 (n <= kMaxTable)
 };
 

@@ -135,6 +135,36 @@ TEST(NtdLinearMap, OneStepPerSampleAndFallbacksAreBitForBit) {
   }
 }
 
+TEST(NtdLinearMap, TheBoundDecidesAsTheExactZoneTest) {
+  // AInZone accepts by the bound |a0| + M |q| where that is enough; its
+  // answer must be the exact test's everywhere, above all near the edge
+  // |a| = d, where the bound hands over to the exact test.
+  std::mt19937_64 rng(5);
+  std::uniform_real_distribution<double> unit(0.0, 1.0), sym(-1.0, 1.0);
+  const auto log_uniform = [&](double lo, double hi) { return lo * std::pow(hi / lo, unit(rng)); };
+  long inside = 0, outside = 0;
+  for (int config = 0; config < 200; ++config) {
+    const int n = 2 + static_cast<int>(unit(rng) * 150);
+    const double h1 = log_uniform(1e-4, 0.01), hs = h1 * log_uniform(1e-3, 1.0), r1 = log_uniform(0.1, 1e4);
+    const double d = r1 * h1 * h1;
+    NtdLinearMap map;
+    map.Configure(n, hs, h1, d);
+    if (!map.valid()) continue;
+    for (int k = 0; k < 2000; ++k) {
+      // Scales from far inside to just past d, and exact multiples of d.
+      const double scale = d * (k % 4 == 0 ? 1.0 : log_uniform(1e-3, 3.0));
+      const double a0 = sym(rng) * scale, y0 = sym(rng) * scale * log_uniform(1e-3, 1e3);
+      const double exact = map.LargestA(a0, y0);
+      const bool in_zone = map.AInZone(a0, y0);
+      ASSERT_EQ(in_zone, exact < d) << "n " << n << " hs " << hs << " h1 " << h1 << " a0 " << a0 << " y0 " << y0;
+      (in_zone ? inside : outside)++;
+    }
+  }
+  std::cout << "zone test: " << inside << " inside, " << outside << " outside\n";
+  EXPECT_GT(inside, 10000);
+  EXPECT_GT(outside, 10000);
+}
+
 TEST(NtdLinearMap, RefusesAStateOutsideTheZoneAndLeavesItUnchanged) {
   NtdLinearMap map;
   const double h1 = 1e-4, r1 = 20.0, d = r1 * h1 * h1;
