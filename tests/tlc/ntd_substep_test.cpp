@@ -33,7 +33,7 @@ TEST(FhanKernel, EqualsFhanBitForBitInEveryZone) {
   std::uniform_real_distribution<double> unit(0.0, 1.0);
   const auto log_uniform = [&](double lo, double hi) { return lo * std::pow(hi / lo, unit(rng)); };
   const auto sign = [&] { return unit(rng) < 0.5 ? -1.0 : 1.0; };
-  long linear = 0, sqrt_zone = 0, saturated = 0, mismatches = 0;
+  long linear = 0, sqrt_zone = 0, saturated = 0, on_the_curve = 0, mismatches = 0;
   const double inf = std::numeric_limits<double>::infinity();
   for (int trial = 0; trial < 200000; ++trial) {
     const double r = log_uniform(0.01, 1e4), h0 = log_uniform(1e-4, 1.0), d = r * h0 * h0;
@@ -44,11 +44,16 @@ TEST(FhanKernel, EqualsFhanBitForBitInEveryZone) {
       // The sqrt zone: |y| > d and a = h0 x2 + sgn(y) (sqrt(d^2 + 8 d |y|) - d) / 2 within (-d, d).
       const double y = sign() * d * log_uniform(1.001, 1e6);
       const double g = (std::sqrt(d * (d + 8.0 * std::abs(y))) - d) / 2.0;
-      const double x2s = (-(y > 0 ? g : -g) + d * (2.0 * unit(rng) - 1.0)) / h0;
+      // Every other one on the switching curve a = 0, where a ramp tracked in
+      // steady state sits (a often rounds to exactly +0 there).
+      const double offset = trial % 2 == 0 ? 0.0 : d * (2.0 * unit(rng) - 1.0);
+      const double x2s = (-(y > 0 ? g : -g) + offset) / h0;
       x1 = y - h0 * x2s;
       const FhanKernel kernel(r, h0);
-      if (Bits(Fhan(x1, x2s, r, h0)) != Bits(kernel(x1, x2s))) ++mismatches;
-      if (std::abs(Fhan(x1, x2s, r, h0)) < r) ++sqrt_zone;
+      const double expected = Fhan(x1, x2s, r, h0);
+      if (Bits(expected) != Bits(kernel(x1, x2s))) ++mismatches;
+      if (std::abs(expected) < r) ++sqrt_zone;
+      if (expected == 0.0) ++on_the_curve;
       continue;
     }
     if (trial % 97 == 0) x1 = -h0 * x2 + d;           // |y| at the zone's edge
@@ -62,18 +67,26 @@ TEST(FhanKernel, EqualsFhanBitForBitInEveryZone) {
     else if (std::abs(expected) < r) ++sqrt_zone;
     else ++saturated;
   }
-  // Signed zeros, overflow (a / d = inf: the formula's NaN), NaN and inf.
-  const double specials[] = {0.0, -0.0, 1e-320, -1e-320, 1e300, -1e300, 1.7e308, inf, -inf, std::nan("")};
+  // Signed zeros (an axis at rest), overflow (a / d = inf: the formula's NaN;
+  // d so large that sqrt(d (d + 8 |y|)) overflows), NaN and inf.
+  const double specials[] = {0.0, -0.0, 1e-320, -1e-320, 1e-160, 1e300, -1e300, 1.7e308, inf, -inf, std::nan("")};
   for (double x1 : specials) {
     for (double x2 : specials) {
       for (double h0 : {1e-4, 0.01, 1.0}) {
-        const double expected = Fhan(x1, x2, 20.0, h0), got = FhanKernel(20.0, h0)(x1, x2);
-        EXPECT_TRUE(Bits(expected) == Bits(got) || (std::isnan(expected) && std::isnan(got)))
-            << "x1 " << x1 << " x2 " << x2 << " h0 " << h0 << ": " << expected << " against " << got;
+        for (double r : {20.0, 1e150, 1e300}) {
+          const double expected = Fhan(x1, x2, r, h0), got = FhanKernel(r, h0)(x1, x2);
+          EXPECT_TRUE(Bits(expected) == Bits(got) || (std::isnan(expected) && std::isnan(got)))
+              << "x1 " << x1 << " x2 " << x2 << " h0 " << h0 << " r " << r << ": " << expected << " against " << got;
+        }
       }
     }
   }
-  std::cout << "fhan zones: linear " << linear << ", sqrt " << sqrt_zone << ", saturated " << saturated << "\n";
+  // A state the tuned NTD reached on the paper's ramp, a = +0 exactly.
+  EXPECT_EQ(Bits(FhanKernel(20.0, 1e-4)(-1.3000000000000003e-05, 0.02)), Bits(-0.0));
+  EXPECT_EQ(Bits(Fhan(-1.3000000000000003e-05, 0.02, 20.0, 1e-4)), Bits(-0.0));
+  std::cout << "fhan zones: linear " << linear << ", sqrt " << sqrt_zone << " (" << on_the_curve
+            << " with fhan = 0), saturated " << saturated << "\n";
+  EXPECT_GT(on_the_curve, 1000);
   EXPECT_EQ(mismatches, 0);
   EXPECT_GT(linear, 10000);
   EXPECT_GT(sqrt_zone, 10000);
