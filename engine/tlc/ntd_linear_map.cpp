@@ -32,16 +32,6 @@ void NtdLinearMap::Configure(int n, double hs, double h1, double d) {
   }
 }
 
-bool NtdLinearMap::AInZone(double a0, double y0) const {
-  // at(s) = lambda^(s-1) (lambda a0 + s q) rounds three times, so it is at
-  // most (|a0| + M |q|)(1 + 3 eps) with lambda^(s-1) lambda <= 1; the sum
-  // below rounds twice more. 1e-12 covers these relative errors with room.
-  const double q = -step_ratio_ * y0;
-  const double bound = std::abs(a0) + jordan_bound_ * std::abs(q);
-  if (bound * (1.0 + 1e-12) < d_) return true;
-  return LargestA(a0, y0) < d_;
-}
-
 double NtdLinearMap::Power(int s) const {
   return powers_.empty() ? std::pow(lambda_, s) : powers_[static_cast<size_t>(s)];
 }
@@ -64,26 +54,6 @@ double NtdLinearMap::LargestA(double a0, double y0) const {
     }
   }
   return largest;
-}
-
-bool NtdLinearMap::Advance(double& x1, double& x2, double from, double to) const {
-  const double delta = (to - from) / n_;
-  const double ramp_speed = delta / hs_;
-  // Deviations from the ramp's steady state at the first sub-step.
-  const double e = x1 - (from + delta) + 2.0 * h1_ * ramp_speed;
-  const double v = x2 - ramp_speed;
-  const double y0 = e + h1_ * v, a0 = e + 2.0 * h1_ * v;
-  const double y_offset = -h1_ * ramp_speed;
-  const double largest_y = std::max(std::abs(y0 + y_offset), std::abs(lambda_last_ * y0 + y_offset));
-  if (!(largest_y < d_) || !AInZone(a0, y0)) return false;
-  // [e~; v](n) = lambda^n [e~; v] + n lambda^(n-1) N [e~; v], N [e~; v] = (hs/h1) y0 [1; -1/h1].
-  const double jordan = n_lambda_n1_ * step_ratio_ * y0;
-  const double e_n = lambda_n_ * e + jordan;
-  const double v_n = lambda_n_ * v - jordan / h1_;
-  // e~(n) refers to the input of a sub-step n+1, to + delta.
-  x1 = e_n - 2.0 * h1_ * ramp_speed + to + delta;
-  x2 = v_n + ramp_speed;
-  return true;
 }
 
 }  // namespace vt::tlc
