@@ -43,8 +43,8 @@ PlantState CalcDerivatives(const Plant& plant, const PlantState& x, double c, do
   xdot(1) = s * nu(0) + c * nu(1);
   xdot(2) = nu(2);
   if (plant.disturbance.current.speed == 0.0) {
-    const DriftAndSolve q = NominalDriftAndMassSolve(v, nu, tau + b);
-    xdot.tail<3>() = q.drift + plant.theta.cwiseProduct(q.drift) + q.solved;
+    const Vec3 f1 = NominalDrift(v, nu);
+    xdot.tail<3>() = f1 + plant.theta.cwiseProduct(f1) + MassSolve(v, tau + b);
   } else {
     const Vec3 nu_c = BodyCurrent(plant.disturbance.current, c, s);
     const Vec3 f1 = NominalDrift(v, nu - nu_c);

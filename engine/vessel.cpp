@@ -5,28 +5,6 @@
 #include "config_error.h"
 
 namespace vt {
-namespace {
-
-// Two divisions in one instruction (divpd on x86-64, fdiv .2d on AArch64):
-// each lane is the correctly rounded IEEE quotient, so the bits are those of
-// two scalar divisions. The step loop divides by the masses about 40 times a
-// step, and pairs halve the time the divider is busy.
-typedef double Pair __attribute__((vector_size(16)));
-
-/// The paper's vessel (diagonal M, no quadratic damping): the drift's
-/// numerators without the general form's exact-zero terms.
-bool HasPaperForm(const VesselParams& v) {
-  return HasDiagonalMass(v) && v.d11q == 0.0 && v.d22q == 0.0 && v.d33q == 0.0;
-}
-
-/// -(C(nu) nu + D nu) of the paper's vessel: F1 = this / diag(M).
-Vec3 PaperDriftNumerators(const VesselParams& v, const Vec3& nu) {
-  const double u = nu(0), vv = nu(1), r = nu(2);
-  return Vec3(v.m22 * vv * r - v.d11 * u, -v.m11 * u * r - v.d22 * vv - v.d23 * r,
-              (v.m11 - v.m22) * u * vv - v.d32 * vv - v.d33 * r);
-}
-
-}  // namespace
 
 const std::vector<VesselCoefficient>& VesselCoefficients() {
   static const std::vector<VesselCoefficient> table = {
@@ -103,12 +81,11 @@ Mat3 DampingMatrix(const VesselParams& v) {
 
 Vec3 NominalDrift(const VesselParams& v, const Vec3& nu) {
   const double u = nu(0), vv = nu(1), r = nu(2);
-  if (HasPaperForm(v)) {
+  if (HasDiagonalMass(v) && v.d11q == 0.0 && v.d22q == 0.0 && v.d33q == 0.0) {
     // The paper's vessel: the general form below without its exact-zero terms
-    // (the same values; this is the step loop's hot path).
-    const Vec3 n = PaperDriftNumerators(v, nu);
-    const Pair q = Pair{n(0), n(1)} / Pair{v.m11, v.m22};
-    return Vec3(q[0], q[1], n(2) / v.m33);
+    // (the same values; this is the plant's hot path, six calls a step).
+    return Vec3((v.m22 * vv * r - v.d11 * u) / v.m11, (-v.m11 * u * r - v.d22 * vv - v.d23 * r) / v.m22,
+                ((v.m11 - v.m22) * u * vv - v.d32 * vv - v.d33 * r) / v.m33);
   }
   const double mc = 0.5 * (v.m23 + v.m32);
   // -(C(nu) nu + D nu + D_q(nu) nu), written out to keep the step loop cheap. The
@@ -128,30 +105,8 @@ Mat3 NominalDriftJacobian(const VesselParams& v, const Vec3& nu) {
       -v.m11 * r, -v.d22 - 2.0 * v.d22q * std::abs(vv), -v.m11 * u - v.d23,  //
       (v.m11 - v.m22) * vv - mc * r, (v.m11 - v.m22) * u - v.d32, -mc * u - v.d33 - 2.0 * v.d33q * std::abs(r);
   Mat3 a;
-  if (HasDiagonalMass(v)) {
-    // MassSolve of each column, the nine quotients (column-major) in pairs.
-    const double m[9] = {v.m11, v.m22, v.m33, v.m11, v.m22, v.m33, v.m11, v.m22, v.m33};
-    const double* num = n.data();
-    double* out = a.data();
-    for (int k = 0; k < 8; k += 2) {
-      const Pair q = Pair{num[k], num[k + 1]} / Pair{m[k], m[k + 1]};
-      out[k] = q[0];
-      out[k + 1] = q[1];
-    }
-    out[8] = num[8] / m[8];
-    return a;
-  }
   for (int j = 0; j < 3; ++j) a.col(j) = MassSolve(v, n.col(j));
   return a;
-}
-
-DriftAndSolve NominalDriftAndMassSolve(const VesselParams& v, const Vec3& nu, const Vec3& f) {
-  if (!HasPaperForm(v)) return {NominalDrift(v, nu), MassSolve(v, f)};
-  const Vec3 n = PaperDriftNumerators(v, nu);
-  const Pair q01 = Pair{n(0), n(1)} / Pair{v.m11, v.m22};
-  const Pair q23 = Pair{n(2), f(0)} / Pair{v.m33, v.m11};
-  const Pair q45 = Pair{f(1), f(2)} / Pair{v.m22, v.m33};
-  return {Vec3(q01[0], q01[1], q23[0]), Vec3(q23[1], q45[0], q45[1])};
 }
 
 }  // namespace vt

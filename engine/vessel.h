@@ -69,13 +69,4 @@ Vec3 NominalDrift(const VesselParams& v, const Vec3& nu);
 /// dF1/dnu, the Jacobian of eq. (3)'s drift (analytic; eq. (28)'s A2 at nu).
 Mat3 NominalDriftJacobian(const VesselParams& v, const Vec3& nu);
 
-/// F1(nu) and M^-1 f in one call: the same values as NominalDrift(v, nu) and
-/// MassSolve(v, f) bit for bit (for the paper's vessel the six divisions go
-/// two at a time, vessel.cpp).
-struct DriftAndSolve {
-  Vec3 drift;   ///< F1(nu)
-  Vec3 solved;  ///< M^-1 f
-};
-DriftAndSolve NominalDriftAndMassSolve(const VesselParams& v, const Vec3& nu, const Vec3& f);
-
 }  // namespace vt

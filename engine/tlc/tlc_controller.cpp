@@ -228,8 +228,7 @@ void TlcController::Advance(const ControllerInput& in, const Vec3& tau_applied) 
   pseudo_.Advance(kinematic_.telemetry().command);
   kinetic_.Advance(h_, dtau);
   if (on_.eso) {
-    const DriftAndSolve q = NominalDriftAndMassSolve(model_, in.nu, tau_applied);
-    const Vec3 phi = q.drift + q.solved + internals_.v_n;
+    const Vec3 phi = NominalDrift(model_, in.nu) + MassSolve(model_, tau_applied) + internals_.v_n;
     eso_.Advance(in.nu, phi);
   }
   if (on_.nn) nn_.Advance(internals_.psi, internals_.theta_sq);
