@@ -37,4 +37,23 @@ PlantState CalcDerivatives(const Plant& plant, const PlantState& x, const Vec3& 
 PlantState CalcDerivatives(const Plant& plant, const PlantState& x, double cos_psi, double sin_psi, const Vec3& tau,
                            const Vec3& b);
 
+/// Whether PaperPlantDerivatives applies: the paper's vessel, no current.
+inline bool HasPaperPlant(const Plant& plant) {
+  return HasPaperForm(plant.vessel) && plant.disturbance.current.speed == 0.0;
+}
+/// CalcDerivatives for a plant with HasPaperPlant, the same operations in the
+/// same order (the same bits), inline for the simulator's RK4 stages: the
+/// four stages a step then run without calls or re-checking the vessel's form.
+inline PlantState PaperPlantDerivatives(const Plant& plant, const PlantState& x, double c, double s, const Vec3& tau,
+                                        const Vec3& b) {
+  const VesselParams& v = plant.vessel;
+  const Vec3 nu = x.tail<3>();
+  const Vec3 f1 = PaperDrift(v, nu);
+  const Vec3 f = tau + b;
+  PlantState xdot;
+  xdot << c * nu(0) - s * nu(1), s * nu(0) + c * nu(1), nu(2),
+      (f1 + plant.theta.cwiseProduct(f1) + Vec3(f(0) / v.m11, f(1) / v.m22, f(2) / v.m33));
+  return xdot;
+}
+
 }  // namespace vt

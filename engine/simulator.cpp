@@ -37,6 +37,7 @@ SimResult Simulate(const Scenario& scenario, Controller& controller, const SimOp
   const Plant plant{scenario.vessel, scenario.theta, scenario.disturbance};
   const Mat3 m_inv = MassMatrix(scenario.vessel).inverse();
   const bool has_current = scenario.disturbance.current.speed != 0.0;
+  const bool paper_plant = HasPaperPlant(plant);
 
   SimResult result;
   const size_t every = static_cast<size_t>(options.record_every);
@@ -122,7 +123,8 @@ SimResult Simulate(const Scenario& scenario, Controller& controller, const SimOp
         [&](double ts, const PlantState& xs) {
           const Vec3& bs = ts == t ? b.start : (ts == t_mid ? b.mid : b.end);
           const CosSin cs = RotateHeading(at_psi, psi, xs(2));
-          return CalcDerivatives(plant, xs, cs.c, cs.s, tau, bs);
+          return paper_plant ? PaperPlantDerivatives(plant, xs, cs.c, cs.s, tau, bs)
+                             : CalcDerivatives(plant, xs, cs.c, cs.s, tau, bs);
         },
         t, x, h);
 

@@ -80,13 +80,8 @@ Mat3 DampingMatrix(const VesselParams& v) {
 }
 
 Vec3 NominalDrift(const VesselParams& v, const Vec3& nu) {
+  if (HasPaperForm(v)) return PaperDrift(v, nu);
   const double u = nu(0), vv = nu(1), r = nu(2);
-  if (HasDiagonalMass(v) && v.d11q == 0.0 && v.d22q == 0.0 && v.d33q == 0.0) {
-    // The paper's vessel: the general form below without its exact-zero terms
-    // (the same values; this is the plant's hot path, six calls a step).
-    return Vec3((v.m22 * vv * r - v.d11 * u) / v.m11, (-v.m11 * u * r - v.d22 * vv - v.d23 * r) / v.m22,
-                ((v.m11 - v.m22) * u * vv - v.d32 * vv - v.d33 * r) / v.m33);
-  }
   const double mc = 0.5 * (v.m23 + v.m32);
   // -(C(nu) nu + D nu + D_q(nu) nu), written out to keep the step loop cheap. The
   // coupling and quadratic terms are exact zeros for the paper's vessel, so

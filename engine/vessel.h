@@ -66,6 +66,19 @@ Mat3 CoriolisMatrix(const VesselParams& v, const Vec3& nu);
 Mat3 DampingMatrix(const VesselParams& v);
 /// F1(nu) = -M^-1 (C(nu) nu + D nu + D_q(nu) nu), eq. (3).
 Vec3 NominalDrift(const VesselParams& v, const Vec3& nu);
+
+/// The paper's vessel: diagonal M and no quadratic damping.
+inline bool HasPaperForm(const VesselParams& v) {
+  return HasDiagonalMass(v) && v.d11q == 0.0 && v.d22q == 0.0 && v.d33q == 0.0;
+}
+/// NominalDrift of a vessel with HasPaperForm: the general form without its
+/// exact-zero terms (the same values). Inline, so that the step loop's plant
+/// stages compute it in registers without a call.
+inline Vec3 PaperDrift(const VesselParams& v, const Vec3& nu) {
+  const double u = nu(0), vv = nu(1), r = nu(2);
+  return Vec3((v.m22 * vv * r - v.d11 * u) / v.m11, (-v.m11 * u * r - v.d22 * vv - v.d23 * r) / v.m22,
+              ((v.m11 - v.m22) * u * vv - v.d32 * vv - v.d33 * r) / v.m33);
+}
 /// dF1/dnu, the Jacobian of eq. (3)'s drift (analytic; eq. (28)'s A2 at nu).
 Mat3 NominalDriftJacobian(const VesselParams& v, const Vec3& nu);
 

@@ -1,5 +1,7 @@
 #include <gtest/gtest.h>
 
+#include <random>
+
 #include "engine/plant.h"
 #include "engine/rk4.h"
 
@@ -31,6 +33,26 @@ TEST(Plant, DerivativeMatchesHandComputedValue) {
   EXPECT_NEAR(f(0), f1, 1e-14);
   EXPECT_NEAR(f(1), f2, 1e-14);
   EXPECT_NEAR(f(2), f3, 1e-14);
+}
+
+TEST(Plant, InlinePaperStagesEqualCalcDerivativesBitForBit) {
+  Plant p{VesselParams{}, Vec3(0.3, -0.2, 0.5), NoDisturbance()};
+  ASSERT_TRUE(HasPaperPlant(p));
+  std::mt19937_64 rng(7);
+  std::uniform_real_distribution<double> any(-3.0, 3.0);
+  for (int k = 0; k < 2000; ++k) {
+    PlantState x;
+    for (int i = 0; i < 6; ++i) x(i) = any(rng);
+    const Vec3 tau(any(rng), any(rng), any(rng)), b(any(rng), any(rng), any(rng));
+    const double c = std::cos(x(2)), s = std::sin(x(2));
+    const PlantState want = CalcDerivatives(p, x, c, s, tau, b), got = PaperPlantDerivatives(p, x, c, s, tau, b);
+    for (int i = 0; i < 6; ++i) ASSERT_EQ(got(i), want(i)) << "k " << k << " i " << i;
+  }
+  p.vessel.m23 = 0.5;  // a coupled mass matrix, or a current, takes the general path
+  EXPECT_FALSE(HasPaperPlant(p));
+  p.vessel.m23 = 0.0;
+  p.disturbance.current.speed = 0.2;
+  EXPECT_FALSE(HasPaperPlant(p));
 }
 
 TEST(Plant, CoriolisIsSkewSymmetric) {
