@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 #include <exception>
+#include <limits>
 #include <map>
 #include <memory>
 #include <nlopt.hpp>
@@ -12,6 +13,7 @@
 
 #include "engine/config_error.h"
 #include "engine/controller_registry.h"
+#include "nlopt_lockstep.h"
 #include "nlopt_lookahead.h"
 #include "pagmo_stage.h"
 
@@ -49,6 +51,7 @@ struct Stage {
   Algorithm algorithm;
   long end;        ///< the evaluation count at which the stage stops
   bool from_best;  ///< start at the best point so far, else at the defaults
+  int starts{1};   ///< from_best: how many optimisers start from the best distinct points, in lockstep
 };
 
 double Seconds(Clock::time_point since) { return std::chrono::duration<double>(Clock::now() - since).count(); }
@@ -67,6 +70,7 @@ class TuningRun final : public GenerationEvaluator {
     start_ = Clock::now();
     result_.baseline = control_.prior_baseline ? *control_.prior_baseline : EvaluateBaseline();
     if (!control_.prior_baseline && control_.sink) control_.sink->OnBaseline(result_.baseline);
+    Rank(result_.baseline.objective, std::numeric_limits<long>::max(), result_.baseline.params);
     if (cancel_.load()) return Finish(StopCause::kCancel);
 
     std::vector<Stage> stages = PlanStages(p_.algorithm);
@@ -200,13 +204,17 @@ class TuningRun final : public GenerationEvaluator {
     // BOBYQA needs 2n + 1 points for its first model: refine only with room for more.
     const long min_local = 2 * static_cast<long>(p_.space.size()) + 4;
     if (!refine || p_.max_evals - global_end < min_local) return {{"global", global, p_.max_evals, false}};
-    return {{"global", global, global_end, false}, {"local", LocalAlgorithm(), p_.max_evals, true}};
+    return {{"global", global, global_end, false}, {"local", LocalAlgorithm(), p_.max_evals, true, p_.local_starts}};
   }
 
   StopCause RunStage(const Stage& stage, unsigned stage_index) {
     if (done_ >= stage.end) return StopCause::kNone;
     if (control_.sink) control_.sink->OnStage(stage.name, AlgorithmName(stage.algorithm), stage.end);
     if (IsPagmo(stage.algorithm)) return RunPagmo(stage, stage_index);
+    if (stage.starts > 1) {
+      std::vector<std::vector<double>> starts = StartPoints(static_cast<size_t>(stage.starts));
+      if (starts.size() > 1) return RunLockstep(stage, std::move(starts));
+    }
     const bool native = SupportsInequalityConstraints(stage.algorithm) && !p_.space.constraints().empty();
     const double guess = std::isfinite(result_.baseline.search_value) && result_.baseline.search_value > 0.0
                              ? result_.baseline.search_value
@@ -339,6 +347,99 @@ class TuningRun final : public GenerationEvaluator {
     nlopt_stage_ = nullptr;
   }
 
+  /// Several local optimisers from distinct start points, stepped in lockstep:
+  /// each round takes every running optimiser's next point, in optimiser
+  /// order, and simulates the round as one batch. The points and their order
+  /// depend only on the values, so one thread and many give the same
+  /// evaluations; the batch is what uses the threads, which a single local
+  /// method (each point depending on the last value) cannot. Every optimiser
+  /// may use the whole stage budget: while all run they share it evenly, and
+  /// when one converges the others go on with what it left.
+  StopCause RunLockstep(const Stage& stage, std::vector<std::vector<double>> starts) {
+    const bool native = SupportsInequalityConstraints(stage.algorithm) && !p_.space.constraints().empty();
+    const NloptStage st{&stage, 0, stage.end - done_, native, {}, LookaheadDepth(1), {}, {}, 1.0, {}, 0};
+    std::vector<std::unique_ptr<LockstepOptimizer>> runs;
+    for (std::vector<double>& x0 : starts) runs.push_back(std::make_unique<LockstepOptimizer>(MakeOpt(st), std::move(x0)));
+    const unsigned n = static_cast<unsigned>(p_.space.size());
+    stop_ = StopCause::kNone;
+    StopCause cause = StopCause::kNone;
+    std::vector<std::vector<double>> round;
+    while (cause == StopCause::kNone) {
+      std::vector<size_t> asking;
+      round.clear();
+      for (size_t k = 0; k < runs.size(); ++k) {
+        if (std::optional<std::vector<double>> x = runs[k]->Request()) {
+          asking.push_back(k);
+          round.push_back(std::move(*x));
+        }
+      }
+      if (round.empty()) break;
+      // Simulate together what will be simulated: not the replayed points,
+      // nothing past the budget.
+      const size_t replayed = control_.prior.size() - std::min(control_.prior.size(), replay_next_);
+      const size_t room = static_cast<size_t>(std::max(0L, p_.max_evals - done_));
+      const size_t last = std::min(round.size(), room);
+      if (replayed < last) Prefetch({round.begin() + static_cast<long>(replayed), round.begin() + static_cast<long>(last)});
+      for (size_t i = 0; i < round.size(); ++i) {
+        try {
+          runs[asking[i]]->Answer(Objective(n, round[i].data(), stage.name, native));
+        } catch (const nlopt::forced_stop&) {
+          cause = stop_ == StopCause::kNone ? StopCause::kBudget : stop_;
+          break;
+        }
+      }
+    }
+    for (const std::vector<double>& y : round) prefetched_.erase(y);  // a stop left them unasked
+    bool all_converged = true;
+    for (std::unique_ptr<LockstepOptimizer>& r : runs) {
+      if (cause == StopCause::kNone && r->error()) {
+        try {
+          std::rethrow_exception(r->error());
+        } catch (const std::exception& e) {
+          throw std::runtime_error(std::string("NLopt ") + AlgorithmName(stage.algorithm) + ": " + e.what());
+        }
+      }
+      all_converged = all_converged && r->converged();
+    }
+    if (cause != StopCause::kNone) return cause;
+    converged_ = all_converged;
+    return done_ >= p_.max_evals ? StopCause::kBudget : StopCause::kNone;
+  }
+
+  /// Up to `k` start points for a lockstep refinement: the best point so far
+  /// (as StartPoint), then the next best ones that lie at least
+  /// kStartSeparation from every one taken (in the unit box, largest
+  /// coordinate difference), so their first trust regions do not overlap.
+  std::vector<std::vector<double>> StartPoints(size_t k) const {
+    constexpr double kStartSeparation = 0.1;  // twice a refinement's initial step
+    std::vector<std::vector<double>> starts;
+    for (const Ranked& r : ranked_) {
+      if (starts.size() >= k) break;
+      std::vector<double> x = p_.space.ToUnit(WithBase(r.params));
+      const bool apart = std::all_of(starts.begin(), starts.end(), [&](const std::vector<double>& y) {
+        double d = 0.0;
+        for (size_t i = 0; i < x.size(); ++i) d = std::max(d, std::abs(x[i] - y[i]));
+        return d >= kStartSeparation;
+      });
+      if (apart) starts.push_back(std::move(x));
+    }
+    return starts;
+  }
+
+  /// Keeps the kRanked best feasible points (the defaults included), by
+  /// objective, earlier first on ties and the defaults after every evaluation
+  /// that ties them (as StartPoint), for StartPoints.
+  void Rank(double objective, long index, const ParamMap& params) {
+    constexpr size_t kRanked = 64;
+    if (p_.local_starts < 2 || !std::isfinite(objective)) return;
+    const auto before = [](const Ranked& a, const Ranked& b) {
+      return a.objective < b.objective || (a.objective == b.objective && a.index < b.index);
+    };
+    Ranked r{objective, index, params};
+    ranked_.insert(std::upper_bound(ranked_.begin(), ranked_.end(), r, before), std::move(r));
+    if (ranked_.size() > kRanked) ranked_.pop_back();
+  }
+
   /// A refinement starts from the best point so far, or from the defaults
   /// when the baseline beat every evaluation (the result is then never worse).
   std::vector<double> StartPoint(const Stage& stage) const {
@@ -393,6 +494,7 @@ class TuningRun final : public GenerationEvaluator {
     ++done_;
     ++result_.replayed;
     if (e.feasible && (!result_.best || e.objective < result_.best->objective)) result_.best = e;
+    if (e.feasible) Rank(e.objective, e.index, e.params);
     UpdateFront(e);
   }
 
@@ -497,6 +599,7 @@ class TuningRun final : public GenerationEvaluator {
     e.best_index = improved ? e.index : (result_.best ? result_.best->index : -1);
     e.best_objective = improved ? e.objective : (result_.best ? result_.best->objective : e.objective);
     if (improved) result_.best = e;
+    if (e.feasible) Rank(e.objective, e.index, e.params);
     UpdateFront(e);
     if (control_.sink) control_.sink->OnEvaluation(e, Progress(stage));
     if (improved) {
@@ -596,6 +699,12 @@ class TuningRun final : public GenerationEvaluator {
   std::vector<ParetoPoint> front_;
   std::vector<ConstraintContext> cctx_;  ///< one per constraint, for every optimiser of the job
   NloptStage* nlopt_stage_{nullptr};     ///< the NLopt stage running now
+  struct Ranked {
+    double objective;
+    long index;  ///< the defaults: after every evaluation
+    ParamMap params;
+  };
+  std::vector<Ranked> ranked_;  ///< Rank's best points, best first
 };
 
 }  // namespace
@@ -615,7 +724,8 @@ ResolvedTuning ResolveTuning(TuningSpec spec) {
                         spec.keep_runs,
                         spec.fixed,
                         spec.objectives.size(),
-                        spec.threads};
+                        spec.threads,
+                        spec.local_starts};
   return ResolvedTuning{std::move(spec), std::move(problem)};
 }
 

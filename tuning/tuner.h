@@ -69,6 +69,7 @@ struct TuningProblem {
   ParamMap fixed;        ///< reported with the best parameters
   size_t objectives{0};  ///< a multi-objective job's number of terms, else 0
   int threads{1};        ///< how many simulations run at once (sizes pagmo's batches)
+  int local_starts{1};   ///< a refinement's optimisers, from as many distinct best points, in lockstep
 };
 
 /// One non-dominated evaluation of a multi-objective job.

@@ -161,6 +161,10 @@ void ValidateTuningSpec(const TuningSpec& spec) {
     throw ConfigError("threads", "must be an integer in [1, " + std::to_string(kMaxTuningThreads) + "], got " +
                                      std::to_string(spec.threads));
   }
+  if (spec.local_starts < 1 || spec.local_starts > kMaxLocalStarts) {
+    throw ConfigError("local_starts", "must be an integer in [1, " + std::to_string(kMaxLocalStarts) + "], got " +
+                                          std::to_string(spec.local_starts));
+  }
 }
 
 }  // namespace vt

@@ -92,6 +92,9 @@ struct TuningSpec {
   std::vector<std::string> constraints;  ///< "kinetic_bandwidth_ratio>=3", "omega_21/omega_11>=3"
   Algorithm algorithm{Algorithm::kAuto};
   bool local_refine{true};  ///< after a global algorithm, refine locally from its best point
+  /// The refinement's local optimisers, started from as many distinct best
+  /// points and run in lockstep (their points simulated together).
+  int local_starts{1};
   long max_evals{200};
   double max_seconds{0.0};  ///< 0: no time limit (a time limit makes the result depend on speed)
   unsigned seed{1};
@@ -101,6 +104,7 @@ struct TuningSpec {
 
 inline constexpr long kMaxTuningEvals = 1'000'000;
 inline constexpr int kMaxTuningThreads = 64;
+inline constexpr int kMaxLocalStarts = 8;
 /// Plain scenarios plus every ensemble's samples.
 inline constexpr long kMaxTuningSimulations = 4096;
 

@@ -236,6 +236,8 @@ TuningSpec ParseSpec(const json& j, EntryPositions* positions) {
       spec.algorithm = ParseAlgorithm(StringField(value, key), key);
     } else if (key == "local_refine") {
       spec.local_refine = BoolField(value, key);
+    } else if (key == "local_starts") {
+      spec.local_starts = static_cast<int>(IntegerField(value, key, 1, kMaxLocalStarts));
     } else if (key == "max_evals") {
       spec.max_evals = IntegerField(value, key, 1, kMaxTuningEvals);
     } else if (key == "max_seconds") {
@@ -300,6 +302,7 @@ json TuningSpecToJson(const TuningSpec& spec) {
       {"constraints", spec.constraints},
       {"algorithm", AlgorithmName(spec.algorithm)},
       {"local_refine", spec.local_refine},
+      {"local_starts", spec.local_starts},
       {"max_evals", spec.max_evals},
       {"max_seconds", spec.max_seconds},
       {"seed", spec.seed},
