@@ -27,10 +27,13 @@
 //   sims_1t, sims_2t: simulations each job ran (the second's extra are the
 //     guessed points NLopt's lookahead simulated in vain);
 //   cpu_1t_s, cpu_2t_s: the two jobs' process CPU;
+//   sim_cpu_1t_s, sim_cpu_2t_s: the part of it spent in simulations (the
+//     rest is the optimiser, the lookahead's dry runs and the pool);
 //   same_result: 1 when both jobs found the same best, bit for bit.
 // 48 evaluations is a quick check (for auto that is DIRECT's first
 // trisection only: no local stage, every point independent of the others);
 // 500 is a real job's budget (auto: 350 DIRECT + 150 BOBYQA; pagmo P = 22).
+// auto_local_starts2: auto with "local_starts": 2 (two BOBYQA runs in lockstep).
 // Run: ./build/bench/tuning_bench --benchmark_filter=TuneJob
 #include <benchmark/benchmark.h>
 #include <time.h>
@@ -122,13 +125,15 @@ JobFigures RunJob(vt::TuningSpec spec, int threads) {
   return f;
 }
 
-void BM_TuneJob(benchmark::State& state, vt::Algorithm algorithm, bool two_cases, long evaluations) {
+void BM_TuneJob(benchmark::State& state, vt::Algorithm algorithm, bool two_cases, long evaluations,
+                int local_starts) {
   vt::TuningSpec spec;
   spec.controller = "tlc";
   spec.scenarios = {vt::FindScenario("paper-case1")};
   if (two_cases) spec.scenarios.push_back(vt::FindScenario("paper-case2"));
   spec.algorithm = algorithm;
   spec.max_evals = evaluations;
+  spec.local_starts = local_starts;
   spec.keep_runs = vt::KeepRuns::kNone;
   JobFigures one, two;
   for (auto _ : state) {
@@ -155,6 +160,8 @@ void BM_TuneJob(benchmark::State& state, vt::Algorithm algorithm, bool two_cases
   state.counters["sims_2t"] = static_cast<double>(two.tasks);
   state.counters["cpu_1t_s"] = one.process_cpu;
   state.counters["cpu_2t_s"] = two.process_cpu;
+  state.counters["sim_cpu_1t_s"] = one.task_cpu;
+  state.counters["sim_cpu_2t_s"] = two.task_cpu;
   state.counters["same_result"] = one.best == two.best && one.evaluations == two.evaluations ? 1.0 : 0.0;
 }
 
@@ -162,12 +169,15 @@ int Register() {
   for (long evaluations : {48L, 500L}) {
     for (vt::Algorithm a : {vt::Algorithm::kAuto, vt::Algorithm::kPagmoCmaes, vt::Algorithm::kPagmoXnes,
                             vt::Algorithm::kPagmoSade, vt::Algorithm::kPagmoPso}) {
-      for (bool two : {true, false}) {
-        const std::string name =
-            "TuneJob/" + vt::AlgorithmName(a) + (two ? "/two/" : "/one/") + std::to_string(evaluations);
-        benchmark::RegisterBenchmark(name.c_str(), [a, two, evaluations](benchmark::State& st) {
-          BM_TuneJob(st, a, two, evaluations);
-        })->Iterations(1)->Unit(benchmark::kSecond)->UseRealTime();
+      for (int starts : {1, 2}) {
+        if (starts > 1 && a != vt::Algorithm::kAuto) continue;
+        const std::string algorithm = vt::AlgorithmName(a) + (starts > 1 ? "_local_starts2" : "");
+        for (bool two : {true, false}) {
+          const std::string name = "TuneJob/" + algorithm + (two ? "/two/" : "/one/") + std::to_string(evaluations);
+          benchmark::RegisterBenchmark(name.c_str(), [a, two, evaluations, starts](benchmark::State& st) {
+            BM_TuneJob(st, a, two, evaluations, starts);
+          })->Iterations(1)->Unit(benchmark::kSecond)->UseRealTime();
+        }
       }
     }
   }
