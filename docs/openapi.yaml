@@ -1371,6 +1371,7 @@ components:
         constraints: {type: array, items: {type: string}, example: ["max_error_after_settle[0] < 0.5"]}
         algorithm: {$ref: "#/components/schemas/Algorithm"}
         local_refine: {type: boolean}
+        local_starts: {type: integer, minimum: 1, maximum: 8, description: "a refinement's local optimisers, from as many distinct best points, run in lockstep (default 1)"}
         max_evals: {type: integer, minimum: 1, maximum: 1000000}
         max_seconds: {type: number}
         seed: {type: integer, minimum: 0, maximum: 4294967295}
@@ -1380,7 +1381,7 @@ components:
       type: object
       description: The spec as the job runs it (every default filled in)
       additionalProperties: false
-      required: [controller, scenarios, parameters, fixed, objective, constraints, algorithm, local_refine, max_evals, max_seconds, seed, threads, keep_runs]
+      required: [controller, scenarios, parameters, fixed, objective, constraints, algorithm, local_refine, local_starts, max_evals, max_seconds, seed, threads, keep_runs]
       properties:
         controller: {type: string}
         scenarios:
@@ -1423,6 +1424,7 @@ components:
         constraints: {type: array, items: {type: string}}
         algorithm: {$ref: "#/components/schemas/Algorithm"}
         local_refine: {type: boolean}
+        local_starts: {type: integer}
         max_evals: {type: integer}
         max_seconds: {type: number}
         seed: {type: integer}

@@ -305,6 +305,7 @@ class TuningRequest(TypedDict, total=False):
     constraints: List[str]
     algorithm: "Algorithm"
     local_refine: bool
+    local_starts: int
     max_evals: int
     max_seconds: float
     seed: int
@@ -313,7 +314,7 @@ class TuningRequest(TypedDict, total=False):
 
 
 class TuningSpec(TypedDict, total=False):
-    """The spec as the job runs it (every default filled in) (required: algorithm, constraints, controller, fixed, keep_runs, local_refine, max_evals, max_seconds, objective, parameters, scenarios, seed, threads)"""
+    """The spec as the job runs it (every default filled in) (required: algorithm, constraints, controller, fixed, keep_runs, local_refine, local_starts, max_evals, max_seconds, objective, parameters, scenarios, seed, threads)"""
     controller: str
     scenarios: List[Union[str, "Scenario", Dict[str, Any]]]
     parameters: List[Dict[str, Any]]
@@ -323,6 +324,7 @@ class TuningSpec(TypedDict, total=False):
     constraints: List[str]
     algorithm: "Algorithm"
     local_refine: bool
+    local_starts: int
     max_evals: int
     max_seconds: float
     seed: int

@@ -21,7 +21,7 @@ json IssueSpec() {
     "objective": {"metric": "itae", "weights": [1, 1, 2], "aggregate": "max", "effort_weight": 0.001,
                   "saturation_weight": 10},
     "constraints": ["kinetic_bandwidth_ratio>=3"],
-    "algorithm": "GN_CRS2_LM", "local_refine": false, "max_evals": 321, "max_seconds": 60, "seed": 9,
+    "algorithm": "GN_CRS2_LM", "local_refine": false, "local_starts": 2, "max_evals": 321, "max_seconds": 60, "seed": 9,
     "threads": 2, "keep_runs": "all"})");
 }
 
@@ -39,6 +39,7 @@ TEST(TuningJson, ParsesTheIssueShape) {
   EXPECT_EQ(s.objective.effort_weight, 0.001);
   EXPECT_EQ(s.algorithm, Algorithm::kCrs2Lm);
   EXPECT_FALSE(s.local_refine);
+  EXPECT_EQ(s.local_starts, 2);
   EXPECT_EQ(s.max_evals, 321);
   EXPECT_EQ(s.seed, 9u);
   EXPECT_EQ(s.threads, 2);
@@ -87,6 +88,8 @@ TEST(TuningJson, ErrorsNameTheField) {
   EXPECT_EQ(FieldOf("constraints", json::array({"omega_21/omega_11 >= 300"})), "constraints");
   EXPECT_EQ(FieldOf("algorithm", "GD_MAGIC"), "algorithm");
   EXPECT_EQ(FieldOf("local_refine", 1), "local_refine");
+  EXPECT_EQ(FieldOf("local_starts", 0), "local_starts");
+  EXPECT_EQ(FieldOf("local_starts", 9), "local_starts");
   EXPECT_EQ(FieldOf("max_evals", 2.5), "max_evals");
   EXPECT_EQ(FieldOf("max_evals", 0), "max_evals");
   EXPECT_EQ(FieldOf("seed", -1), "seed");
