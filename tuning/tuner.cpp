@@ -390,9 +390,11 @@ class TuningRun final : public GenerationEvaluator {
       }
     }
     for (const std::vector<double>& y : round) prefetched_.erase(y);  // a stop left them unasked
+    if (cause != StopCause::kNone) return cause;  // the optimisers are stopped when `runs` goes
+    // Every optimiser has ended on its own: their outcomes are settled.
     bool all_converged = true;
     for (std::unique_ptr<LockstepOptimizer>& r : runs) {
-      if (cause == StopCause::kNone && r->error()) {
+      if (r->error()) {
         try {
           std::rethrow_exception(r->error());
         } catch (const std::exception& e) {
@@ -401,7 +403,6 @@ class TuningRun final : public GenerationEvaluator {
       }
       all_converged = all_converged && r->converged();
     }
-    if (cause != StopCause::kNone) return cause;
     converged_ = all_converged;
     return done_ >= p_.max_evals ? StopCause::kBudget : StopCause::kNone;
   }
