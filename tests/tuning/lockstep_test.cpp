@@ -12,20 +12,7 @@
 namespace vt {
 namespace {
 
-/// The bowl, recording the size of every batch it is given.
-class BatchRecordingBowl final : public Objective {
- public:
-  std::optional<EvaluationOutcome> Evaluate(const ParamMap& p, bool keep, const std::atomic<bool>& c) override {
-    return bowl.Evaluate(p, keep, c);
-  }
-  std::vector<std::optional<EvaluationOutcome>> EvaluateBatch(const std::vector<ParamMap>& candidates, bool keep,
-                                                              const std::atomic<bool>& cancel) override {
-    batches.push_back(candidates.size());
-    return Objective::EvaluateBatch(candidates, keep, cancel);
-  }
-  testing::BowlObjective bowl;
-  std::vector<size_t> batches;
-};
+using testing::BatchRecordingBowl;
 
 TuningProblem TwoStarts(Algorithm a, long budget, int threads, std::vector<RatioConstraint> constraints = {}) {
   TuningProblem p = testing::BowlProblem(a, budget, std::move(constraints));

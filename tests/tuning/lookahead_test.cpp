@@ -13,26 +13,7 @@
 namespace vt {
 namespace {
 
-/// The bowl, recording the size of every batch it is given and every point it simulates.
-class BatchRecordingBowl final : public Objective {
- public:
-  std::optional<EvaluationOutcome> Evaluate(const ParamMap& p, bool keep, const std::atomic<bool>& c) override {
-    return bowl.Evaluate(p, keep, c);
-  }
-  std::vector<std::optional<EvaluationOutcome>> EvaluateBatch(const std::vector<ParamMap>& candidates, bool keep,
-                                                              const std::atomic<bool>& cancel) override {
-    batches.push_back(candidates.size());
-    return Objective::EvaluateBatch(candidates, keep, cancel);
-  }
-  size_t Simulated() const { return bowl.points.size(); }
-  size_t InBatchesOfAtLeastTwo() const {
-    size_t n = 0;
-    for (size_t b : batches) n += b >= 2 ? b : 0;
-    return n;
-  }
-  testing::BowlObjective bowl;
-  std::vector<size_t> batches;
-};
+using testing::BatchRecordingBowl;
 
 struct Run {
   TuningResult result;
