@@ -6,7 +6,10 @@
 /// (GN_*) with local_refine, and `auto` (GN_DIRECT_L then LN_BOBYQA), spend
 /// kGlobalShare of the budget globally, then refine locally from the best point
 /// (LN_BOBYQA, or LN_COBYLA when the spec has constraints), or from the
-/// defaults when their baseline beat every global evaluation.
+/// defaults when their baseline beat every global evaluation. With
+/// local_starts k > 1 the refinement is k local optimisers from the k best
+/// distinct points, stepped in lockstep (nlopt_lockstep.h): each round's
+/// points are simulated as one batch, in optimiser order.
 ///
 /// Constraints. Every simulated point is within the bounds and meets every
 /// constraint: a request that violates one is projected onto the constraint
