@@ -963,6 +963,8 @@ export interface components {
             constraints?: string[];
             algorithm?: components["schemas"]["Algorithm"];
             local_refine?: boolean;
+            /** @description a refinement's local optimisers, from as many distinct best points, run in lockstep (default 1) */
+            local_starts?: number;
             max_evals?: number;
             max_seconds?: number;
             seed?: number;
@@ -996,6 +998,7 @@ export interface components {
             constraints: string[];
             algorithm: components["schemas"]["Algorithm"];
             local_refine: boolean;
+            local_starts: number;
             max_evals: number;
             max_seconds: number;
             seed: number;
