@@ -6,7 +6,8 @@
 ///    "fixed":{...}, "objective":{"metric":"itae","weights":[1,1,1],"aggregate":"sum"|"max",
 ///    "effort_weight":0,"saturation_weight":0,"tv_weight":0,"scenario_weights":[..]},
 ///    "objectives":[{"metric":"itae"},{"metric":"effort"}], "constraints":["kinetic_bandwidth_ratio>=3"],
-///    "algorithm":"auto", "local_refine":true, "max_evals":N, "max_seconds":S, "seed":K,
+///    "algorithm":"auto", "local_refine":true, "local_starts":1,
+///    "max_evals":N, "max_seconds":S, "seed":K,
 ///    "threads":P, "keep_runs":"best"|"all"|"none"}
 /// Errors are ConfigError naming the field ("objective.weights", "parameters[2].min").
 #include "server/codec/json_io.h"
