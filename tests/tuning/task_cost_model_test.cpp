@@ -13,6 +13,24 @@
 namespace vt {
 namespace {
 
+// Whether measured CPU times follow the optimised build's cost structure.
+// Sanitizers instrument memory accesses, not the NTD's register arithmetic,
+// so under them 100 sub-steps need not cost more than one (measured: a
+// h1 = 1e-4 task took 0.047 s against 0.061 s for h1 = 1e-2 under ASan).
+#if defined(__has_feature)
+#if __has_feature(address_sanitizer) || __has_feature(thread_sanitizer)
+#define VT_SANITIZED_BUILD 1
+#endif
+#endif
+#if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
+#define VT_SANITIZED_BUILD 1
+#endif
+#ifdef VT_SANITIZED_BUILD
+constexpr bool kTimesFollowTheCosts = false;
+#else
+constexpr bool kTimesFollowTheCosts = true;
+#endif
+
 TEST(TaskCostModel, LongestFirstSortsDescendingAndKeepsTiesInOrder) {
   EXPECT_EQ(LongestFirst({1.0, 3.0, 3.0, 2.0, 0.0}), (std::vector<size_t>{1, 2, 3, 0, 4}));
   EXPECT_EQ(LongestFirst({0.0, 0.0, 0.0}), (std::vector<size_t>{0, 1, 2}));
@@ -88,7 +106,9 @@ TEST(LocalEvaluator, HandsOutTheLongestPredictedTaskFirstWithResultsAtTheirIndex
   learnt.Run(tasks, false, no);
   ASSERT_EQ(recorder.predictions.size(), 1u);
   EXPECT_EQ(recorder.predictions[0], std::vector<double>(ladder.size(), 0.0));  // nothing known: task order
-  EXPECT_GT(recorder.batches[0].front(), 2.0 * recorder.batches[0].back());  // 100 sub-steps against 1 (about 7x)
+  if (kTimesFollowTheCosts) {
+    EXPECT_GT(recorder.batches[0].front(), 2.0 * recorder.batches[0].back());  // 100 sub-steps against 1 (about 7x)
+  }
 
   // Cheapest first in task order: handed out reversed.
   const std::vector<ParamMap> batch = {with_h1(1e-2), with_h1(1.2e-3), with_h1(1.2e-4)};
@@ -99,7 +119,9 @@ TEST(LocalEvaluator, HandsOutTheLongestPredictedTaskFirstWithResultsAtTheirIndex
   const std::vector<double>& handed = recorder.predictions[1];
   EXPECT_GT(handed[0], handed[1]);
   EXPECT_GT(handed[1], handed[2]);
-  EXPECT_GT(recorder.batches[1][0], 2.0 * recorder.batches[1][2]);  // the h1 = 1.2e-4 task went first
+  if (kTimesFollowTheCosts) {
+    EXPECT_GT(recorder.batches[1][0], 2.0 * recorder.batches[1][2]);  // the h1 = 1.2e-4 task went first
+  }
 
   LocalEvaluator fresh("tlc", {scenario}, ObjectiveSpec{}, 2);  // no history: task order, two threads
   const auto plain = fresh.Run(tasks, false, no);
