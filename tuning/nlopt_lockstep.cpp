@@ -2,6 +2,10 @@
 
 namespace vt {
 
+bool NloptConverged(nlopt::result r) {
+  return r == nlopt::XTOL_REACHED || r == nlopt::FTOL_REACHED || r == nlopt::SUCCESS || r == nlopt::STOPVAL_REACHED;
+}
+
 LockstepOptimizer::LockstepOptimizer(nlopt::opt opt, std::vector<double> x0)
     : thread_(&LockstepOptimizer::Main, this, std::move(opt), std::move(x0)) {}
 
@@ -16,9 +20,7 @@ void LockstepOptimizer::Main(nlopt::opt opt, std::vector<double> x0) {
   try {
     opt.set_min_objective(&LockstepOptimizer::Trampoline, this);
     double f = 0.0;
-    const nlopt::result r = opt.optimize(x0, f);
-    converged = r == nlopt::XTOL_REACHED || r == nlopt::FTOL_REACHED || r == nlopt::SUCCESS ||
-                r == nlopt::STOPVAL_REACHED;
+    converged = NloptConverged(opt.optimize(x0, f));
   } catch (const nlopt::forced_stop&) {
   } catch (const nlopt::roundoff_limited&) {
     converged = true;  // the local model cannot make progress: as good as converged

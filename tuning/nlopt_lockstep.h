@@ -17,6 +17,9 @@
 
 namespace vt {
 
+/// Whether NLopt stopped on its own tolerance or target (not a stop, not its maxeval).
+bool NloptConverged(nlopt::result r);
+
 class LockstepOptimizer {
  public:
   /// Starts `opt` (configured but for its objective) from x0.

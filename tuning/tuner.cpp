@@ -244,10 +244,7 @@ class TuningRun final : public GenerationEvaluator {
     double f = 0.0;
     stop_ = StopCause::kNone;
     try {
-      const nlopt::result r = opt.optimize(x, f);
-      if (r == nlopt::XTOL_REACHED || r == nlopt::FTOL_REACHED || r == nlopt::SUCCESS || r == nlopt::STOPVAL_REACHED) {
-        converged_ = true;
-      }
+      if (NloptConverged(opt.optimize(x, f))) converged_ = true;
       return done_ >= p_.max_evals ? StopCause::kBudget : StopCause::kNone;
     } catch (const nlopt::forced_stop&) {
       return stop_ == StopCause::kNone ? StopCause::kBudget : stop_;
