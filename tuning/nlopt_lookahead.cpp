@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <thread>
+#include <utility>
 
 namespace vt {
 namespace {
@@ -51,8 +52,13 @@ std::vector<std::vector<double>> DryRun(nlopt::opt opt, std::vector<double> x0, 
   return std::move(ctx.misses);
 }
 
-size_t LookaheadDepth::Next() {
+size_t LookaheadDepth::Next(size_t received) {
   if (max_ < 2) return 1;
+  const size_t first = std::exchange(first_, 0);
+  if (first >= received + 2) {
+    in_first_ = true;
+    return first - received;
+  }
   if (pause_ > 0) {
     --pause_;
     return 1;
@@ -61,17 +67,31 @@ size_t LookaheadDepth::Next() {
 }
 
 void LookaheadDepth::Report(size_t asked, size_t used) {
+  if (std::exchange(in_first_, false)) return;  // the known batch says nothing of the guesses
   if (asked < 2) return;
   if (used >= asked) {
+    backoff_ = 0;
+    if (asked > held_) probe_ = 0;  // deeper than the last fallback, and all used
+    if (hold_ > 0) {
+      --hold_;
+      return;
+    }
     depth_ = std::min(2 * depth_, max_);
-    backoff_ = 0;
   } else if (used >= 2) {
+    // The guesses held for `used` points (BOBYQA's later steps often come in
+    // independent pairs): stay at that depth, and probe deeper only after 1,
+    // 3, 7, 15 lookaheads in a row used it whole, instead of doubling at once
+    // and simulating the extra points in vain every other lookahead.
     depth_ = std::clamp<size_t>(used, 2, max_);
+    held_ = depth_;
     backoff_ = 0;
+    probe_ = std::min(probe_ + 1, 4);
+    hold_ = (1 << probe_) - 1;
   } else {
     backoff_ = std::min(backoff_ + 1, 4);
     pause_ = (1 << backoff_) - 1;
     depth_ = std::min<size_t>(2, max_);
+    hold_ = 0;  // the pause is the wait now; a used guess after it may double
   }
 }
 

@@ -46,13 +46,23 @@ std::vector<std::vector<double>> DryRun(nlopt::opt opt, std::vector<double> x0, 
 
 /// How many points a lookahead asks the dry run for. Doubles (up to `max`)
 /// while every guessed point turned out to be asked for; falls back to what
-/// was used when some were not; when none was (a local method whose every
-/// step depends on the last value), simulates single points for 1, 3, 7, 15
-/// lookaheads in a row before guessing again, so little is simulated in vain.
+/// was used when some were not, and stays there for 1, 3, 7, 15 wholly used
+/// lookaheads in a row (counted from the last time a deeper one was wholly
+/// used) before doubling again; when none was used (a local method whose
+/// every step depends on the last value), simulates single points for 1, 3,
+/// 7, 15 lookaheads in a row before guessing again, so little is simulated in
+/// vain.
+///
+/// `first`: a stage whose first `first` points are known not to depend on
+/// each other's values (BOBYQA's 2n + 1 points of its first model) asks for
+/// all of them it has not received yet at once, past `max` if need be, then
+/// starts at 2.
 class LookaheadDepth {
  public:
-  explicit LookaheadDepth(size_t max) : max_(max < 1 ? 1 : max), depth_(max_ < 2 ? max_ : 2) {}
-  size_t Next();
+  explicit LookaheadDepth(size_t max, size_t first = 0)
+      : max_(max < 1 ? 1 : max), depth_(max_ < 2 ? max_ : 2), first_(max_ < 2 ? 0 : first) {}
+  /// `received`: the points the stage has had answered so far.
+  size_t Next(size_t received = 0);
   /// The last lookahead simulated `asked` points, of which the real run used `used`.
   void Report(size_t asked, size_t used);
   size_t max() const { return max_; }
@@ -60,8 +70,13 @@ class LookaheadDepth {
  private:
   size_t max_;
   size_t depth_;
+  size_t first_;
+  bool in_first_{false};
   int backoff_{0};
   int pause_{0};
+  int probe_{0};    ///< fallbacks in a row without a deeper lookahead wholly used
+  int hold_{0};     ///< wholly used lookaheads to wait before doubling again
+  size_t held_{0};  ///< the depth of the last fallback
 };
 
 /// The depth that keeps `threads` busy when an evaluation is `tasks`

@@ -189,6 +189,11 @@ class TuningRun final : public GenerationEvaluator {
     throw nlopt::forced_stop();
   }
 
+  /// The points a stage asks for first that do not depend on each other's
+  /// values: BOBYQA's first quadratic model interpolates x0 and x0 +- step
+  /// along every axis (NLopt's npt = 2n + 1) before its first step.
+  size_t KnownFirstBatch(Algorithm a) const { return a == Algorithm::kBobyqa ? 2 * p_.space.size() + 1 : 0; }
+
   Algorithm LocalAlgorithm() const {
     if (IsPagmo(p_.algorithm)) return p_.algorithm;  // a multi-objective job has no scalar refinement
     if (!IsGlobal(p_.algorithm) && p_.algorithm != Algorithm::kAuto) return p_.algorithm;
@@ -224,7 +229,8 @@ class TuningRun final : public GenerationEvaluator {
                   stage.end - done_,
                   native,
                   StartPoint(stage),
-                  LookaheadDepth(MaxLookahead(p_.threads, objective_.TasksPerEvaluation())),
+                  LookaheadDepth(MaxLookahead(p_.threads, objective_.TasksPerEvaluation()),
+                                 KnownFirstBatch(stage.algorithm)),
                   {},
                   {},
                   guess,
@@ -311,7 +317,9 @@ class TuningRun final : public GenerationEvaluator {
   bool Lookahead(const std::vector<double>& x) {
     NloptStage& st = *nlopt_stage_;
     SettleSpeculation(st);
-    const size_t want = st.depth.Next();
+    // Nothing past the budget: the real run could not ask for it.
+    const size_t room = static_cast<size_t>(std::max(0L, std::min(st.stage->end, p_.max_evals) - done_));
+    const size_t want = std::min(st.depth.Next(st.xs.size()), room);
     if (want < 2) return false;
     const DryOracle oracle = [&](size_t position, const std::vector<double>& y) { return Oracle(st, position, y); };
     const std::optional<unsigned> seed =

@@ -161,6 +161,53 @@ TEST(LookaheadDepth, GrowsWhileGuessesAreUsedAndBacksOffWhenNoneIs) {
   EXPECT_EQ(d.Next(), 2u);
 }
 
+TEST(LookaheadDepth, StaysAtTheDepthUsedAndProbesDeeperEverLessOften) {
+  // BOBYQA's later steps: two points at a time are exact, a third never is.
+  LookaheadDepth d(16);
+  EXPECT_EQ(d.Next(), 2u);
+  d.Report(2, 2);
+  EXPECT_EQ(d.Next(), 4u);
+  d.Report(4, 2);  // fallback 1: one wholly used lookahead at 2 before probing
+  EXPECT_EQ(d.Next(), 2u);
+  d.Report(2, 2);
+  EXPECT_EQ(d.Next(), 2u);
+  d.Report(2, 2);
+  EXPECT_EQ(d.Next(), 4u);
+  d.Report(4, 2);  // fallback 2: three
+  for (int i = 0; i < 4; ++i) {
+    EXPECT_EQ(d.Next(), 2u) << i;
+    d.Report(2, 2);
+  }
+  EXPECT_EQ(d.Next(), 4u);
+  d.Report(4, 2);  // fallback 3: seven
+  for (int i = 0; i < 8; ++i) {
+    EXPECT_EQ(d.Next(), 2u) << i;
+    d.Report(2, 2);
+  }
+  EXPECT_EQ(d.Next(), 4u);
+  d.Report(4, 4);  // deeper, wholly used: the probing starts over
+  EXPECT_EQ(d.Next(), 8u);
+  d.Report(8, 5);
+  EXPECT_EQ(d.Next(), 5u);
+  d.Report(5, 5);
+  EXPECT_EQ(d.Next(), 5u);
+  d.Report(5, 5);
+  EXPECT_EQ(d.Next(), 10u);
+}
+
+TEST(LookaheadDepth, AsksForAKnownFirstBatchWholeThenStartsAtTwo) {
+  LookaheadDepth d(16, 49);  // BOBYQA's first model in 24 dimensions
+  EXPECT_EQ(d.Next(), 49u);
+  d.Report(49, 49);
+  EXPECT_EQ(d.Next(), 2u);
+  d.Report(2, 2);
+  EXPECT_EQ(d.Next(), 4u);
+  LookaheadDepth resumed(16, 49);
+  EXPECT_EQ(resumed.Next(10), 39u);  // 10 of the 49 replayed from the store
+  LookaheadDepth one_thread(1, 49);
+  EXPECT_EQ(one_thread.Next(), 1u);
+}
+
 TEST(LookaheadDepth, OneThreadOrFullEvaluationsNeverGuess) {
   EXPECT_EQ(MaxLookahead(1, 1), 1u);
   EXPECT_EQ(MaxLookahead(2, 1), 16u);
