@@ -83,6 +83,15 @@ TEST(Lookahead, AutoSimulatesDirectAndBobyqaStartInBatches) {
               two->objective.batches.size());
 }
 
+TEST(Lookahead, BobyqaSimulatesItsWholeFirstModelAsOneBatch) {
+  const auto two = TuneBowl(Algorithm::kBobyqa, 150, 2);
+  const size_t n = testing::BowlSpace().size();
+  const auto first = std::find_if(two->objective.batches.begin(), two->objective.batches.end(),
+                                  [](size_t b) { return b >= 2; });
+  ASSERT_NE(first, two->objective.batches.end());
+  EXPECT_EQ(*first, 2 * n + 1);  // x0 and x0 +- step along every axis, and not one point more
+}
+
 TEST(Lookahead, ResumedSpeculativeJobFollowsTheUninterruptedPath) {
   const auto whole = TuneBowl(Algorithm::kAuto, 150, 2);
   const size_t n = whole->sink.evaluations.size();  // BOBYQA converges before the budget
