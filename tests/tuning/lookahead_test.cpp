@@ -6,6 +6,8 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <utility>
+#include <vector>
 
 #include "test_objectives.h"
 #include "tuning/nlopt_lookahead.h"
@@ -144,64 +146,36 @@ TEST(Lookahead, CancelledSpeculativeJobStopsAndCountsNothingUnasked) {
   for (size_t i = 0; i < 20; ++i) EXPECT_EQ(sink.evaluations[i].params, whole->sink.evaluations[i].params);
 }
 
+/// Lookaheads in a row: each {asked, used} is the depth the next lookahead
+/// must ask for and how many of its points the real run then takes (a single
+/// point, asked 1, is no guess and reports nothing).
+void Walk(LookaheadDepth& d, const std::vector<std::pair<size_t, size_t>>& lookaheads) {
+  for (size_t i = 0; i < lookaheads.size(); ++i) {
+    ASSERT_EQ(d.Next(), lookaheads[i].first) << "lookahead " << i;
+    d.Report(lookaheads[i].first, lookaheads[i].second);
+  }
+}
+
 TEST(LookaheadDepth, GrowsWhileGuessesAreUsedAndBacksOffWhenNoneIs) {
   LookaheadDepth d(8);
-  EXPECT_EQ(d.Next(), 2u);
-  d.Report(2, 2);
-  EXPECT_EQ(d.Next(), 4u);
-  d.Report(4, 4);
-  EXPECT_EQ(d.Next(), 8u);
-  d.Report(8, 8);
-  EXPECT_EQ(d.Next(), 8u);  // capped
-  d.Report(8, 3);           // the iteration ended after three
-  EXPECT_EQ(d.Next(), 3u);
-  d.Report(3, 1);  // only the asked point: one single point, then guess again
-  EXPECT_EQ(d.Next(), 1u);
-  EXPECT_EQ(d.Next(), 2u);
-  d.Report(2, 1);  // again in vain: three single points
-  EXPECT_EQ(d.Next(), 1u);
-  EXPECT_EQ(d.Next(), 1u);
-  EXPECT_EQ(d.Next(), 1u);
-  EXPECT_EQ(d.Next(), 2u);
-  d.Report(2, 2);  // a used guess ends the back-off
-  EXPECT_EQ(d.Next(), 4u);
-  d.Report(4, 1);
-  EXPECT_EQ(d.Next(), 1u);
-  EXPECT_EQ(d.Next(), 2u);
+  Walk(d, {{2, 2}, {4, 4}, {8, 8},
+           {8, 3},                    // capped at 8; the iteration ended after three
+           {3, 1},                    // only the asked point: one single point, then guess again
+           {1, 1}, {2, 1},            // again in vain: three single points
+           {1, 1}, {1, 1}, {1, 1}, {2, 2},  // a used guess ends the back-off
+           {4, 1}, {1, 1}, {2, 2}});
 }
 
 TEST(LookaheadDepth, StaysAtTheDepthUsedAndProbesDeeperEverLessOften) {
   // BOBYQA's later steps: two points at a time are exact, a third never is.
   LookaheadDepth d(16);
-  EXPECT_EQ(d.Next(), 2u);
-  d.Report(2, 2);
-  EXPECT_EQ(d.Next(), 4u);
-  d.Report(4, 2);  // fallback 1: one wholly used lookahead at 2 before probing
-  EXPECT_EQ(d.Next(), 2u);
-  d.Report(2, 2);
-  EXPECT_EQ(d.Next(), 2u);
-  d.Report(2, 2);
-  EXPECT_EQ(d.Next(), 4u);
-  d.Report(4, 2);  // fallback 2: three
-  for (int i = 0; i < 4; ++i) {
-    EXPECT_EQ(d.Next(), 2u) << i;
-    d.Report(2, 2);
-  }
-  EXPECT_EQ(d.Next(), 4u);
-  d.Report(4, 2);  // fallback 3: seven
-  for (int i = 0; i < 8; ++i) {
-    EXPECT_EQ(d.Next(), 2u) << i;
-    d.Report(2, 2);
-  }
-  EXPECT_EQ(d.Next(), 4u);
-  d.Report(4, 4);  // deeper, wholly used: the probing starts over
-  EXPECT_EQ(d.Next(), 8u);
-  d.Report(8, 5);
-  EXPECT_EQ(d.Next(), 5u);
-  d.Report(5, 5);
-  EXPECT_EQ(d.Next(), 5u);
-  d.Report(5, 5);
-  EXPECT_EQ(d.Next(), 10u);
+  Walk(d, {{2, 2}, {4, 2}});  // fallback 1: one wholly used lookahead at 2 before probing
+  Walk(d, {{2, 2}, {2, 2}, {4, 2}});  // fallback 2: three
+  Walk(d, std::vector<std::pair<size_t, size_t>>(4, {2, 2}));
+  Walk(d, {{4, 2}});  // fallback 3: seven
+  Walk(d, std::vector<std::pair<size_t, size_t>>(8, {2, 2}));
+  Walk(d, {{4, 4},  // deeper, wholly used: the probing starts over
+           {8, 5}, {5, 5}, {5, 5}, {10, 10}});
 }
 
 TEST(LookaheadDepth, AsksForAKnownFirstBatchWholeThenStartsAtTwo) {
