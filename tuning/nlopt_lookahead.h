@@ -60,7 +60,7 @@ std::vector<std::vector<double>> DryRun(nlopt::opt opt, std::vector<double> x0, 
 class LookaheadDepth {
  public:
   explicit LookaheadDepth(size_t max, size_t first = 0)
-      : max_(max < 1 ? 1 : max), depth_(max_ < 2 ? max_ : 2), first_(max_ < 2 ? 0 : first) {}
+      : max_(max < 1 ? 1 : max), depth_(max_ < 2 ? max_ : 2), first_(first) {}
   /// `received`: the points the stage has had answered so far.
   size_t Next(size_t received = 0);
   /// The last lookahead simulated `asked` points, of which the real run used `used`.

@@ -317,8 +317,9 @@ class TuningRun final : public GenerationEvaluator {
   bool Lookahead(const std::vector<double>& x) {
     NloptStage& st = *nlopt_stage_;
     SettleSpeculation(st);
-    // Nothing past the budget: the real run could not ask for it.
-    const size_t room = static_cast<size_t>(std::max(0L, std::min(st.stage->end, p_.max_evals) - done_));
+    // Nothing past the stage's end (every stage ends within max_evals): the
+    // real run could not ask for it.
+    const size_t room = static_cast<size_t>(std::max(0L, st.stage->end - done_));
     const size_t want = std::min(st.depth.Next(st.xs.size()), room);
     if (want < 2) return false;
     const DryOracle oracle = [&](size_t position, const std::vector<double>& y) { return Oracle(st, position, y); };
