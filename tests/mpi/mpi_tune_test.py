@@ -137,17 +137,13 @@ with tempfile.TemporaryDirectory() as tmp:
                           "vary": {"vessel.m11": {"rel_uniform": 0.2}, "eta0": {"normal": 0.5}}}}],
             "objectives": [{"metric": "itae"}, {"metric": "effort"}],
             "algorithm": "pagmo:nsga2", "max_evals": 32, "seed": 5, "threads": 2, "keep_runs": "best"}, f)
-    a = local("--spec", spec, "--json")
-    if a.returncode == 2 and "unknown field" in a.stderr:
-        print("skip ensemble: this build's tuning specs have no ensembles or objectives yet")
-    else:
-        b = mpi("--spec", spec, "--json")
-        check(a.returncode == 0 and b.returncode == 0, "ensemble nsga2: local and mpirun exit 0",
-              a.stderr[-300:] + b.stderr[-800:])
-        if a.returncode == 0 and b.returncode == 0:
-            x, y = json.loads(a.stdout), json.loads(b.stdout)
-            check(timeless(y) == timeless(x) and len(x.get("pareto", [])) > 0 and len(x.get("ensembles", [])) == 1,
-                  "ensemble nsga2: front (%d points), ensemble reports and best equal" % len(x.get("pareto", [])))
+    a, b = local("--spec", spec, "--json"), mpi("--spec", spec, "--json")
+    check(a.returncode == 0 and b.returncode == 0, "ensemble nsga2: local and mpirun exit 0",
+          a.stderr[-300:] + b.stderr[-800:])
+    if a.returncode == 0 and b.returncode == 0:
+        x, y = json.loads(a.stdout), json.loads(b.stdout)
+        check(timeless(y) == timeless(x) and len(x.get("pareto", [])) > 0 and len(x.get("ensembles", [])) == 1,
+              "ensemble nsga2: front (%d points), ensemble reports and best equal" % len(x.get("pareto", [])))
 
     # 2. With --db: every evaluation stored by rank 0, the job done.
     db = os.path.join(tmp, "store.db")
