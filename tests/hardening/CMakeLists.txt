@@ -12,5 +12,7 @@ foreach(suite errors bombs connections origin kill disk heavy_work)
     set_tests_properties(hardening.${suite} PROPERTIES ENVIRONMENT VESSELTUNE_SANITIZED=1)
   endif()
 endforeach()
+# Without permission to mount a tmpfs the full-disk test exits 77: shown as skipped.
+set_tests_properties(hardening.disk PROPERTIES SKIP_RETURN_CODE 77)
 # The connection tests measure latency: alone, not beside the rest of the suite.
 set_tests_properties(hardening.connections PROPERTIES RUN_SERIAL TRUE)

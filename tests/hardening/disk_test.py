@@ -58,4 +58,8 @@ class FullDisk(harness.HardeningCase):
 
 
 if __name__ == "__main__":
-    unittest.main()
+    result = unittest.main(exit=False).result
+    if not result.wasSuccessful():
+        sys.exit(1)
+    # 77 is this test's SKIP_RETURN_CODE: ctest shows a skip as skipped, not passed.
+    sys.exit(77 if result.skipped else 0)
