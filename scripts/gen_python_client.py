@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Generates docs/vesseltune_client.py, a standard-library-only Python client,
+"""Generates clients/python/vesseltune_client.py, a standard-library-only Python client,
 from docs/openapi.yaml: a TypedDict per object schema of the components, one
 method per operation (named after its operationId, path parameters first,
 query parameters as keywords, the JSON body as `body`) and a reader of the
@@ -181,7 +181,7 @@ class Client:
 
 def main():
     src = sys.argv[1] if len(sys.argv) > 1 else "docs/openapi.yaml"
-    out = sys.argv[2] if len(sys.argv) > 2 else "docs/vesseltune_client.py"
+    out = sys.argv[2] if len(sys.argv) > 2 else "clients/python/vesseltune_client.py"
     with open(src) as f:
         text = generate(yaml.safe_load(f))
     if out == "-":

@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""The published contract: docs/openapi.snapshot.json is the schema as last
+"""The published contract: tests/api/openapi.snapshot.json is the schema as last
 published (refreshed only on purpose, with --update). Both documents are
 flattened into facts (routes, operations, parameters, statuses, media types,
 and every field of every request, answer and event, $refs expanded) and the
@@ -100,7 +100,7 @@ def main():
     root = sys.argv[1]
     with open(os.path.join(root, "docs", "openapi.yaml")) as f:
         current = yaml.safe_load(f)
-    snapshot_path = os.path.join(root, "docs", "openapi.snapshot.json")
+    snapshot_path = os.path.join(root, "tests", "api", "openapi.snapshot.json")
     if "--update" in sys.argv:
         with open(snapshot_path, "w") as f:
             json.dump(current, f, indent=1, sort_keys=True)
