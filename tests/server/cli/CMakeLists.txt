@@ -1,5 +1,5 @@
-# The argument parser and its help (unit level).
-add_executable(cli_tests args_test.cpp)
+# The argument parser and its help, the nightly schedule, the server URL (unit level).
+add_executable(cli_tests args_test.cpp nightly_schedule_test.cpp server_url_test.cpp)
 target_link_libraries(cli_tests PRIVATE vesseltune::cli GTest::gtest_main)
 gtest_discover_tests(cli_tests DISCOVERY_TIMEOUT 60)
 

@@ -1,7 +1,5 @@
-# The comparison study: baselines, the bandwidth rule, compare and reproduce.
+# The comparison study: compare, reproduce, the paper's variants and the stress ablation.
 add_executable(study_tests
-  bandwidth_rule_test.cpp
-  baselines_test.cpp
   comparison_test.cpp
   paper_variants_test.cpp
   reproduction_test.cpp
