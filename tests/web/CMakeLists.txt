@@ -12,9 +12,14 @@ add_test(NAME web.dashboard
 # Label browser: `ctest -LE browser` leaves it out where no browser is installed.
 set_tests_properties(web.dashboard PROPERTIES TIMEOUT 900 LABELS browser)
 
-# The Scenarios page (editor from the schema, preview, save, use in run) and the
-# tuning job view's ensemble box plots and Pareto scatter, on their own server.
+# The Scenarios page (editor from the schema, preview, save, use in run), on its own server.
 add_test(NAME web.scenarios
          COMMAND ${NODE_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/scenarios.test.mjs
                  $<TARGET_FILE:vesseltune> ${CMAKE_SOURCE_DIR}/web ${CMAKE_CURRENT_BINARY_DIR})
 set_tests_properties(web.scenarios PROPERTIES TIMEOUT 900 LABELS browser)
+
+# The tuning job view's ensemble box plots and Pareto scatter, on their own server.
+add_test(NAME web.tuning_job_view
+         COMMAND ${NODE_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/tuning_job_view.test.mjs
+                 $<TARGET_FILE:vesseltune> ${CMAKE_SOURCE_DIR}/web ${CMAKE_CURRENT_BINARY_DIR})
+set_tests_properties(web.tuning_job_view PROPERTIES TIMEOUT 900 LABELS browser)
