@@ -4,16 +4,15 @@
 //
 //   node tests/web/dashboard.test.mjs VESSELTUNE_BINARY WEB_DIR OUTPUT_DIR
 //
-// Screenshots of every page and the timing figures (figures.json) go to
+// Screenshots of every page and the byte counts of the served files (figures.json) go to
 // OUTPUT_DIR. Nothing is skipped: a missing chromium, playwright-core or
 // vendored uPlot fails with a message saying how to get it.
 import assert from 'node:assert/strict';
 import fs from 'node:fs';
-import os from 'node:os';
 import path from 'node:path';
 import { after, before, test } from 'node:test';
 
-import { startHarness } from './harness.mjs';
+import { coldNavigation, dragZoomTrackX, startHarness } from './harness.mjs';
 
 const [binary, webDir, outDir] = process.argv.slice(2);
 
@@ -57,8 +56,9 @@ before(async () => {
   ({ origin, browser, page, requests, consoleErrors, api } = h);
   const names = (await api('GET', '/api/controllers')).json;
   const list = (Array.isArray(names) ? names : names.controllers || names.items).map((c) => c.name);
-  controllerName = list.includes('tlc') ? 'tlc' : 'pid';
-  if (controllerName !== 'tlc') console.log(`# NOTE: tlc is not registered in this build (${list.join(', ')}): the run test uses ${controllerName}`);
+  // The paper's controller is part of every build; its form, Table 3 and gap note are checked below.
+  assert.ok(list.includes('tlc'), `tlc is registered (${list.join(', ')})`);
+  controllerName = 'tlc';
 });
 
 after(async () => {
@@ -77,12 +77,10 @@ test('Run page: a run on paper-case1 draws the trajectory and an ITAE table equa
   // The form: one fieldset per block, switches as checkboxes, units and the one-line doc visible.
   const schema = (await api('GET', `/api/controllers/${controllerName}`)).json;
   const blocks = await page.$$eval('.params-grid fieldset.param-block legend', (ls) => ls.map((l) => l.textContent));
-  if (controllerName === 'tlc') {
-    assert.deepEqual(blocks, ['Kinematic loop', 'Kinetic loop', 'NTD / reference filter', 'ESO', 'NN', 'Robust term', 'Auxiliary system', 'Options']);
-    assert.equal(await page.getAttribute('[data-field=ntd] input', 'type'), 'checkbox', 'a switch is a checkbox');
-    assert.equal(await page.isChecked('[data-field=ntd] input'), true, 'ntd is on by default');
-    assert.equal(await page.textContent('[data-block="Kinematic loop"] [data-field=omega_11] .unit'), 'rad/s');
-  }
+  assert.deepEqual(blocks, ['Kinematic loop', 'Kinetic loop', 'NTD / reference filter', 'ESO', 'NN', 'Robust term', 'Auxiliary system', 'Options']);
+  assert.equal(await page.getAttribute('[data-field=ntd] input', 'type'), 'checkbox', 'a switch is a checkbox');
+  assert.equal(await page.isChecked('[data-field=ntd] input'), true, 'ntd is on by default');
+  assert.equal(await page.textContent('[data-block="Kinematic loop"] [data-field=omega_11] .unit'), 'rad/s');
   const first = schema.params[0];
   assert.equal(await page.textContent(`[data-field=${first.name}] .field-doc`), first.doc, 'the doc line is visible under the field');
   assert.ok(await page.isVisible(`[data-field=${first.name}] .field-doc`));
@@ -115,7 +113,7 @@ test('Run page: a run on paper-case1 draws the trajectory and an ITAE table equa
     assert.equal(Number(cell.text), Number(v.toPrecision(5)), `ITAE ${i} is displayed as ${cell.text}`);
   });
   const paper = await page.$$eval('table.itae td.paper', (tds) => tds.map((td) => td.dataset.value));
-  if (controllerName === 'tlc') assert.deepEqual(paper.map(Number), [2.991, 2.643, 0.102], "the paper's Table 3 beside ours");
+  assert.deepEqual(paper.map(Number), [2.991, 2.643, 0.102], "the paper's Table 3 beside ours");
 
   // The run's identity: scenario, tags, creation time, engine version and every parameter.
   const fact = (k) => page.textContent(`.run-facts dd[data-fact=${k}]`);
@@ -128,10 +126,8 @@ test('Run page: a run on paper-case1 draws the trajectory and an ITAE table equa
 
   // The paper gap, explained beside Table 3 with the measured itae_vs_filtered and the link.
   const gap = await page.textContent('.gap-note');
-  if (controllerName === 'tlc') {
-    const f = stored.json.metrics.itae_vs_filtered;
-    assert.ok(gap.includes('itae_vs_filtered') && gap.includes(String(Number(f[0].toPrecision(5)))), `the gap note gives itae_vs_filtered (${gap})`);
-  }
+  const f = stored.json.metrics.itae_vs_filtered;
+  assert.ok(gap.includes('itae_vs_filtered') && gap.includes(String(Number(f[0].toPrecision(5)))), `the gap note gives itae_vs_filtered (${gap})`);
   assert.ok(gap.includes('against the true reference η_d (eq. 65)'), `the note names the convention our column uses (${gap})`);
   assert.ok(gap.includes('reproduce --variant'), `the note names the best-fitting convention and its command (${gap})`);
   const doc = await page.getAttribute('.gap-note a', 'href');
@@ -244,92 +240,30 @@ test('Run page: invalid input is marked before sending, and the server 422 field
   await shot('run-field-error');
 });
 
-/** Median and every value (ms) of `times`. */
-function summary(times) {
-  const sorted = [...times].sort((a, b) => a - b);
-  return { median_ms: Math.round(sorted[sorted.length >> 1]), runs_ms: times.map(Math.round) };
-}
-
-/** Navigation (cold cache: a new context) to `hash` until the performance mark `mark`, `repeat` times. */
-async function measureNavigation(hash, mark, repeat) {
-  const times = [];
-  for (let i = 0; i < repeat; i++) {
-    const cold = await browser.newContext({ viewport: { width: 1280, height: 800 } });
-    cold.on('request', (r) => requests.push(r.url()));
-    const p = await cold.newPage();
-    p.on('pageerror', (e) => consoleErrors.push({ text: `uncaught: ${e.message}` }));
-    p.on('console', (m) => { if (m.type() === 'error') consoleErrors.push({ text: m.text(), url: m.location()?.url }); });
-    await p.goto(`${origin}/${hash}`);
-    await p.waitForFunction((m) => performance.getEntriesByName(m).length > 0, mark, { timeout: 240000 });
-    times.push(await p.evaluate((m) => performance.getEntriesByName(m)[0].startTime, mark));
-    await cold.close();
-  }
-  return summary(times);
-}
-
 let fullRun;
 
-test('figure: navigation to all plots drawn for a 300 s tlc run (30,001 samples)', { timeout: 600000 }, async () => {
+// The time each of these takes is measured by bench/dashboard_figures.mjs, not here.
+test('a 300 s tlc run (30,001 samples) draws all its plots on a cold navigation', { timeout: 600000 }, async () => {
   const created = await api('POST', '/api/runs', { scenario: 'paper-case1', controller: controllerName, record_every: 1 });
   assert.equal(created.status, 201, created.text);
   fullRun = created.json;
   assert.equal(fullRun.samples, 30001);
-  figures.navigation_to_plots_drawn = {
-    run: { id: fullRun.id, controller: controllerName, scenario: 'paper-case1', samples: fullRun.samples },
-    load_average: os.loadavg(),
-    ...(await measureNavigation(`#/run?run=${fullRun.id}`, 'plots-drawn', 3)),
-    target_ms: 1000,
-  };
-  const f = figures.navigation_to_plots_drawn;
-  console.log(`# figure: navigation -> all plots drawn (tlc, 300 s), cold cache, load ${f.load_average.map((x) => x.toFixed(1)).join(' ')}: median ${f.median_ms} ms of ${f.runs_ms.join(', ')}`);
-  // A figure, not a pass/fail check: timed assertions fail on a loaded machine (speed belongs to bench/).
-  f.met = f.median_ms <= f.target_ms;
+  await coldNavigation(h, `#/run?run=${fullRun.id}`, 'plots-drawn');
 });
 
-test('figure: compare of 4 stored runs', { timeout: 600000 }, async () => {
+test('compare of 4 stored runs draws on a cold navigation', { timeout: 600000 }, async () => {
   const answer = await api('POST', '/api/compare', { scenario: 'paper-case1', controllers: ['tlc', 'backstepping', 'adsmc', 'pid'] });
   assert.equal(answer.status, 201, answer.text);
-  const ids = answer.json.run_ids;
-  figures.compare_4_runs = {
-    runs: ids, load_average: os.loadavg(), ...(await measureNavigation(`#/compare?runs=${ids.join(',')}`, 'compare-drawn', 3)), target_ms: 1500,
-  };
-  const f = figures.compare_4_runs;
-  console.log(`# figure: navigation -> compare of 4 stored runs drawn: median ${f.median_ms} ms of ${f.runs_ms.join(', ')}`);
-  f.met = f.median_ms <= f.target_ms;
+  assert.equal(answer.json.run_ids.length, 4);
+  await coldNavigation(h, `#/compare?runs=${answer.json.run_ids.join(',')}`, 'compare-drawn');
 });
 
-test('zoom: drag-zoom paints within 100 ms, and the window is refetched at full resolution', { timeout: 120000 }, async () => {
+test('zoom: a drag zooms the plot, and the window is refetched at full resolution', { timeout: 120000 }, async () => {
   await page.goto(`${origin}/#/run?run=${fullRun.id}`);
   await waitDrawn();
   const before = Number(await page.getAttribute('[data-plot=track-x]', 'data-points') || 0);
-  // Drag-zoom from input to the next frame: a real drag with Playwright's mouse over the plot area,
-  // timed in the page from the mouseup event to the next animation frame.
   await page.$eval('[data-plot=track-x]', (el) => el.scrollIntoView({ block: 'center' }));
-  await page.evaluate(() => {
-    window.__zoomTimes = [];
-    document.addEventListener('mouseup', (e) => {
-      if (!e.target.closest?.('[data-plot=track-x] .u-over')) return;  // only the drags, not the Reset clicks
-      const t0 = performance.now();
-      requestAnimationFrame(() => window.__zoomTimes.push(performance.now() - t0));
-    }, true);
-  });
-  const over = await page.$eval('[data-plot=track-x] .u-over', (o) => { const r = o.getBoundingClientRect(); return { left: r.left, top: r.top, width: r.width, height: r.height }; });
-  for (let i = 0; i < 7; i++) {
-    await page.click('[data-plot=track-x] [data-act=reset]');
-    await page.waitForTimeout(200);
-    const y = over.top + over.height / 2;
-    const x0 = over.left + over.width * (0.3 + 0.02 * i);
-    await page.mouse.move(x0, y);
-    await page.mouse.down();
-    await page.mouse.move(x0 + over.width * 0.2, y, { steps: 5 });
-    await page.mouse.up();
-  }
-  await page.waitForFunction(() => window.__zoomTimes.length >= 7);
-  const times = await page.evaluate(() => window.__zoomTimes.slice(0, 7));
-  figures.drag_zoom_input_to_paint = { ...summary(times), max_ms: Math.round(Math.max(...times)), target_ms: 100, load_average: os.loadavg() };
-  const f = figures.drag_zoom_input_to_paint;
-  console.log(`# figure: drag-zoom input -> next frame: median ${f.median_ms} ms, max ${f.max_ms} ms (${f.runs_ms.join(', ')})`);
-  f.met = f.max_ms <= f.target_ms;
+  await dragZoomTrackX(page);
   await page.waitForFunction(() => document.querySelector('[data-plot=track-x]').dataset.zoomed, null, { timeout: 10000 });
 
   // Zoom to a ~2 s window: the plot refetches that window (t_from/t_to) and shows its real samples.

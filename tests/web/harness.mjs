@@ -94,3 +94,36 @@ export async function waitForJob(h, id, ms = 300000) {
     await new Promise((res) => setTimeout(res, 250));
   }
 }
+
+/**
+ * Opens `hash` in a new browser context (an empty cache) and waits for the page's
+ * performance mark `mark`; answers the mark's time (ms since navigation start).
+ */
+export async function coldNavigation(h, hash, mark) {
+  const cold = await h.browser.newContext({ viewport: { width: 1280, height: 800 } });
+  try {
+    cold.on('request', (r) => h.requests.push(r.url()));
+    const p = await cold.newPage();
+    p.on('pageerror', (e) => h.consoleErrors.push({ text: `uncaught: ${e.message}` }));
+    p.on('console', (m) => { if (m.type() === 'error') h.consoleErrors.push({ text: m.text(), url: m.location()?.url }); });
+    await p.goto(`${h.origin}/${hash}`);
+    await p.waitForFunction((m) => performance.getEntriesByName(m).length > 0, mark, { timeout: 240000 });
+    return await p.evaluate((m) => performance.getEntriesByName(m)[0].startTime, mark);
+  } finally {
+    await cold.close();
+  }
+}
+
+/**
+ * Drags across the middle of the run page's track-x plot with the mouse, from
+ * 30 % + 2 i % of its width over a fifth of it (a real drag over uPlot's area).
+ */
+export async function dragZoomTrackX(page, i = 0) {
+  const over = await page.$eval('[data-plot=track-x] .u-over', (o) => { const r = o.getBoundingClientRect(); return { left: r.left, top: r.top, width: r.width, height: r.height }; });
+  const y = over.top + over.height / 2;
+  const x0 = over.left + over.width * (0.3 + 0.02 * i);
+  await page.mouse.move(x0, y);
+  await page.mouse.down();
+  await page.mouse.move(x0 + over.width * 0.2, y, { steps: 5 });
+  await page.mouse.up();
+}
