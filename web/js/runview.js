@@ -257,7 +257,7 @@ export function renderFigures(parent, entries, scenario, { maxPoints = DEFAULT_M
   });
   return { plots, drawn: allDrawn(plots) };
 }
-/** Marks the moment every plot of a page has drawn (read by the browser test). */
+/** Marks the moment every plot of a page has drawn (read by the browser test and bench/dashboard_figures.mjs). */
 export function markDrawn(name = 'plots-drawn') {
   performance.mark(name);
   document.body.dataset.plotsDrawn = String(performance.now());
