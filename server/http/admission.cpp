@@ -9,6 +9,7 @@
 #include "engine/config_error.h"
 #include "server/http/connections.h"
 #include "server/http/errors.h"
+#include "server/http/framing.h"
 
 namespace vt {
 namespace {
@@ -60,7 +61,11 @@ bool HostAllowed(const std::vector<std::string>& allowed, const std::string& hos
 /// Compares in time independent of where the strings differ. The scheme is
 /// case-insensitive (RFC 9110 11.1).
 bool TokenMatches(const std::string& expected, const httplib::Request& req) {
-  const std::string header = req.get_header_value("Authorization");
+  // The whole stored value: get_header_value() is a C string, which ends at
+  // the first NUL ("Bearer TOKEN\0junk" would read as the token).
+  const auto found = req.headers.find("Authorization");
+  if (found == req.headers.end() || req.get_header_value_count("Authorization") != 1) return false;
+  const std::string& header = found->second;
   const std::string scheme = "bearer ";
   if (header.size() < scheme.size() || Lower(header.substr(0, scheme.size())) != scheme) return false;
   const std::string given = header.substr(header.find_first_not_of(' ', scheme.size()) == std::string::npos
@@ -107,6 +112,12 @@ std::vector<std::string> ParseAllowedHosts(const std::string& list) {
 }
 
 bool AdmitRequest(const AdmissionRules& rules, httplib::Request& req, httplib::Response& res) {
+  // The raw header block's verdict (server/http/framing.h), before anything
+  // the library parsed from it is believed.
+  if (const Framing* framing = CurrentFraming(); framing != nullptr && framing->refusal) {
+    req.ranges.clear();
+    return Refuse(res, framing->refusal->code, framing->refusal->message, framing->refusal->field);
+  }
   // First, so that a refusal below is not cut into ranges either. Static
   // files: the whole file instead of a multipart answer.
   if (IsApiPath(req.path) || req.ranges.size() > 1) req.ranges.clear();

@@ -12,6 +12,8 @@
 #include <algorithm>
 #include <cstring>
 
+#include "server/http/framing.h"
+
 namespace vt {
 
 using Clock = std::chrono::steady_clock;
@@ -98,6 +100,8 @@ class ConnectionStream : public httplib::Stream {
       : c_(c), deadline_(deadline), write_timeout_ms_(write_timeout_ms) {}
 
   bool failed() const { return failed_; }
+  /// Bytes the library has read of this request (buffered or from the socket).
+  uint64_t bytes_read() const { return bytes_read_; }
 
   bool is_readable() const override {
     return c_.consumed < c_.buffer.size() || WaitFor(c_.fd, POLLIN, RemainingMs(deadline_));
@@ -109,10 +113,12 @@ class ConnectionStream : public httplib::Stream {
       const size_t n = std::min(size, c_.buffer.size() - c_.consumed);
       std::memcpy(ptr, c_.buffer.data() + c_.consumed, n);
       c_.consumed += n;
+      bytes_read_ += n;
       return static_cast<ssize_t>(n);
     }
     for (;;) {
       const ssize_t n = ::recv(c_.fd, ptr, size, MSG_DONTWAIT);
+      if (n > 0) bytes_read_ += static_cast<uint64_t>(n);
       if (n >= 0) return n;
       if (errno == EINTR) continue;
       if ((errno != EAGAIN && errno != EWOULDBLOCK) || !WaitFor(c_.fd, POLLIN, RemainingMs(deadline_))) {
@@ -149,6 +155,7 @@ class ConnectionStream : public httplib::Stream {
   Clock::time_point deadline_;
   int write_timeout_ms_;
   bool failed_{false};
+  uint64_t bytes_read_{0};
 };
 
 }  // namespace
@@ -308,8 +315,16 @@ void ConnectionServer::Serve(std::unique_ptr<Connection> c) {
   ConnectionStream stream(*c, c->deadline, limits_.write_timeout_ms);
   bool connection_closed = false;
   t_close_after_response = false;
-  const bool ok = process_request(stream, last, connection_closed, nullptr);
+  const Framing framing = ReadFraming(std::string_view(c->buffer).substr(c->consumed), kMaxHeaderBytes);
+  bool ok = false;
+  {
+    ScopedFraming current(framing);
+    ok = process_request(stream, last, connection_closed, nullptr);
+  }
   ++c->served;
+  // Answered without its body read whole (a refusal, or an error the library
+  // answers before reading it): what is left of it must not be the next request.
+  if (stream.bytes_read() != framing.head_bytes + framing.body_bytes) t_close_after_response = true;
   if (!ok || connection_closed || last || stream.failed() || t_close_after_response) {
     if (t_close_after_response && !stream.failed()) {
       // A refusal sent before its body was read: drain the body so that the
@@ -333,11 +348,74 @@ void ConnectionServer::Serve(std::unique_ptr<Connection> c) {
   Park(std::move(c));
 }
 
+namespace {
+
+/// ServeStream's view of its stream: the header block read ahead (as the
+/// waiting room does for a socket) so that its framing is judged first, and a
+/// count of the bytes the library then reads of the request.
+class ReadAheadStream : public httplib::Stream {
+ public:
+  explicit ReadAheadStream(httplib::Stream& inner) : inner_(inner) {}
+
+  /// Reads up to a header block's end, `limit` bytes, or EOF, and not a byte
+  /// further (what follows is read by the library as the request says); the
+  /// pending bytes. The count of bytes read restarts.
+  std::string_view ReadHead(size_t limit) {
+    buffer_.erase(0, consumed_);
+    consumed_ = 0;
+    bytes_read_ = 0;
+    if (HeaderComplete(buffer_)) return buffer_;
+    while (buffer_.size() < limit) {
+      char byte = 0;
+      if (inner_.read(&byte, 1) != 1) break;
+      buffer_ += byte;
+      if (byte == '\n' && HeaderComplete(buffer_.substr(buffer_.size() < 4 ? 0 : buffer_.size() - 4))) break;
+    }
+    return buffer_;
+  }
+  uint64_t bytes_read() const { return bytes_read_; }
+
+  bool is_readable() const override { return consumed_ < buffer_.size() || inner_.is_readable(); }
+  bool is_writable() const override { return inner_.is_writable(); }
+  ssize_t read(char* ptr, size_t size) override {
+    ssize_t n = 0;
+    if (consumed_ < buffer_.size()) {
+      n = static_cast<ssize_t>(std::min(size, buffer_.size() - consumed_));
+      std::memcpy(ptr, buffer_.data() + consumed_, static_cast<size_t>(n));
+      consumed_ += static_cast<size_t>(n);
+    } else {
+      n = inner_.read(ptr, size);
+    }
+    if (n > 0) bytes_read_ += static_cast<uint64_t>(n);
+    return n;
+  }
+  ssize_t write(const char* ptr, size_t size) override { return inner_.write(ptr, size); }
+  void get_remote_ip_and_port(std::string& ip, int& port) const override { inner_.get_remote_ip_and_port(ip, port); }
+  void get_local_ip_and_port(std::string& ip, int& port) const override { inner_.get_local_ip_and_port(ip, port); }
+  socket_t socket() const override { return inner_.socket(); }
+
+ private:
+  httplib::Stream& inner_;
+  std::string buffer_;
+  size_t consumed_{0};
+  uint64_t bytes_read_{0};
+};
+
+}  // namespace
+
 void ConnectionServer::ServeStream(httplib::Stream& stream) {
-  for (int i = 0; i < 64 && stream.is_readable(); ++i) {
+  ReadAheadStream ahead(stream);
+  for (int i = 0; i < 64 && ahead.is_readable(); ++i) {
     bool connection_closed = false;
     t_close_after_response = false;
-    if (!process_request(stream, false, connection_closed, nullptr) || connection_closed || t_close_after_response) {
+    const Framing framing = ReadFraming(ahead.ReadHead(kMaxHeaderBytes), kMaxHeaderBytes);
+    bool ok = false;
+    {
+      ScopedFraming current(framing);
+      ok = process_request(ahead, false, connection_closed, nullptr);
+    }
+    if (!ok || connection_closed || t_close_after_response ||
+        ahead.bytes_read() != framing.head_bytes + framing.body_bytes) {
       return;
     }
   }

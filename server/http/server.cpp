@@ -18,6 +18,7 @@
 #include "server/http/admission.h"
 #include "server/http/connections.h"
 #include "server/http/errors.h"
+#include "server/http/framing.h"
 #include "server/http/request.h"
 #include "server/jobs/job_error.h"
 #include "server/store/scenario_storage.h"
@@ -269,6 +270,19 @@ void ApiServer::InstallHooks() {
     }
     return httplib::Server::HandlerResponse::Handled;
   });
+  // The library sends `100 Continue` before routing, so before the hook above:
+  // the same admission decides first, and a refused client gets the refusal
+  // (and the close) instead of an invitation to send its body.
+  http_->set_expect_100_continue_handler([rules](const Request& req, Response& res) {
+    try {
+      Request copy = req;  // admission adjusts the request; the hook runs it again on the original
+      if (AdmitRequest(rules, copy, res)) return 100;
+    } catch (const std::exception& e) {
+      LogServerError(req, e.what());
+      SendError(res, ErrorCode::kInternal, "internal error (logged on the server)");
+    }
+    return res.status;
+  });
   // Responses the library makes itself (404 without a route, 413, 400) get the
   // same JSON error body as ours; bodies already set are left alone.
   // The library's own statuses (414, 416, 400, 404 without a route) keep
@@ -278,6 +292,13 @@ void ApiServer::InstallHooks() {
     // An error answer is never cut into the ranges a client asked for.
     const_cast<Request&>(req).ranges.clear();
     if (!res.body.empty()) return httplib::Server::HandlerResponse::Unhandled;
+    // The library answers these (400, 414, 416) before reading a body: the
+    // connection closes, and says so, so that a proxy does not send the next
+    // request after the unread bytes (the transport closes it in any case).
+    if (const Framing* framing = CurrentFraming(); framing != nullptr && (framing->refusal || framing->body_bytes > 0)) {
+      res.set_header("Connection", "close");
+      CloseConnectionAfterResponse();
+    }
     const int status = res.status;
     try {
       SendError(res, CodeForStatus(status), DefaultMessage(status, req, ctx->options.body_limit));

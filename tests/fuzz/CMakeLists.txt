@@ -21,3 +21,8 @@ add_executable(fuzz_series fuzz_series.cpp)
 target_link_libraries(fuzz_series PRIVATE vesseltune::db)
 target_link_options(fuzz_series PRIVATE -fsanitize=fuzzer)
 add_dependencies(vesseltune_fuzz fuzz_series)
+# Request framing: arbitrary bytes, then a victim request on the same stream.
+add_executable(fuzz_framing fuzz_framing.cpp)
+target_link_libraries(fuzz_framing PRIVATE vesseltune::server)
+target_link_options(fuzz_framing PRIVATE -fsanitize=fuzzer)
+add_dependencies(vesseltune_fuzz fuzz_framing)

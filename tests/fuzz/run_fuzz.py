@@ -10,7 +10,7 @@ import subprocess
 import sys
 import tempfile
 
-ENTRIES = ["http", "run", "compare", "tuning", "patch", "scenario", "stored_scenario", "query", "cursor", "series"]
+ENTRIES = ["http", "run", "compare", "tuning", "patch", "scenario", "stored_scenario", "query", "cursor", "series", "framing"]
 
 
 def main():

@@ -7,6 +7,7 @@ add_executable(server_tests
   concurrent_writes_test.cpp
   series_storage_test.cpp
   crash_test.cpp
+  framing_test.cpp
   scenario_preview_test.cpp
   scenarios_test.cpp
   sse_test.cpp
