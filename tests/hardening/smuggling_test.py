@@ -201,6 +201,14 @@ class Smuggling(harness.HardeningCase):
                     pass
         return first
 
+    def assertRefusal(self, r, through_proxy):
+        """The API's error body; through the proxy also nginx's 501 for a
+        Transfer-Encoding it does not know (RFC 9112 6.1)."""
+        if through_proxy and r.status == 501:
+            self.assertEqual(r.json()["error"]["code"], "not_implemented")
+        else:
+            self.assertErrorBody(r)
+
     def check_family(self, port, hidden, through_proxy):
         victims = VICTIMS_THROUGH_PROXY if through_proxy else 1
         failures = []
@@ -211,8 +219,8 @@ class Smuggling(harness.HardeningCase):
                 request = dict(family(hidden(target)))[name]
                 type(self).cases += 1
                 first = self.attack(port, request)
-                if first is not None and first.status >= 400 and first.status != 404 and not request.startswith(b"HEAD"):
-                    self.assertErrorBody(first)
+                if first is not None and first.status >= 400 and not request.startswith(b"HEAD"):
+                    self.assertRefusal(first, through_proxy)
                 own = [self.victim(self.proxy.port, f"{tag}-p{i}") for i in range(victims)]
                 own.append(self.victim(self.server.port, f"{tag}-d"))
                 deleted = not self.run_exists(target)
