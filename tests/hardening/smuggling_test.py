@@ -288,23 +288,22 @@ class Continue(harness.HardeningCase):
                 if not chunk:
                     raise ConnectionError("closed before an answer")
                 data += chunk
+            invited = None
             if data.startswith(b"HTTP/1.1 100 "):
+                invited = 100
+                data = data.split(b"\r\n\r\n", 1)[1]
                 s.sendall(body)
-                return 100, harness.read_response(s, 15)
-            # Not invited: the whole answer, and nothing after it (the connection closes).
-            rest = data
+            # The final answer, then the close (Connection: close).
             while True:
                 chunk = s.recv(65536)
                 if not chunk:
                     break
-                rest += chunk
-            reader = socket.socketpair()
-            try:
-                reader[0].sendall(rest)
-                reader[0].close()
-                return None, harness.read_response(reader[1], 15)
-            finally:
-                reader[1].close()
+                data += chunk
+        reader, writer = socket.socketpair()
+        with reader, writer:
+            writer.sendall(data)
+            writer.shutdown(socket.SHUT_WR)
+            return invited, harness.read_response(reader, 15)
 
     def test_unauthorised_expect_gets_401_and_no_100(self):
         for authorization in [None, b"Bearer wrong"]:
