@@ -27,7 +27,7 @@
 namespace {
 
 const std::string kVictim = "GET /api/fuzz-victim HTTP/1.1\r\nHost: 127.0.0.1:8080\r\nConnection: close\r\n\r\n";
-const std::string kVictimBody = R"({"error":{"code":"not_found","message":"no route for GET /api/fuzz-victim","field":null}})";
+const std::string kVictimBody = R"({"error":{"code":"not_found","field":null,"message":"no route for GET /api/fuzz-victim"}})";
 
 /// The input as the server reads it; the offset at which each request began
 /// (the first read after an answer) and each answer written.
