@@ -1,8 +1,9 @@
 #pragma once
 /// What every request must pass before it is routed and before its body is
-/// read (cpp-httplib calls the pre-routing hook right after the headers):
-/// the Host it was sent to, the CORS preflight, the Origin of a write, the
-/// token, the body's framing and size, its encoding and media type. A refusal
+/// read (cpp-httplib calls the pre-routing hook right after the headers, and
+/// the 100-continue handler before it): the raw header block's framing
+/// (server/http/framing.h), the Host it was sent to, the CORS preflight, the
+/// Origin of a write, the token, the body's size, its encoding and media type. A refusal
 /// is the API's error body and closes the connection, so the unread body is
 /// never taken for the next request. Range is ignored on API routes and
 /// limited to one range on static files (the library builds every part of a

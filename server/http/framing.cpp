@@ -73,14 +73,16 @@ Framing Refused(ErrorCode code, std::string message, std::string field = "") {
 Framing ReadFraming(std::string_view pending, size_t max_head_bytes) {
   const size_t end = pending.substr(0, max_head_bytes).find("\r\n\r\n");
   if (end == std::string_view::npos) {
-    // No blank line: either a bare-LF block (which the library would read on
-    // past) or one over the limit.
+    // No blank line within the limit: a block over it, or one that ends with
+    // a bare LF (which the library would read on past), or none at all.
+    if (pending.size() >= max_head_bytes) {
+      return Refused(ErrorCode::kHeaderTooLarge,
+                     "the header block is over " + std::to_string(max_head_bytes / 1024) + " KiB");
+    }
     if (pending.find("\n\n") != std::string_view::npos || pending.find("\n\r\n") != std::string_view::npos) {
       return Refused(ErrorCode::kBadRequest, "request lines must end with CRLF");
     }
-    if (pending.size() < max_head_bytes) return Refused(ErrorCode::kBadRequest, "the header block has no end");
-    return Refused(ErrorCode::kHeaderTooLarge,
-                   "the header block is over " + std::to_string(max_head_bytes / 1024) + " KiB");
+    return Refused(ErrorCode::kBadRequest, "the header block has no end");
   }
   const std::string_view head = pending.substr(0, end + 2);  // every line with its CRLF
   Framing framing;
