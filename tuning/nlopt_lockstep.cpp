@@ -1,27 +1,28 @@
 #include "nlopt_lockstep.h"
 
+#include <cmath>
+
 namespace vt {
 
-bool NloptConverged(nlopt::result r) {
-  return r == nlopt::XTOL_REACHED || r == nlopt::FTOL_REACHED || r == nlopt::SUCCESS || r == nlopt::STOPVAL_REACHED;
-}
-
-LockstepOptimizer::LockstepOptimizer(nlopt::opt opt, std::vector<double> x0)
-    : thread_(&LockstepOptimizer::Main, this, std::move(opt), std::move(x0)) {}
+LockstepOptimizer::LockstepOptimizer(nlopt::opt opt, std::vector<double> x0, std::optional<unsigned> seed)
+    : thread_(&LockstepOptimizer::Main, this, std::move(opt), std::move(x0), seed) {}
 
 LockstepOptimizer::~LockstepOptimizer() {
   Stop();
   thread_.join();
 }
 
-void LockstepOptimizer::Main(nlopt::opt opt, std::vector<double> x0) {
+void LockstepOptimizer::Main(nlopt::opt opt, std::vector<double> x0, std::optional<unsigned> seed) {
   bool converged = false;
   std::exception_ptr error;
   try {
+    if (seed) nlopt::srand(*seed);
+    running_ = &opt;
     opt.set_min_objective(&LockstepOptimizer::Trampoline, this);
     double f = 0.0;
     converged = NloptConverged(opt.optimize(x0, f));
   } catch (const nlopt::forced_stop&) {
+    // NLopt's C++ wrapper reports the result of force_stop (Stop) by throwing it.
   } catch (const nlopt::roundoff_limited&) {
     converged = true;  // the local model cannot make progress: as good as converged
   } catch (...) {
@@ -41,11 +42,15 @@ double LockstepOptimizer::Trampoline(unsigned n, const double* x, double* grad, 
 
 double LockstepOptimizer::Ask(const double* x, unsigned n) {
   std::unique_lock<std::mutex> lock(mutex_);
-  if (stop_) throw nlopt::forced_stop();
-  point_.emplace(x, x + n);
-  cv_.notify_all();
-  cv_.wait(lock, [&] { return answer_.has_value() || stop_; });
-  if (!answer_) throw nlopt::forced_stop();  // NLopt's wrapper turns it into force_stop
+  if (!stop_) {
+    point_.emplace(x, x + n);
+    cv_.notify_all();
+    cv_.wait(lock, [&] { return answer_.has_value() || stop_; });
+  }
+  if (!answer_) {
+    running_->force_stop();
+    return HUGE_VAL;
+  }
   const double v = *answer_;
   answer_.reset();
   return v;

@@ -6,7 +6,8 @@
 /// NLopt's C API only ever calls the objective (it cannot be asked "what is
 /// your next point?"), so the optimiser runs on its own thread and blocks in
 /// its objective until Answer or Stop. The values and their order are those
-/// the job thread gives, so the path does not depend on timing.
+/// the job thread gives, so the path does not depend on timing. Stop ends it
+/// with nlopt_force_stop; nothing is thrown through NLopt.
 #include <condition_variable>
 #include <exception>
 #include <mutex>
@@ -15,15 +16,16 @@
 #include <thread>
 #include <vector>
 
-namespace vt {
+#include "nlopt_setup.h"
 
-/// Whether NLopt stopped on its own tolerance or target (not a stop, not its maxeval).
-bool NloptConverged(nlopt::result r);
+namespace vt {
 
 class LockstepOptimizer {
  public:
-  /// Starts `opt` (configured but for its objective) from x0.
-  LockstepOptimizer(nlopt::opt opt, std::vector<double> x0);
+  /// Starts `opt` (configured but for its objective) from x0; `seed`:
+  /// nlopt::srand on its thread first (Debian's libnlopt keeps its random
+  /// state per thread), for the stochastic algorithms.
+  LockstepOptimizer(nlopt::opt opt, std::vector<double> x0, std::optional<unsigned> seed = std::nullopt);
   ~LockstepOptimizer();  ///< stops the optimiser and waits for its thread
   LockstepOptimizer(const LockstepOptimizer&) = delete;
   LockstepOptimizer& operator=(const LockstepOptimizer&) = delete;
@@ -32,7 +34,7 @@ class LockstepOptimizer {
   std::optional<std::vector<double>> Request();
   /// The value of the point Request returned; the optimiser goes on.
   void Answer(double value);
-  /// Ends the optimiser: its pending and later requests get nlopt::forced_stop.
+  /// Ends the optimiser: its pending and later requests stop it.
   void Stop();
 
   /// After Request returned nullopt: it stopped on its own tolerance (not
@@ -44,7 +46,7 @@ class LockstepOptimizer {
  private:
   static double Trampoline(unsigned n, const double* x, double* grad, void* data);
   double Ask(const double* x, unsigned n);
-  void Main(nlopt::opt opt, std::vector<double> x0);
+  void Main(nlopt::opt opt, std::vector<double> x0, std::optional<unsigned> seed);
 
   std::mutex mutex_;
   std::condition_variable cv_;
@@ -54,6 +56,7 @@ class LockstepOptimizer {
   bool ended_{false};
   bool converged_{false};
   std::exception_ptr error_;
+  nlopt::opt* running_{nullptr};  ///< the optimiser on the thread (used on it only)
   std::thread thread_;
 };
 

@@ -1,6 +1,7 @@
 #include "nlopt_lookahead.h"
 
 #include <algorithm>
+#include <cmath>
 #include <thread>
 #include <utility>
 
@@ -8,12 +9,13 @@ namespace vt {
 namespace {
 
 struct DryContext {
+  nlopt::opt* opt;
   const DryOracle* oracle;
   size_t want;
   double guess;
   size_t position{0};
   bool off_path{false};
-  std::vector<std::vector<double>> misses;
+  std::vector<std::vector<double>> misses{};
 };
 
 double DryObjective(unsigned n, const double* x, double* grad, void* data) {
@@ -23,19 +25,21 @@ double DryObjective(unsigned n, const double* x, double* grad, void* data) {
   const DryAnswer a = (*ctx->oracle)(ctx->position++, point);
   if (a.off_path) {
     ctx->off_path = true;
-    throw nlopt::forced_stop();
+    ctx->opt->force_stop();
+    return HUGE_VAL;
   }
   if (a.value) return *a.value;
   ctx->misses.push_back(std::move(point));
-  if (ctx->misses.size() >= ctx->want) throw nlopt::forced_stop();
-  return ctx->guess;
+  if (ctx->misses.size() < ctx->want) return ctx->guess;
+  ctx->opt->force_stop();  // enough points: NLopt returns after this evaluation
+  return HUGE_VAL;
 }
 
 }  // namespace
 
 std::vector<std::vector<double>> DryRun(nlopt::opt opt, std::vector<double> x0, const DryOracle& oracle,
                                         size_t want, double guess, std::optional<unsigned> seed) {
-  DryContext ctx{&oracle, std::max<size_t>(want, 1), guess, 0, false, {}};
+  DryContext ctx{.opt = &opt, .oracle = &oracle, .want = std::max<size_t>(want, 1), .guess = guess};
   std::thread dry([&] {
     try {
       if (seed) nlopt::srand(*seed);

@@ -6,7 +6,7 @@
 #include <pagmo/utils/multi_objective.hpp>
 
 #include "test_objectives.h"
-#include "tuning/pagmo_stage.h"
+#include "tuning/pagmo_optimizer.h"
 
 namespace vt {
 namespace {

@@ -29,8 +29,8 @@ inline SearchSpace BowlSpace(std::vector<RatioConstraint> constraints = {}) {
 }
 
 inline TuningProblem BowlProblem(Algorithm a, long max_evals, std::vector<RatioConstraint> constraints = {}) {
-  TuningProblem p{BowlSpace(std::move(constraints)), a, true, max_evals, 0.0, 7, KeepRuns::kNone, {}};
-  return p;
+  return {.space = BowlSpace(std::move(constraints)), .algorithm = a, .max_evals = max_evals, .seed = 7,
+          .keep_runs = KeepRuns::kNone};
 }
 
 /// The bowl, recording the size of every batch it is given and every point it simulates.
