@@ -101,10 +101,11 @@ def compare(name, s, how="local"):
         return 1
     same = a == b
     fields = [k for k in sorted(set(a[0]) | set(b[0])) if a[0].get(k) != b[0].get(k)]
+    if a[1] != b[1]: fields.append("the stored evaluations")
     print("%-9s %-28s %3d evaluations, best %.10g, front %d, %.1f s%s" % (
         "equal" if same else "DIFFERENT", name + ("" if how == "local" else " (" + how + ")"), len(a[1]),
         (a[0].get("best") or {}).get("objective", float("nan")), len(a[0].get("pareto", [])),
-        time.monotonic() - t0, "" if same else "; differs in " + ", ".join(fields or ["evaluations"])))
+        time.monotonic() - t0, "" if same else "; differs in " + ", ".join(fields)))
     return 0 if same else 1
 
 
