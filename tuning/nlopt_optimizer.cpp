@@ -18,8 +18,9 @@ std::optional<Batch> NloptOptimizer::Ask(PointBoard& board) {
   if (!asked_) return std::nullopt;
   Batch batch;
   // Only a point that would be simulated now (not replayed, not known) is
-  // worth a lookahead.
-  if (board.Replaying() == 0 && !board.KnownValue(*asked_, options_.settings.native_constraints))
+  // worth a lookahead, and only with threads to simulate several.
+  if (options_.max_lookahead > 1 && board.Replaying() == 0 &&
+      !board.KnownValue(*asked_, options_.settings.native_constraints))
     batch.ahead = Lookahead(*asked_, board);
   batch.points.push_back(*asked_);
   return batch;
