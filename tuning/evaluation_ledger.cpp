@@ -30,6 +30,7 @@ std::optional<double> EvaluationLedger::KnownValue(const Point& x, bool native) 
   if (it == ahead_.end()) return std::nullopt;
   return CandidateRecords::SearchValue(c, it->second.outcome, native);
 }
+
 std::optional<std::vector<double>> EvaluationLedger::KnownVector(const Point& x, size_t later) const {
   const Candidate c = records_.Resolve(x.data());
   if (const EvaluationRecord* stored = replay_.Peek(later)) {
@@ -75,8 +76,7 @@ EvaluationRecord EvaluationLedger::Baseline() {
 std::optional<Told> EvaluationLedger::Evaluate(const Point& x, const std::string& stage, bool native) {
   if (cancel_.load()) return Stop(StopCause::kCancel);
   if (done_ >= p_.max_evals) return Stop(StopCause::kBudget);
-  if (p_.max_seconds > 0.0 && Seconds() >= p_.max_seconds)
-    return Stop(StopCause::kTime);
+  if (p_.max_seconds > 0.0 && Seconds() >= p_.max_seconds) return Stop(StopCause::kTime);
   try {
     return Next(x, stage, native);
   } catch (...) {

@@ -3,7 +3,8 @@
 // that one left waiting mid-request ends cleanly.
 #include <gtest/gtest.h>
 
-#include <map>
+#include <algorithm>
+#include <memory>
 
 #include "test_objectives.h"
 #include "tuning/candidate.h"
