@@ -1,5 +1,7 @@
 #include "server/http/connections.h"
 
+#include "server/http/header_block.h"
+
 #include <arpa/inet.h>
 #include <fcntl.h>
 #include <netinet/in.h>
@@ -18,18 +20,11 @@ using Clock = std::chrono::steady_clock;
 
 namespace {
 
-/// A header block longer than this goes to the library anyway, which answers
-/// 414 (request line over 8 KiB) or 400 (too many or too long header lines).
-constexpr size_t kMaxHeaderBytes = 16 * 1024;
 /// How long a refused connection's unread body is drained before the close, so
 /// that the client reads the refusal instead of a reset.
 constexpr auto kDrainTime = std::chrono::milliseconds(500);
 
 thread_local bool t_close_after_response = false;
-
-bool HeaderComplete(const std::string& buffer) {
-  return buffer.find("\r\n\r\n") != std::string::npos || buffer.find("\n\n") != std::string::npos;
-}
 
 /// Best effort, never blocks: the answer to a connection refused before any
 /// worker takes it (caps, deadline). The body is the API's error body.
@@ -75,6 +70,9 @@ void Endpoint(const sockaddr_storage& addr, std::string& ip, int& port) {
 void CloseConnectionAfterResponse() { t_close_after_response = true; }
 
 struct ConnectionServer::Connection {
+  /// What follows the answer once its outbox is sent.
+  enum class Then { kKeepAlive, kDrain, kClose };
+
   int fd{-1};
   std::string remote_ip, local_ip;
   int remote_port{0}, local_port{0};
@@ -83,26 +81,68 @@ struct ConnectionServer::Connection {
   bool request_started{false};   ///< a byte of the next request arrived
   bool draining{false};          ///< refused: reading and dropping until EOF or the drain deadline
   bool registered{false};        ///< known to the epoll set
-  Clock::time_point deadline;    ///< request: its whole-request deadline; idle: when it closes
+  Clock::time_point deadline;    ///< request: its whole-request deadline; idle: when it closes; writing: next progress
   int served{0};
+  uint64_t idle_order{0};        ///< its key in idle_by_address_ while idle, else 0
+  std::string outbox;            ///< answer bytes the socket did not take yet (outbox_sent of them sent since)
+  size_t outbox_sent{0};
+  Then then{Then::kKeepAlive};
+
+  bool writing() const { return outbox_sent < outbox.size(); }
+  bool idle() const { return !request_started && !draining && !writing(); }
 };
 
 namespace {
 
+/// Sends the connection's outbox without waiting; false on a socket error.
+bool FlushOutbox(ConnectionServer::Connection& c) {
+  while (c.writing()) {
+    const ssize_t n = ::send(c.fd, c.outbox.data() + c.outbox_sent, c.outbox.size() - c.outbox_sent,
+                             MSG_NOSIGNAL | MSG_DONTWAIT);
+    if (n > 0) {
+      c.outbox_sent += static_cast<size_t>(n);
+    } else if (n < 0 && errno == EINTR) {
+      continue;
+    } else {
+      return n < 0 && (errno == EAGAIN || errno == EWOULDBLOCK);
+    }
+  }
+  return true;
+}
+
+/// Frees the outbox bytes already sent (all of it once sent) from the bounds.
+void DropSent(ConnectionServer::Connection& c, std::atomic<size_t>& outbox_bytes) {
+  outbox_bytes.fetch_sub(c.outbox_sent);
+  if (c.writing()) {
+    c.outbox.erase(0, c.outbox_sent);
+  } else {
+    std::string().swap(c.outbox);
+  }
+  c.outbox_sent = 0;
+}
+
 /// The library's view of one request on a connection: buffered bytes first,
-/// then the socket, every wait bounded by the request's deadline (reads) or
-/// the write timeout (each send).
+/// then the socket, every wait bounded by the request's deadline (reads).
+/// Writes send what the socket takes and leave the rest in the outbox, for
+/// the room to send, while the bounds allow; beyond them each send waits up
+/// to the write timeout.
 class ConnectionStream : public httplib::Stream {
  public:
-  ConnectionStream(ConnectionServer::Connection& c, Clock::time_point deadline, int write_timeout_ms)
-      : c_(c), deadline_(deadline), write_timeout_ms_(write_timeout_ms) {}
+  ConnectionStream(ConnectionServer::Connection& c, Clock::time_point deadline, const ConnectionLimits& limits,
+                   std::atomic<size_t>& outbox_bytes)
+      : c_(c), deadline_(deadline), limits_(limits), outbox_bytes_(outbox_bytes) {}
 
   bool failed() const { return failed_; }
 
   bool is_readable() const override {
     return c_.consumed < c_.buffer.size() || WaitFor(c_.fd, POLLIN, RemainingMs(deadline_));
   }
-  bool is_writable() const override { return WaitFor(c_.fd, POLLOUT, write_timeout_ms_); }
+  /// True at once while the outbox has room (a write then waits only beyond
+  /// the bounds of all outboxes).
+  bool is_writable() const override {
+    return c_.outbox.size() - c_.outbox_sent < limits_.max_outbox_per_connection ||
+           WaitFor(c_.fd, POLLOUT, limits_.write_timeout_ms);
+  }
 
   ssize_t read(char* ptr, size_t size) override {
     if (c_.consumed < c_.buffer.size()) {
@@ -123,15 +163,25 @@ class ConnectionStream : public httplib::Stream {
   }
 
   ssize_t write(const char* ptr, size_t size) override {
-    for (;;) {
-      const ssize_t n = ::send(c_.fd, ptr, size, MSG_NOSIGNAL | MSG_DONTWAIT);
-      if (n >= 0) return n;
-      if (errno == EINTR) continue;
-      if ((errno != EAGAIN && errno != EWOULDBLOCK) || !WaitFor(c_.fd, POLLOUT, write_timeout_ms_)) {
-        failed_ = true;
-        return -1;
-      }
+    if (!FlushOutbox(c_)) return Fail();
+    size_t sent = 0;
+    if (!c_.writing()) {
+      const ssize_t n = SendNow(ptr, size);
+      if (n < 0) return Fail();
+      sent = static_cast<size_t>(n);
     }
+    if (sent == size || Defer(ptr + sent, size - sent)) return static_cast<ssize_t>(size);
+    // Over the bounds: the outbox first, then this write, each send waiting.
+    while (c_.writing()) {
+      if (!WaitFor(c_.fd, POLLOUT, limits_.write_timeout_ms) || !FlushOutbox(c_)) return Fail();
+    }
+    while (sent < size) {
+      if (!WaitFor(c_.fd, POLLOUT, limits_.write_timeout_ms)) return Fail();
+      const ssize_t n = SendNow(ptr + sent, size - sent);
+      if (n < 0) return Fail();
+      sent += static_cast<size_t>(n);
+    }
+    return static_cast<ssize_t>(size);
   }
 
   void get_remote_ip_and_port(std::string& ip, int& port) const override {
@@ -145,9 +195,37 @@ class ConnectionStream : public httplib::Stream {
   socket_t socket() const override { return c_.fd; }
 
  private:
+  /// What the socket takes without waiting (0 when full), -1 on an error.
+  ssize_t SendNow(const char* ptr, size_t size) {
+    for (;;) {
+      const ssize_t n = ::send(c_.fd, ptr, size, MSG_NOSIGNAL | MSG_DONTWAIT);
+      if (n >= 0) return n;
+      if (errno == EINTR) continue;
+      return errno == EAGAIN || errno == EWOULDBLOCK ? 0 : -1;
+    }
+  }
+
+  /// Leaves `size` bytes to the room when both bounds allow it.
+  bool Defer(const char* ptr, size_t size) {
+    DropSent(c_, outbox_bytes_);
+    if (c_.outbox.size() + size > limits_.max_outbox_per_connection) return false;
+    if (outbox_bytes_.fetch_add(size) + size > limits_.max_outbox_total) {
+      outbox_bytes_.fetch_sub(size);
+      return false;
+    }
+    c_.outbox.append(ptr, size);
+    return true;
+  }
+
+  ssize_t Fail() {
+    failed_ = true;
+    return -1;
+  }
+
   ConnectionServer::Connection& c_;
   Clock::time_point deadline_;
-  int write_timeout_ms_;
+  const ConnectionLimits& limits_;
+  std::atomic<size_t>& outbox_bytes_;
   bool failed_{false};
 };
 
@@ -216,6 +294,10 @@ ConnectionServer::ConnectionServer(ConnectionLimits limits) : limits_(limits) {
     pool_ = pool;
     return pool;
   };
+  // The library writes these into each answer's Keep-Alive header; the loop
+  // here, not the library's, enforces them.
+  set_keep_alive_timeout(std::max(1, limits_.keep_alive_ms / 1000));
+  set_keep_alive_max_count(static_cast<size_t>(limits_.max_requests_per_connection));
   room_thread_ = std::thread([this] { WaitingRoomLoop(); });
 }
 
@@ -246,45 +328,56 @@ bool ConnectionServer::process_and_close_socket(socket_t sock) {
     std::lock_guard<std::mutex> lock(per_address_mutex_);
     from_address = ++per_address_[c->remote_ip];
   }
-  if (open > limits_.max_connections || from_address > limits_.max_per_address) {
-    SendRefusal(sock, 503, "Service Unavailable", "unavailable",
-                open > limits_.max_connections ? "too many open connections; retry later"
-                                               : "too many open connections from this address; retry later");
-    c->draining = true;
+  bool over_address = from_address > limits_.max_per_address;
+  bool over_total = open > limits_.max_connections;
+  // An idle connection makes room: of this address at its cap, else of the
+  // address holding the most idle connections.
+  if ((over_address || over_total) && EvictIdle(over_address ? c->remote_ip : std::string())) {
+    over_address = over_total = false;
   }
-  c->deadline = Clock::now() + std::chrono::milliseconds(c->draining ? limits_.keep_alive_ms : limits_.request_timeout_ms);
-  if (c->draining) {
-    ::shutdown(sock, SHUT_WR);
-    c->deadline = Clock::now() + kDrainTime;
+  c->deadline = Clock::now() + std::chrono::milliseconds(limits_.request_timeout_ms);
+  if (over_address || over_total) {
+    SendRefusal(sock, 503, "Service Unavailable", "unavailable",
+                over_total ? "too many open connections; retry later"
+                           : "too many open connections from this address; retry later");
+    Drain(std::move(c));
+    return true;
   }
   Park(std::move(c));
   return true;
 }
 
 void ConnectionServer::Park(std::unique_ptr<Connection> c) {
-  if (!c->draining && c->consumed < c->buffer.size() && HeaderComplete(c->buffer.substr(c->consumed))) {
-    Dispatch(std::move(c));
-    return;
+  if (!c->draining && !c->writing() && c->consumed < c->buffer.size()) {
+    const HeaderBlock block = CheckHeaderBlock(std::string_view(c->buffer).substr(c->consumed));
+    if (block == HeaderBlock::kComplete) {
+      Dispatch(std::move(c));
+      return;
+    }
+    if (block != HeaderBlock::kIncomplete) {
+      Refuse(std::move(c), block == HeaderBlock::kUriTooLong ? 414 : 431);
+      return;
+    }
   }
-  std::lock_guard<std::mutex> lock(room_mutex_);
-  if (room_stopping_) {
-    Close(std::move(c));
-    return;
+  std::unique_ptr<Connection> evicted;
+  {
+    std::lock_guard<std::mutex> lock(room_mutex_);
+    if (room_stopping_) {
+      evicted = std::move(c);
+    } else {
+      if (c->idle() && idle_.load() >= limits_.max_idle) evicted = EvictIdleLocked(std::string());
+      if (c->idle()) AddIdleLocked(*c);
+      const int fd = c->fd;
+      epoll_event ev{};
+      ev.events = (c->writing() ? EPOLLOUT : EPOLLIN | EPOLLRDHUP) | EPOLLONESHOT;
+      ev.data.fd = fd;
+      const bool registered = c->registered;
+      c->registered = true;
+      room_[fd] = std::move(c);
+      ::epoll_ctl(epoll_fd_, registered ? EPOLL_CTL_MOD : EPOLL_CTL_ADD, fd, &ev);
+    }
   }
-  const bool idle = !c->request_started && !c->draining;
-  if (idle && idle_.load() >= limits_.max_idle) {
-    Close(std::move(c));
-    return;
-  }
-  if (idle) ++idle_;
-  const int fd = c->fd;
-  epoll_event ev{};
-  ev.events = EPOLLIN | EPOLLRDHUP | EPOLLONESHOT;
-  ev.data.fd = fd;
-  const bool registered = c->registered;
-  c->registered = true;
-  room_[fd] = std::move(c);
-  ::epoll_ctl(epoll_fd_, registered ? EPOLL_CTL_MOD : EPOLL_CTL_ADD, fd, &ev);
+  if (evicted) Close(std::move(evicted));
 }
 
 void ConnectionServer::Dispatch(std::unique_ptr<Connection> c) {
@@ -305,31 +398,64 @@ void ConnectionServer::Serve(std::unique_ptr<Connection> c) {
     c->deadline = Clock::now() + std::chrono::milliseconds(limits_.request_timeout_ms);
   }
   const bool last = c->served + 1 >= limits_.max_requests_per_connection || room_stopping_;
-  ConnectionStream stream(*c, c->deadline, limits_.write_timeout_ms);
+  ConnectionStream stream(*c, c->deadline, limits_, outbox_bytes_);
   bool connection_closed = false;
   t_close_after_response = false;
   const bool ok = process_request(stream, last, connection_closed, nullptr);
   ++c->served;
-  if (!ok || connection_closed || last || stream.failed() || t_close_after_response) {
-    if (t_close_after_response && !stream.failed()) {
-      // A refusal sent before its body was read: drain the body so that the
-      // client reads the answer, then close.
-      ::shutdown(c->fd, SHUT_WR);
-      c->draining = true;
-      c->buffer.clear();
-      c->consumed = 0;
-      c->deadline = Clock::now() + kDrainTime;
-      Park(std::move(c));
-      return;
-    }
+  if (stream.failed() || (!ok && !t_close_after_response)) {
     Close(std::move(c));
     return;
+  }
+  // A refusal sent before its body was read: the body is drained so that the
+  // client reads the answer, then the connection closes.
+  c->then = t_close_after_response ? Connection::Then::kDrain
+            : connection_closed || last ? Connection::Then::kClose
+                                        : Connection::Then::kKeepAlive;
+  if (c->writing()) {
+    c->deadline = Clock::now() + std::chrono::milliseconds(limits_.write_timeout_ms);
+    Park(std::move(c));
+    return;
+  }
+  AfterResponse(std::move(c));
+}
+
+void ConnectionServer::AfterResponse(std::unique_ptr<Connection> c) {
+  DropSent(*c, outbox_bytes_);
+  switch (c->then) {
+    case Connection::Then::kClose:
+      Close(std::move(c));
+      return;
+    case Connection::Then::kDrain:
+      Drain(std::move(c));
+      return;
+    case Connection::Then::kKeepAlive:
+      break;
   }
   c->buffer.erase(0, c->consumed);
   c->consumed = 0;
   c->request_started = !c->buffer.empty();
   c->deadline = Clock::now() + std::chrono::milliseconds(c->request_started ? limits_.request_timeout_ms
                                                                              : limits_.keep_alive_ms);
+  Park(std::move(c));
+}
+
+void ConnectionServer::Refuse(std::unique_ptr<Connection> c, int status) {
+  if (status == 414) {
+    SendRefusal(c->fd, 414, "URI Too Long", "uri_too_long", "the request line is over 8 KiB");
+  } else {
+    SendRefusal(c->fd, 431, "Request Header Fields Too Large", "header_too_large",
+                "the header block is over 16 KiB or a header line over 8 KiB");
+  }
+  Drain(std::move(c));
+}
+
+void ConnectionServer::Drain(std::unique_ptr<Connection> c) {
+  ::shutdown(c->fd, SHUT_WR);
+  c->draining = true;
+  c->buffer.clear();
+  c->consumed = 0;
+  c->deadline = Clock::now() + kDrainTime;
   Park(std::move(c));
 }
 
@@ -344,6 +470,8 @@ void ConnectionServer::ServeStream(httplib::Stream& stream) {
 }
 
 void ConnectionServer::Close(std::unique_ptr<Connection> c) {
+  c->outbox_sent = c->outbox.size();
+  DropSent(*c, outbox_bytes_);
   ::close(c->fd);
   --open_;
   std::lock_guard<std::mutex> lock(per_address_mutex_);
@@ -351,9 +479,104 @@ void ConnectionServer::Close(std::unique_ptr<Connection> c) {
   if (it != per_address_.end() && --it->second <= 0) per_address_.erase(it);
 }
 
+void ConnectionServer::AddIdleLocked(Connection& c) {
+  c.idle_order = ++idle_order_;
+  idle_by_address_[c.remote_ip].emplace(c.idle_order, c.fd);
+  ++idle_;
+}
+
+void ConnectionServer::RemoveIdleLocked(Connection& c) {
+  if (c.idle_order == 0) return;
+  auto it = idle_by_address_.find(c.remote_ip);
+  if (it != idle_by_address_.end()) {
+    it->second.erase(c.idle_order);
+    if (it->second.empty()) idle_by_address_.erase(it);
+  }
+  c.idle_order = 0;
+  --idle_;
+}
+
+std::unique_ptr<ConnectionServer::Connection> ConnectionServer::TakeLocked(int fd) {
+  auto it = room_.find(fd);
+  if (it == room_.end()) return nullptr;
+  std::unique_ptr<Connection> c = std::move(it->second);
+  room_.erase(it);
+  RemoveIdleLocked(*c);
+  return c;
+}
+
+std::unique_ptr<ConnectionServer::Connection> ConnectionServer::EvictIdleLocked(const std::string& address) {
+  auto from = address.empty() ? idle_by_address_.end() : idle_by_address_.find(address);
+  if (address.empty()) {
+    // Linear in the addresses holding idle connections, at most max_idle.
+    for (auto it = idle_by_address_.begin(); it != idle_by_address_.end(); ++it) {
+      if (from == idle_by_address_.end() || it->second.size() > from->second.size()) from = it;
+    }
+  }
+  if (from == idle_by_address_.end()) return nullptr;
+  return TakeLocked(from->second.begin()->second);  // the oldest of that address
+}
+
+bool ConnectionServer::EvictIdle(const std::string& address) {
+  std::unique_ptr<Connection> c;
+  {
+    std::lock_guard<std::mutex> lock(room_mutex_);
+    c = EvictIdleLocked(address);
+  }
+  if (!c) return false;
+  Close(std::move(c));
+  return true;
+}
+
+void ConnectionServer::OnReadable(std::unique_ptr<Connection> c) {
+  char chunk[16 * 1024];
+  bool eof = false;
+  for (;;) {
+    const ssize_t got = ::recv(c->fd, chunk, sizeof(chunk), MSG_DONTWAIT);
+    if (got > 0) {
+      if (c->draining) continue;
+      if (!c->request_started) {
+        c->request_started = true;
+        c->deadline = Clock::now() + std::chrono::milliseconds(limits_.request_timeout_ms);
+      }
+      c->buffer.append(chunk, static_cast<size_t>(got));
+      // Enough to judge the header block; the rest waits in the socket.
+      if (c->buffer.size() - c->consumed > kMaxHeaderBlockBytes) break;
+      continue;
+    }
+    if (got < 0 && errno == EINTR) continue;
+    eof = got == 0 || (errno != EAGAIN && errno != EWOULDBLOCK);
+    break;
+  }
+  const HeaderBlock block =
+      c->draining ? HeaderBlock::kIncomplete : CheckHeaderBlock(std::string_view(c->buffer).substr(c->consumed));
+  if (block == HeaderBlock::kComplete) {
+    Dispatch(std::move(c));  // a client that half-closed after its request still gets the answer
+  } else if (block != HeaderBlock::kIncomplete) {
+    Refuse(std::move(c), block == HeaderBlock::kUriTooLong ? 414 : 431);
+  } else if (eof) {
+    Close(std::move(c));
+  } else {
+    Park(std::move(c));
+  }
+}
+
+void ConnectionServer::OnWritable(std::unique_ptr<Connection> c) {
+  const size_t before = c->outbox_sent;
+  if (!FlushOutbox(*c)) {
+    Close(std::move(c));
+    return;
+  }
+  if (!c->writing()) {
+    AfterResponse(std::move(c));
+    return;
+  }
+  if (c->outbox_sent > before) c->deadline = Clock::now() + std::chrono::milliseconds(limits_.write_timeout_ms);
+  Park(std::move(c));
+}
+
 void ConnectionServer::WaitingRoomLoop() {
   std::vector<epoll_event> events(256);
-  char chunk[16 * 1024];
   auto next_scan = Clock::now();
   while (!room_stopping_) {
     const int n = ::epoll_wait(epoll_fd_, events.data(), static_cast<int>(events.size()), 50);
@@ -367,37 +590,13 @@ void ConnectionServer::WaitingRoomLoop() {
       std::unique_ptr<Connection> c;
       {
         std::lock_guard<std::mutex> lock(room_mutex_);
-        auto it = room_.find(fd);
-        if (it == room_.end()) continue;
-        c = std::move(it->second);
-        room_.erase(it);
-        if (!c->request_started && !c->draining) --idle_;
+        c = TakeLocked(fd);
       }
-      bool eof = false;
-      for (;;) {
-        const ssize_t got = ::recv(fd, chunk, sizeof(chunk), MSG_DONTWAIT);
-        if (got > 0) {
-          if (c->draining) continue;
-          if (!c->request_started) {
-            c->request_started = true;
-            c->deadline = Clock::now() + std::chrono::milliseconds(limits_.request_timeout_ms);
-          }
-          c->buffer.append(chunk, static_cast<size_t>(got));
-          if (c->buffer.size() - c->consumed >= kMaxHeaderBytes) break;
-          continue;
-        }
-        if (got < 0 && errno == EINTR) continue;
-        eof = got == 0 || (errno != EAGAIN && errno != EWOULDBLOCK);
-        break;
-      }
-      const std::string pending = c->buffer.substr(c->consumed);
-      if (!c->draining && (HeaderComplete(pending) || pending.size() >= kMaxHeaderBytes)) {
-        // A client that half-closed after its request still gets the answer.
-        Dispatch(std::move(c));
-      } else if (eof) {
-        Close(std::move(c));
+      if (!c) continue;
+      if (c->writing()) {
+        OnWritable(std::move(c));
       } else {
-        Park(std::move(c));
+        OnReadable(std::move(c));
       }
     }
     const auto now = Clock::now();
@@ -407,17 +606,13 @@ void ConnectionServer::WaitingRoomLoop() {
     {
       std::lock_guard<std::mutex> lock(room_mutex_);
       for (auto it = room_.begin(); it != room_.end();) {
-        if (it->second->deadline > now) {
-          ++it;
-          continue;
-        }
-        if (!it->second->request_started && !it->second->draining) --idle_;
-        expired.push_back(std::move(it->second));
-        it = room_.erase(it);
+        Connection& c = *it->second;
+        ++it;
+        if (c.deadline <= now) expired.push_back(TakeLocked(c.fd));
       }
     }
     for (auto& c : expired) {
-      if (c->request_started && !c->draining) {
+      if (c->request_started && !c->draining && !c->writing()) {
         SendRefusal(c->fd, 408, "Request Timeout", "request_timeout",
                     "the request did not arrive within the request timeout");
       }
@@ -438,6 +633,7 @@ void ConnectionServer::StopWaitingRoom() {
   {
     std::lock_guard<std::mutex> lock(room_mutex_);
     left.swap(room_);
+    idle_by_address_.clear();
     idle_ = 0;
   }
   for (auto& [fd, c] : left) Close(std::move(c));

@@ -7,16 +7,30 @@
 ///
 ///   accept (library) -> waiting room (one epoll thread, no worker held)
 ///     -> headers complete -> a worker: the library reads the body and answers
-///     -> waiting room again (keep-alive), or closed.
+///     -> the rest of an answer the client does not read yet is written by
+///        the waiting room -> waiting room again (keep-alive), or closed.
 ///
 /// The waiting room enforces the per-address and total connection caps, the
-/// idle keep-alive timeout, the cap on idle connections, and the deadline of
-/// a request's header block; the worker's stream enforces the same deadline
-/// on the body. A refusal before the body is read (token, limits) closes the
-/// connection so that the unread body is never parsed as a request.
+/// idle keep-alive timeout, the cap on idle connections, the size and the
+/// deadline of a request's header block (414, 431, 408 without a worker);
+/// the worker's stream enforces the same deadline on the body. A cap reached
+/// closes the oldest idle connection (of the address holding the most idle
+/// ones) rather than refuse a newcomer. A refusal before the body is read
+/// (token, limits) closes the connection so that the unread body is never
+/// parsed as a request.
+///
+/// Why answers are finished by the room: the library writes a response from
+/// its handler's thread through Stream::write and has no way to suspend it,
+/// so a client that does not read would hold that worker for the write
+/// timeout. The stream sends what the socket takes and keeps the rest in the
+/// connection's outbox (bounded per connection and in all); the room sends it
+/// as the socket drains (epoll EPOLLOUT). Beyond the bounds the worker waits
+/// as before, each send up to the write timeout.
 #include <atomic>
 #include <chrono>
 #include <condition_variable>
+#include <cstddef>
+#include <cstdint>
 #include <deque>
 #include <functional>
 #include <map>
@@ -33,13 +47,15 @@ namespace vt {
 struct ConnectionLimits {
   int workers{4};                ///< threads answering requests
   int stream_workers{4};         ///< extra threads only event streams may hold
-  int max_connections{4096};     ///< open connections in all (503 and closed beyond)
-  int max_per_address{512};      ///< open connections from one client address
-  int max_idle{1024};            ///< idle keep-alive connections kept; beyond, the connection closes after its response
+  int max_connections{4096};     ///< open connections in all (beyond: an idle one closes, else 503 and closed)
+  int max_per_address{512};      ///< open connections from one client address (likewise, its own idle ones)
+  int max_idle{1024};            ///< idle connections kept; beyond, the oldest of the address holding the most closes
   int request_timeout_ms{10'000};  ///< from a request's first byte to its last body byte
   int keep_alive_ms{3'000};        ///< idle time allowed between two requests
   int write_timeout_ms{5'000};     ///< one send blocked for longer closes the connection
   int max_requests_per_connection{10'000};
+  size_t max_outbox_per_connection{32u << 20};  ///< answer bytes one connection may leave to the room
+  size_t max_outbox_total{256u << 20};          ///< answer bytes all connections may leave to the room
 };
 
 /// Asks the connection loop to close after the response in progress (a
@@ -67,10 +83,24 @@ class ConnectionServer : public httplib::Server {
 
   void Park(std::unique_ptr<Connection> c);
   void Serve(std::unique_ptr<Connection> c);
+  void AfterResponse(std::unique_ptr<Connection> c);
+  void Refuse(std::unique_ptr<Connection> c, int status);
+  void Drain(std::unique_ptr<Connection> c);
   void Close(std::unique_ptr<Connection> c);
   void WaitingRoomLoop();
+  void OnReadable(std::unique_ptr<Connection> c);
+  void OnWritable(std::unique_ptr<Connection> c);
   void Dispatch(std::unique_ptr<Connection> c);
   void StopWaitingRoom();
+
+  // The idle connections by address, oldest first (room_mutex_ held).
+  void AddIdleLocked(Connection& c);
+  void RemoveIdleLocked(Connection& c);
+  std::unique_ptr<Connection> TakeLocked(int fd);
+  /// Takes the oldest idle connection of `address`, or with an empty address
+  /// of the address holding the most idle ones; null when none is idle.
+  std::unique_ptr<Connection> EvictIdleLocked(const std::string& address);
+  bool EvictIdle(const std::string& address);
 
   class Pool;
   ConnectionLimits limits_;
@@ -82,7 +112,10 @@ class ConnectionServer : public httplib::Server {
   int wake_fd_{-1};
   std::mutex room_mutex_;
   std::map<int, std::unique_ptr<Connection>> room_;  ///< parked connections by fd
+  std::map<std::string, std::map<uint64_t, int>> idle_by_address_;  ///< fds by the order they became idle
+  uint64_t idle_order_{0};
   std::atomic<int> idle_{0};
+  std::atomic<size_t> outbox_bytes_{0};  ///< answer bytes held for the room to send
   std::atomic<bool> room_stopping_{false};
   std::thread room_thread_;
   std::atomic<Pool*> pool_{nullptr};  ///< owned by the library (new_task_queue), lives until listen returns
