@@ -231,15 +231,19 @@ class ConnectionStream : public httplib::Stream {
 
 }  // namespace
 
-/// The library's task queue: a fixed set of threads and a FIFO. Its tasks are
-/// short (an accept handed to the waiting room, or one request answered).
+/// The library's task queue: a fixed set of threads and a FIFO of requests
+/// to answer. The library hands it each accepted socket, which is parked in
+/// the waiting room at once on the accepting thread (that never blocks), so
+/// that a newcomer does not queue behind the requests being answered.
 class ConnectionServer::Pool : public httplib::TaskQueue {
  public:
   Pool(ConnectionServer* owner, int threads) : owner_(owner) {
     for (int i = 0; i < threads; ++i) threads_.emplace_back([this] { Run(); });
   }
 
-  void enqueue(std::function<void()> fn) override {
+  void enqueue(std::function<void()> accepted) override { accepted(); }
+
+  void Submit(std::function<void()> fn) {
     {
       std::lock_guard<std::mutex> lock(mutex_);
       tasks_.push_back(std::move(fn));
@@ -389,7 +393,7 @@ void ConnectionServer::Dispatch(std::unique_ptr<Connection> c) {
   // std::function needs a copyable callable: the connection travels as a raw
   // pointer and is owned again at once by the task.
   Connection* raw = c.release();
-  pool->enqueue([this, raw] { Serve(std::unique_ptr<Connection>(raw)); });
+  pool->Submit([this, raw] { Serve(std::unique_ptr<Connection>(raw)); });
 }
 
 void ConnectionServer::Serve(std::unique_ptr<Connection> c) {

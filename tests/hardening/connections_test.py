@@ -42,6 +42,13 @@ def health_latencies(port, seconds):
     return out
 
 
+def server_recv_queues(port):
+    """The bytes waiting unread in each of the server's connected sockets (ss)."""
+    ss = subprocess.run(["ss", "-tnH", "state", "established", f"sport = :{port}"],
+                        capture_output=True, text=True, check=True)
+    return [int(line.split()[0]) for line in ss.stdout.splitlines() if line.strip()]
+
+
 class SlowAndIdleClients(harness.HardeningCase):
     def test_slowloris_does_not_take_the_workers(self):
         server = harness.Server("--access-log", "off", "--request-timeout", "4")
@@ -129,23 +136,27 @@ class Limits(harness.HardeningCase):
             self.assertErrorBody(r, 408)
             self.assertLess(time.monotonic() - t0, 2.5)
 
-            # Eight requests under way (none idle to make room): the ninth connection is 503.
-            held = [socket.create_connection(("127.0.0.1", server.port)) for _ in range(8)]
-            for s in held:
-                s.sendall(b"GET /api/health HTTP/1.1\r\n")
-            self.assertTrue(harness.wait_until(
-                lambda: harness.request(server.port, "GET", "/api/health").status == 503, 3))
-            r = harness.request(server.port, "GET", "/api/health")
-            self.assertErrorBody(r, 503)
-            for s in held:
-                s.close()
-            self.assertTrue(harness.wait_until(
-                lambda: harness.request(server.port, "GET", "/api/health").status == 200, 3))
-
             ss = subprocess.run(["ss", "-ltnH", f"sport = :{server.port}"], capture_output=True, text=True)
             if ss.returncode == 0 and ss.stdout.strip():
                 backlog = int(ss.stdout.split()[2])  # Send-Q of a listening socket is its backlog
                 self.assertGreater(backlog, 5)
+        finally:
+            server.close()
+
+    def test_per_address_cap_refuses_when_none_is_idle(self):
+        server = harness.Server("--access-log", "off", "--max-connections-per-address", "8")
+        try:
+            # Eight requests under way (none idle to make room): a ninth connection is 503.
+            held = [socket.create_connection(("127.0.0.1", server.port)) for _ in range(8)]
+            for s in held:
+                s.sendall(b"GET /api/health HTTP/1.1\r\n")
+            # The server has read them all (each of its sockets' Recv-Q is 0): they are under way.
+            self.assertTrue(harness.wait_until(lambda: server_recv_queues(server.port) == [0] * 8, 5))
+            self.assertErrorBody(harness.request(server.port, "GET", "/api/health"), 503)
+            for s in held:
+                s.close()
+            self.assertTrue(harness.wait_until(
+                lambda: harness.request(server.port, "GET", "/api/health").status == 200, 3))
         finally:
             server.close()
 
