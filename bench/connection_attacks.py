@@ -6,9 +6,11 @@
            (the idle cap of --max-connections 2048); health probed from 127.0.0.3
   slow     16 clients with a 2 KB receive buffer asking for a ~12 MB series
            (15 channels, under the heavy-download threshold) and reading nothing
+  slow3    the same with a 3 MB series (8,000 samples): what slow readers hold,
+           with little CPU spent making the 16 answers
 Health is asked on a fresh connection every 20 ms for SECONDS (default 6) and
 every probe waits at most 15 s; a probe without a 200 counts as failed.
-Usage: connection_attacks.py PATH/TO/vesseltune [headers|idle|slow]... [--seconds S]"""
+Usage: connection_attacks.py PATH/TO/vesseltune [headers|idle|slow|slow3]... [--seconds S]"""
 import os
 import sys
 import time
@@ -24,7 +26,7 @@ if "--seconds" in args:
     seconds = float(args[i + 1])
     del args[i:i + 2]
 harness.EXE = os.path.abspath(args[0])
-WHAT = args[1:] or ["headers", "idle", "slow"]
+WHAT = args[1:] or ["headers", "idle", "slow", "slow3"]
 
 
 def measure(name, server_args, attack, source="127.0.0.1", prepare=None):
@@ -52,6 +54,8 @@ ATTACKS = {
                             lambda port, _: attacks.silent_connections(port, 512), source="127.0.0.3"),
     "slow": lambda: measure("slow", [], lambda port, path: attacks.slow_readers(port, path, 16),
                             prepare=lambda port: attacks.make_long_run(port)[1]),
+    "slow3": lambda: measure("slow3", [], lambda port, path: attacks.slow_readers(port, path, 16),
+                             prepare=lambda port: attacks.make_long_run(port, samples=8_000)[1]),
 }
 
 for what in WHAT:

@@ -23,6 +23,9 @@ namespace {
 /// How long a refused connection's unread body is drained before the close, so
 /// that the client reads the refusal instead of a reset.
 constexpr auto kDrainTime = std::chrono::milliseconds(500);
+/// An answer past this many bytes is large: while one is being made, cheap
+/// requests may get threads of their own (see Pool).
+constexpr size_t kLargeAnswerBytes = 1u << 20;
 
 thread_local bool t_close_after_response = false;
 
@@ -110,15 +113,19 @@ bool FlushOutbox(ConnectionServer::Connection& c) {
   return true;
 }
 
-/// Frees the outbox bytes already sent (all of it once sent) from the bounds.
+/// Frees the outbox bytes already sent from the bounds: all of it once sent,
+/// else the sent part once it is half the buffer (moving the rest at every
+/// write would copy the outbox once per write).
 void DropSent(ConnectionServer::Connection& c, std::atomic<size_t>& outbox_bytes) {
-  outbox_bytes.fetch_sub(c.outbox_sent);
-  if (c.writing()) {
-    c.outbox.erase(0, c.outbox_sent);
-  } else {
+  if (!c.writing()) {
+    outbox_bytes.fetch_sub(c.outbox.size());
     std::string().swap(c.outbox);
+    c.outbox_sent = 0;
+  } else if (c.outbox_sent >= c.outbox.size() / 2) {
+    outbox_bytes.fetch_sub(c.outbox_sent);
+    c.outbox.erase(0, c.outbox_sent);
+    c.outbox_sent = 0;
   }
-  c.outbox_sent = 0;
 }
 
 /// The library's view of one request on a connection: buffered bytes first,
@@ -129,8 +136,17 @@ void DropSent(ConnectionServer::Connection& c, std::atomic<size_t>& outbox_bytes
 class ConnectionStream : public httplib::Stream {
  public:
   ConnectionStream(ConnectionServer::Connection& c, Clock::time_point deadline, const ConnectionLimits& limits,
-                   std::atomic<size_t>& outbox_bytes)
-      : c_(c), deadline_(deadline), limits_(limits), outbox_bytes_(outbox_bytes) {}
+                   std::atomic<size_t>& outbox_bytes, std::atomic<int>& large_answers,
+                   std::function<void()> large_answer_started)
+      : c_(c),
+        deadline_(deadline),
+        limits_(limits),
+        outbox_bytes_(outbox_bytes),
+        large_answers_(large_answers),
+        large_answer_started_(std::move(large_answer_started)) {}
+  ~ConnectionStream() override {
+    if (written_ > kLargeAnswerBytes) --large_answers_;
+  }
 
   bool failed() const { return failed_; }
 
@@ -163,6 +179,11 @@ class ConnectionStream : public httplib::Stream {
   }
 
   ssize_t write(const char* ptr, size_t size) override {
+    if (written_ <= kLargeAnswerBytes && written_ + size > kLargeAnswerBytes) {
+      ++large_answers_;
+      large_answer_started_();
+    }
+    written_ += size;
     if (!FlushOutbox(c_)) return Fail();
     size_t sent = 0;
     if (!c_.writing()) {
@@ -208,7 +229,7 @@ class ConnectionStream : public httplib::Stream {
   /// Leaves `size` bytes to the room when both bounds allow it.
   bool Defer(const char* ptr, size_t size) {
     DropSent(c_, outbox_bytes_);
-    if (c_.outbox.size() + size > limits_.max_outbox_per_connection) return false;
+    if (c_.outbox.size() - c_.outbox_sent + size > limits_.max_outbox_per_connection) return false;
     if (outbox_bytes_.fetch_add(size) + size > limits_.max_outbox_total) {
       outbox_bytes_.fetch_sub(size);
       return false;
@@ -226,6 +247,9 @@ class ConnectionStream : public httplib::Stream {
   Clock::time_point deadline_;
   const ConnectionLimits& limits_;
   std::atomic<size_t>& outbox_bytes_;
+  std::atomic<int>& large_answers_;
+  std::function<void()> large_answer_started_;
+  size_t written_{0};
   bool failed_{false};
 };
 
@@ -235,9 +259,15 @@ class ConnectionStream : public httplib::Stream {
 /// to answer. The library hands it each accepted socket, which is parked in
 /// the waiting room at once on the accepting thread (that never blocks), so
 /// that a newcomer does not queue behind the requests being answered.
+///
+/// Threads making a large answer (more than kLargeAnswerBytes) take seconds of
+/// CPU each and, for clients that do not read, run flat out into the outbox:
+/// while one is under way and no thread is free, a request gets a thread of
+/// its own (at most `extra` of them, kept), so cheap requests never queue
+/// behind large answers.
 class ConnectionServer::Pool : public httplib::TaskQueue {
  public:
-  Pool(ConnectionServer* owner, int threads) : owner_(owner) {
+  Pool(ConnectionServer* owner, int threads, int extra) : owner_(owner), max_threads_(threads + extra) {
     for (int i = 0; i < threads; ++i) threads_.emplace_back([this] { Run(); });
   }
 
@@ -247,8 +277,15 @@ class ConnectionServer::Pool : public httplib::TaskQueue {
     {
       std::lock_guard<std::mutex> lock(mutex_);
       tasks_.push_back(std::move(fn));
+      AddThreadIfStarvedLocked();
     }
     ready_.notify_one();
+  }
+
+  /// A thread's answer became large: a request waiting may need a thread.
+  void LargeAnswerStarted() {
+    std::lock_guard<std::mutex> lock(mutex_);
+    AddThreadIfStarvedLocked();
   }
 
   void shutdown() override {
@@ -264,12 +301,21 @@ class ConnectionServer::Pool : public httplib::TaskQueue {
   }
 
  private:
+  void AddThreadIfStarvedLocked() {
+    if (!tasks_.empty() && free_ == 0 && owner_->large_answers_.load() > 0 && !stopping_ &&
+        static_cast<int>(threads_.size()) < max_threads_) {
+      threads_.emplace_back([this] { Run(); });
+    }
+  }
+
   void Run() {
     for (;;) {
       std::function<void()> task;
       {
         std::unique_lock<std::mutex> lock(mutex_);
+        ++free_;
         ready_.wait(lock, [this] { return stopping_ || !tasks_.empty(); });
+        --free_;
         if (tasks_.empty()) return;
         task = std::move(tasks_.front());
         tasks_.pop_front();
@@ -279,10 +325,12 @@ class ConnectionServer::Pool : public httplib::TaskQueue {
   }
 
   ConnectionServer* owner_;
+  const int max_threads_;
   std::mutex mutex_;
   std::condition_variable ready_;
   std::deque<std::function<void()>> tasks_;
   std::vector<std::thread> threads_;
+  int free_{0};  ///< threads waiting for a task
   bool stopping_{false};
 };
 
@@ -294,7 +342,7 @@ ConnectionServer::ConnectionServer(ConnectionLimits limits) : limits_(limits) {
   ev.data.fd = wake_fd_;
   ::epoll_ctl(epoll_fd_, EPOLL_CTL_ADD, wake_fd_, &ev);
   new_task_queue = [this] {
-    Pool* pool = new Pool(this, limits_.workers + limits_.stream_workers);
+    Pool* pool = new Pool(this, limits_.workers + limits_.stream_workers, limits_.workers);
     pool_ = pool;
     return pool;
   };
@@ -402,7 +450,9 @@ void ConnectionServer::Serve(std::unique_ptr<Connection> c) {
     c->deadline = Clock::now() + std::chrono::milliseconds(limits_.request_timeout_ms);
   }
   const bool last = c->served + 1 >= limits_.max_requests_per_connection || room_stopping_;
-  ConnectionStream stream(*c, c->deadline, limits_, outbox_bytes_);
+  ConnectionStream stream(*c, c->deadline, limits_, outbox_bytes_, large_answers_, [this] {
+    if (Pool* pool = pool_) pool->LargeAnswerStarted();
+  });
   bool connection_closed = false;
   t_close_after_response = false;
   const bool ok = process_request(stream, last, connection_closed, nullptr);

@@ -116,6 +116,7 @@ class ConnectionServer : public httplib::Server {
   uint64_t idle_order_{0};
   std::atomic<int> idle_{0};
   std::atomic<size_t> outbox_bytes_{0};  ///< answer bytes held for the room to send
+  std::atomic<int> large_answers_{0};    ///< answers past 1 MiB being made now
   std::atomic<bool> room_stopping_{false};
   std::thread room_thread_;
   std::atomic<Pool*> pool_{nullptr};  ///< owned by the library (new_task_queue), lives until listen returns
