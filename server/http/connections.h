@@ -25,7 +25,10 @@
 /// timeout. The stream sends what the socket takes and keeps the rest in the
 /// connection's outbox (bounded per connection and in all); the room sends it
 /// as the socket drains (epoll EPOLLOUT). Beyond the bounds the worker waits
-/// as before, each send up to the write timeout.
+/// as before, each send up to the write timeout. An answer the client does
+/// not read is then made at full speed: while answers past 1 MiB are being
+/// made, a request that finds no free thread gets one more (at most
+/// `workers` more), so cheap requests never wait for large answers.
 #include <atomic>
 #include <chrono>
 #include <condition_variable>
