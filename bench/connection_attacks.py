@@ -36,10 +36,13 @@ def measure(name, server_args, attack, source="127.0.0.1", prepare=None):
     try:
         prepared = prepare(server.port) if prepare else None
         probe = attacks.HealthProbe(server.port, source)
-        held = attack(server.port, prepared)
-        time.sleep(seconds)
-        probe.stop()
-        attacks.close_all(held)
+        held = []
+        try:
+            held = attack(server.port, prepared)
+            time.sleep(seconds)
+        finally:
+            probe.stop()  # before the server stops: a probe must not outlive it
+            attacks.close_all(held)
         lat = sorted(probe.latencies)
         p50 = harness.percentile(lat, 50) * 1e3 if lat else float("nan")
         print(f"{name:8s} health max {probe.max() * 1e3:8.1f} ms  p50 {p50:6.1f} ms  probes {len(lat):4d}  "

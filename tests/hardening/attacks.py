@@ -97,7 +97,7 @@ class HealthProbe:
                     status = harness.read_response(s, self.timeout).status
                 if status != 200:
                     self.failures.append(status)
-            except OSError as e:
+            except (OSError, ValueError) as e:  # no answer, or not HTTP
                 self.failures.append(repr(e))
             self.latencies.append(time.monotonic() - t0)
             self._stop.wait(0.02)
@@ -113,8 +113,11 @@ class HealthProbe:
 
 def probe_health(port, seconds, source="127.0.0.1"):
     probe = HealthProbe(port, source)
-    time.sleep(seconds)
-    return probe.stop()
+    try:
+        time.sleep(seconds)
+    finally:
+        probe.stop()
+    return probe
 
 
 def close_all(sockets):

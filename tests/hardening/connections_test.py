@@ -166,13 +166,16 @@ class Attacks(harness.HardeningCase):
         server = harness.Server("--access-log", "off", "--request-timeout", "10")
         try:
             probe = attacks.HealthProbe(server.port)
-            t0 = time.monotonic()
-            held = attacks.unfinished_header_blocks(server.port, 16)
-            answers = [harness.read_response(s, 5) for s in held]
-            answered_s = time.monotonic() - t0
-            time.sleep(0.5)  # health keeps being probed a little after the last answer
-            probe.stop()
-            attacks.close_all(held)
+            held = []
+            try:
+                t0 = time.monotonic()
+                held = attacks.unfinished_header_blocks(server.port, 16)
+                answers = [harness.read_response(s, 5) for s in held]
+                answered_s = time.monotonic() - t0
+                time.sleep(0.5)  # health keeps being probed a little after the last answer
+            finally:
+                probe.stop()  # before the server stops: a probe must not outlive it
+                attacks.close_all(held)
             print(f"16 unfinished header blocks: 431 after {answered_s:.3f} s, health max "
                   f"{probe.max() * 1e3:.1f} ms over {len(probe.latencies)}", file=sys.stderr)
             for r in answers:
