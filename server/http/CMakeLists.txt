@@ -7,6 +7,7 @@ add_library(vesseltune_http STATIC
   context.h
   errors.cpp errors.h
   framing.cpp framing.h
+  header_block.cpp header_block.h
   http_lib.h
   metrics.cpp metrics.h
   openapi_embed.h
