@@ -129,7 +129,7 @@ class Database {
   /// this process as the job's owner for start-up recovery). With a non-empty
   /// only_from the change happens only if the current status is one of them
   /// (compare-and-set for cancel/resume). false when the job does not exist or
-  /// the condition did not hold.
+  /// the condition did not hold. Works on a full disk (db/disk_reserve.h).
   bool SetJobStatus(int64_t job_id, JobStatus status, std::span<const JobStatus> only_from = {},
                     const std::string& error = "");
   void SetJobResult(int64_t job_id, const std::string& result_json);
@@ -159,6 +159,8 @@ class Database {
 
  private:
   int64_t InsertRunLocked(const NewRun& run);
+  bool SetJobStatusOnce(int64_t job_id, JobStatus status, std::span<const JobStatus> only_from,
+                        const std::string& error);
   std::string path_;
   Connection conn_;
 };

@@ -1,6 +1,7 @@
 #include "disk_reserve.h"
 
 #include <fcntl.h>
+#include <sqlite3.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
@@ -31,5 +32,7 @@ void EnsureDiskReserve(const std::string& db_path) {
 bool ReleaseDiskReserve(const std::string& db_path) {
   return IsFile(db_path) && ::unlink((db_path + "-reserve").c_str()) == 0;
 }
+
+bool IsDiskFull(int sqlite_code) { return (sqlite_code & 0xff) == SQLITE_FULL; }
 
 }  // namespace db

@@ -4,6 +4,7 @@
 
 #include "cursor.h"
 #include "database.h"
+#include "disk_reserve.h"
 #include "job_owner.h"
 
 namespace db {
@@ -129,6 +130,20 @@ Page<JobRow> Database::ListJobs(const JobQuery& query) {
 
 bool Database::SetJobStatus(int64_t job_id, JobStatus status, std::span<const JobStatus> only_from,
                             const std::string& error) {
+  try {
+    return SetJobStatusOnce(job_id, status, only_from, error);
+  } catch (const Error& e) {
+    // A full disk: a job stopped by it must still be able to say so (and
+    // become resumable), as a delete must be able to free space.
+    if (!IsDiskFull(e.code()) || !ReleaseDiskReserve(path_)) throw;
+  }
+  const bool set = SetJobStatusOnce(job_id, status, only_from, error);
+  EnsureDiskReserve(path_);
+  return set;
+}
+
+bool Database::SetJobStatusOnce(int64_t job_id, JobStatus status, std::span<const JobStatus> only_from,
+                                const std::string& error) {
   Transaction tx(conn_);
   {
     auto q = conn_.Prepare("SELECT status FROM tuning_jobs WHERE id = ?");

@@ -51,7 +51,7 @@ paths:
         "400": {$ref: "#/components/responses/BadRequest"}
         "403": {$ref: "#/components/responses/Forbidden"}
         "503":
-          description: The database does not answer or its disk is read-only or full (status "degraded")
+          description: The database does not answer, is damaged, or its disk is read-only or full (status "degraded")
           content:
             application/json:
               schema: {$ref: "#/components/schemas/Health"}
@@ -786,7 +786,7 @@ components:
               enum: [malformed_json, bad_request, unauthorized, forbidden, not_found, method_not_allowed,
                      request_timeout, conflict, length_required, payload_too_large, uri_too_long,
                      unsupported_media_type, range_not_satisfiable, invalid_field, header_too_large,
-                     internal, not_implemented, unavailable]
+                     internal, database_corrupt, not_implemented, unavailable]
             message: {type: string}
             field: {type: string, nullable: true, example: params.omega_11, description: "the field at fault as the client wrote it (dotted path; query parameter name for 400 bad_request), null when none"}
     Health:
@@ -797,7 +797,7 @@ components:
         status: {type: string, enum: [ok, degraded]}
         version: {type: string, description: git describe of the build}
         api_version: {type: string, description: "info.version of this document, as compiled into the server", example: "1.1.0"}
-        db: {type: string, enum: [ok, read-only, full, unavailable], description: "full: under 1 MiB left beside the file"}
+        db: {type: string, enum: [ok, read-only, full, unavailable, corrupt], description: "full: under 1 MiB left beside the file; corrupt: the file is damaged (restore a backup, docs/deploy.md)"}
         schema_version: {type: integer, description: the database's schema version (absent when it does not answer)}
         uptime_s: {type: number}
         stopping: {type: boolean}

@@ -17,6 +17,7 @@ add_library(vesseltune_cli STATIC
   scenarios.cpp
   serve.cpp
   server_url.cpp server_url.h
+  transport_error.cpp transport_error.h
   scenario_sample.cpp
   simulate.cpp
   tune_spec_flags.cpp tune_spec_flags.h

@@ -4,6 +4,7 @@
 #include <string_view>
 
 #include "db/errors.h"
+#include "db/integrity.h"
 #include "engine/config_error.h"
 #include "server/jobs/job_error.h"
 
@@ -37,6 +38,12 @@ Failure DescribeCurrentException() {
     return {e.code(), e.what(), e.field(), IsBadInput(e.code()) ? 2 : 1};
   } catch (const JobError& e) {
     return {CodeOf(e.kind()), e.what(), e.field(), 1};
+  } catch (const db::Error& e) {
+    if (db::IsCorruption(e.code())) {
+      return {ErrorCode::kDatabaseCorrupt,
+              std::string(e.what()) + ": the database file is damaged; restore a backup (docs/deploy.md)", "", 1};
+    }
+    return {ErrorCode::kInternal, e.what(), "", 1};
   } catch (const std::exception& e) {
     return {ErrorCode::kInternal, e.what(), "", 1};
   } catch (...) {

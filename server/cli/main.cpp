@@ -53,11 +53,12 @@ bool AsksForHelp(int argc, char** argv) {
 }
 
 /// vesseltune help [COMMAND] [--json]: the top usage, a command's help, or
-/// every command's table as JSON.
+/// every command's table as JSON; --help and -h there ask for the same.
 int RunHelp(int argc, char** argv, bool as_json) {
   std::string name;
   for (int i = 2; i < argc; ++i) {
-    if (std::string(argv[i]) == "--json") continue;
+    const std::string a = argv[i];
+    if (a == "--json" || a == "--help" || a == "-h") continue;  // `help --help` is the help itself
     if (!name.empty()) name += ' ';
     name += argv[i];
   }

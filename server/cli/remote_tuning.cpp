@@ -9,6 +9,7 @@
 #include "engine/config_error.h"
 #include "server/cli/failure.h"
 #include "server/cli/server_url.h"
+#include "server/cli/transport_error.h"
 #include "server/codec/error_json.h"
 #include "server/http/errors.h"
 #include "server/http/http_lib.h"
@@ -39,7 +40,7 @@ httplib::Headers AuthHeaders(const RemoteServer& server) {
 }
 
 [[noreturn]] void ThrowUnreachable(const RemoteServer& server, httplib::Error e) {
-  throw ApiError(ErrorCode::kUnavailable, "cannot reach the server at " + server.url + ": " + httplib::to_string(e),
+  throw ApiError(ErrorCode::kUnavailable, "cannot reach the server at " + server.url + ": " + TransportErrorReason(e),
                  "--server");
 }
 
@@ -227,7 +228,7 @@ RemoteTuningOutcome RunRemoteTuning(const RemoteServer& server, json spec, const
     });
     if (!stream && final_state.empty()) {
       throw ApiError(ErrorCode::kUnavailable, "lost the server at " + server.url + " while following job " + std::to_string(id) +
-                               " (" + httplib::to_string(stream.error()) + "); the job is interrupted there and can "
+                               " (" + TransportErrorReason(stream.error()) + "); the job is interrupted there and can "
                                "be resumed with POST /api/tunings/" + std::to_string(id) + "/resume",
                      "--server");
     }

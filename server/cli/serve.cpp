@@ -14,6 +14,7 @@
 #include "server/cli/args.h"
 #include "server/cli/common.h"
 #include "server/cli/server_url.h"
+#include "server/cli/transport_error.h"
 #include "db/database.h"
 #include "engine/config_error.h"
 #include "server/http/admission.h"
@@ -35,7 +36,8 @@ std::vector<OptionSpec> ServeOptions() {
       {"db", true, false, "SQLite database file (created if missing)",
        std::string("$VESSELTUNE_DB, else ") + db::kDefaultPath},
       {"web", true, false, "folder of the dashboard's static files", "none"},
-      {"threads", true, false, "threads answering requests", "twice the cores, at least 4"},
+      {"threads", true, false, "threads answering requests (event streams have threads of their own)",
+       "4 per core, at least 8: " + std::to_string(DefaultThreads()) + " on this machine"},
       {"token", true, false, "bearer token required for writes", "$VESSELTUNE_TOKEN; none: open"},
       {"body-limit", true, false, "largest request body in bytes", "1048576"},
       {"max-steps", true, false, "step budget T/h of one POST /api/runs simulation", "1000000"},
@@ -141,7 +143,7 @@ int RunHealth(const Args& args) {
   client.set_read_timeout(static_cast<time_t>(timeout));
   const auto res = client.Get(HealthPath(parsed));
   if (!res) {
-    std::cerr << "vesseltune health: " << url << " did not answer (" << httplib::to_string(res.error()) << ")\n";
+    std::cerr << "vesseltune health: " << url << " did not answer: " << TransportErrorReason(res.error()) << "\n";
     return 1;
   }
   const json body = json::parse(res->body, nullptr, false);

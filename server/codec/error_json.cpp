@@ -20,6 +20,7 @@ const char* ErrorCodeName(ErrorCode code) {
     case ErrorCode::kInvalidField: return "invalid_field";
     case ErrorCode::kHeaderTooLarge: return "header_too_large";
     case ErrorCode::kInternal: return "internal";
+    case ErrorCode::kDatabaseCorrupt: return "database_corrupt";
     case ErrorCode::kNotImplemented: return "not_implemented";
     case ErrorCode::kUnavailable: return "unavailable";
   }

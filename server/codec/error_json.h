@@ -29,6 +29,7 @@ enum class ErrorCode {
   kInvalidField,      ///< 422: valid JSON, invalid value (names the field)
   kHeaderTooLarge,    ///< 431: too many or too long header lines
   kInternal,          ///< 500: a bug, logged
+  kDatabaseCorrupt,   ///< 500: the database file is damaged (SQLITE_CORRUPT/NOTADB): restore a backup
   kNotImplemented,    ///< 501: the feature is not built in
   kUnavailable,       ///< 503: a limit (streams, queued jobs) is reached or the server is stopping
 };

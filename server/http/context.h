@@ -57,6 +57,9 @@ struct ApiContext {
   std::unique_ptr<StaticFiles> web;   ///< null without --web
   AccessLog access_log;
   std::atomic<bool> stopping{false};
+  /// Set for good once the file proved damaged (the start's quick_check, or
+  /// SQLITE_CORRUPT/NOTADB from any request): /api/health says "corrupt".
+  std::atomic<bool> db_corrupt{false};
   std::chrono::steady_clock::time_point started{std::chrono::steady_clock::now()};
 
   explicit ApiContext(ServerOptions o);

@@ -20,6 +20,7 @@ int HttpStatus(ErrorCode code) {
     case ErrorCode::kInvalidField: return 422;
     case ErrorCode::kHeaderTooLarge: return 431;
     case ErrorCode::kInternal: return 500;
+    case ErrorCode::kDatabaseCorrupt: return 500;
     case ErrorCode::kNotImplemented: return 501;
     case ErrorCode::kUnavailable: return 503;
   }

@@ -13,6 +13,11 @@ namespace vt {
 
 int HttpStatus(ErrorCode code);
 
+/// The message of every database_corrupt answer: what happened and the recovery.
+inline constexpr const char* kDatabaseCorruptMessage =
+    "the database file is damaged (SQLite reports it corrupt); retrying will not help: stop the server and restore "
+    "a backup with vesseltune db restore (docs/deploy.md), after vesseltune db check on the file";
+
 /// The error code the library's own status `status` is answered with.
 ErrorCode CodeForStatus(int status);
 

@@ -14,6 +14,7 @@
 #include <nlohmann/json.hpp>
 
 #include "db/errors.h"
+#include "db/integrity.h"
 #include "engine/config_error.h"
 #include "server/http/admission.h"
 #include "server/http/connections.h"
@@ -80,6 +81,12 @@ void Dispatch(ApiContext& ctx, const Route& route, const Request& req, Response&
     SendError(res, ErrorCode::kBadRequest, e.message(), e.field());
   } catch (const db::Error& e) {
     LogServerError(req, std::string("database: ") + e.what());
+    if (db::IsCorruption(e.code())) {
+      // Retrying cannot help a damaged file: say so, here and in /api/health.
+      ctx.db_corrupt = true;
+      SendError(res, ErrorCode::kDatabaseCorrupt, kDatabaseCorruptMessage);
+      return;
+    }
     SendError(res, ErrorCode::kUnavailable, "the database is busy or failed; retry later");
   } catch (const nlohmann::json::exception& e) {
     // A JSON value of the wrong type or out of range where a handler reads one.
@@ -152,15 +159,29 @@ ApiContext::ApiContext(ServerOptions o)
   if (!options.web_dir.empty()) web = std::make_unique<StaticFiles>(options.web_dir);
   // Opens this thread's connection: the migration runs and a bad file fails here, before binding.
   db::Database& database = db.Get();
-  database.RecoverInterruptedJobs();
-  // Jobs still queued were queued by a server that is gone (only the server
-  // queues): they become interrupted too, so they can be resumed or cancelled.
-  db::JobQuery queued;
-  queued.status = db::JobStatus::kQueued;
-  queued.limit = db::kMaxPageSize;
-  const db::JobStatus from[] = {db::JobStatus::kQueued};
-  for (const db::JobRow& job : database.ListJobs(queued).items) {
-    database.SetJobStatus(job.id, db::JobStatus::kInterrupted, from);
+  // A damaged file still serves what can be read, and says it is damaged
+  // (health, database_corrupt answers) instead of failing at random later.
+  const std::vector<std::string> problems = db::CheckIntegrity(database.connection(), false);
+  if (!problems.empty()) {
+    db_corrupt = true;
+    const nlohmann::json line = {{"level", "error"},
+                                 {"error", "the database is damaged (PRAGMA quick_check): " + problems.front()},
+                                 {"problems", problems.size()}};
+    std::cerr << line.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace) + "\n" << std::flush;
+  }
+  try {
+    database.RecoverInterruptedJobs();
+    // Jobs still queued were queued by a server that is gone (only the server
+    // queues): they become interrupted too, so they can be resumed or cancelled.
+    db::JobQuery queued;
+    queued.status = db::JobStatus::kQueued;
+    queued.limit = db::kMaxPageSize;
+    const db::JobStatus from[] = {db::JobStatus::kQueued};
+    for (const db::JobRow& job : database.ListJobs(queued).items) {
+      database.SetJobStatus(job.id, db::JobStatus::kInterrupted, from);
+    }
+  } catch (const db::Error& e) {
+    if (!db_corrupt || !db::IsCorruption(e.code())) throw;  // the jobs' pages are among the damaged ones
   }
   metrics.runs_stored = [this] { return static_cast<long>(db.Get().CountRuns()); };
   metrics.jobs_by_state = [this] {

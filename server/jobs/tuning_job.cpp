@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <vector>
 
+#include "db/disk_reserve.h"
+#include "db/errors.h"
 #include "db/series_codec.h"
 
 #include "engine/controller_registry.h"
@@ -164,6 +166,20 @@ TuningJobOutcome RunTuningJob(const db::Writer* store, const TuningJobRun& run) 
     return out;
   };
   const auto stopped = [&] { return IsSet(run.cancelled) ? db::JobStatus::kCancelled : db::JobStatus::kInterrupted; };
+  // Nothing is wrong with a job the full disk stopped: what it stored is kept
+  // and it is resumable once space is freed. Its status is written alone (not
+  // in a batch), so that the disk reserve can make room for it.
+  const auto disk_full = [&](const db::Error& e) {
+    const std::string reason = std::string("the disk is full (SQLITE_FULL: ") + e.what() +
+                               "); free space, then resume the job";
+    out.status = db::JobStatus::kInterrupted;
+    out.error = reason;
+    if (store) {
+      store->Write([&](db::Database& d) { d.SetJobStatus(run.id, db::JobStatus::kInterrupted, {}, reason); }, 0, true);
+    }
+    if (run.observer) run.observer->OnStatus(out.status, reason);
+    return out;
+  };
   if (IsSet(run.stop)) return finish(stopped());  // stopped before its turn came
 
   TuneControl control;
@@ -182,6 +198,9 @@ TuningJobOutcome RunTuningJob(const db::Writer* store, const TuningJobRun& run) 
     out.result = RunTuning(run.tuning, control);
   } catch (const EvaluatorLost& e) {
     return finish(db::JobStatus::kInterrupted, e.what());  // nothing wrong with the job: resumable
+  } catch (const db::Error& e) {
+    if (db::IsDiskFull(e.code())) return disk_full(e);
+    return finish(db::JobStatus::kFailed, e.what());
   } catch (const std::exception& e) {
     return finish(db::JobStatus::kFailed, e.what());
   }
@@ -191,7 +210,12 @@ TuningJobOutcome RunTuningJob(const db::Writer* store, const TuningJobRun& run) 
   out.result_json["best_runs"] = sink.best_runs();
   if (store) {
     const std::string result = out.result_json.dump();
-    store->Write([&](db::Database& d) { d.SetJobResult(run.id, result); }, result.size());
+    try {
+      store->Write([&](db::Database& d) { d.SetJobResult(run.id, result); }, result.size());
+    } catch (const db::Error& e) {
+      if (!db::IsDiskFull(e.code())) throw;
+      return disk_full(e);
+    }
   }
   if (out.result.status == TuningStatus::kDone) return finish(db::JobStatus::kDone);
   return finish(stopped());

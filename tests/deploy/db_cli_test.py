@@ -53,7 +53,10 @@ class DbCli(unittest.TestCase):
             self.assertEqual(p.returncode, 2)
             self.assertIn("--db", p.stderr)
             p = vt("db", "backup", "--db", os.path.join(d, "missing.db"), "--out", os.path.join(d, "o.db"))
-            self.assertEqual(p.returncode, 1)
+            self.assertEqual(p.returncode, 2)
+            self.assertIn("--db", p.stderr)
+            self.assertIn("missing.db", p.stderr)
+            self.assertFalse(os.path.exists(os.path.join(d, "missing.db")))
             self.assertFalse(os.path.exists(os.path.join(d, "o.db")))
 
 

@@ -1,7 +1,9 @@
 #!/usr/bin/env python3
 """A full disk (a small tmpfs mounted for the test; skipped when mounting is not
-allowed): writes get 503, /api/health says the disk is full, and DELETE still
-frees a run. Usage: disk_test.py PATH/TO/vesseltune"""
+allowed): writes get 503, /api/health says the disk is full, DELETE still
+frees a run, and a tuning job running when the disk fills ends `interrupted`
+with the reason and resumes once space is back.
+Usage: disk_test.py PATH/TO/vesseltune"""
 import os
 import subprocess
 import sys
@@ -26,6 +28,49 @@ class FullDisk(harness.HardeningCase):
     def tearDown(self):
         subprocess.run(["umount", "-l", self.mnt])
         os.rmdir(self.mnt)
+
+    def fill(self):
+        """Takes whatever space is left on the mount (the file `filler`)."""
+        with open(os.path.join(self.mnt, "filler"), "ab") as f:
+            try:
+                while True:
+                    f.write(b"\0" * 65536)
+                    f.flush()
+            except OSError:
+                pass
+
+    def test_a_job_running_when_the_disk_fills_is_interrupted_and_resumes(self):
+        server = harness.Server("--access-log", "off", db=os.path.join(self.mnt, "full.db"))
+        try:
+            spec = {"controller": "pid", "scenarios": [{"base": "calm", "T": 200}], "max_evals": 100000,
+                    "algorithm": "LN_NELDERMEAD"}
+            r = harness.request(server.port, "POST", "/api/tunings", body=spec)
+            self.assertEqual(r.status, 202, r.body)
+            job = r.json()["id"]
+
+            def state():
+                return harness.request(server.port, "GET", f"/api/tunings/{job}").json()
+
+            self.assertTrue(harness.wait_until(lambda: state()["evaluations"] >= 3, 120), state())
+            self.fill()
+            self.assertTrue(harness.wait_until(lambda: state()["status"] != "running", 120), state())
+            stopped = state()
+            self.assertEqual(stopped["status"], "interrupted", stopped)
+            self.assertIn("disk is full", stopped["error"])
+            self.assertIn("SQLITE_FULL", stopped["error"])
+            self.assertNotIn(self.mnt, stopped["error"])
+            kept = stopped["evaluations"]
+            self.assertGreaterEqual(kept, 3)
+            # Space comes back: the same job resumes from what it stored and goes on.
+            os.remove(os.path.join(self.mnt, "filler"))
+            r = harness.request(server.port, "POST", f"/api/tunings/{job}/resume")
+            self.assertLess(r.status, 300, r.body)
+            self.assertTrue(harness.wait_until(lambda: state()["evaluations"] > kept + 3, 120), state())
+            self.assertEqual(state()["status"], "running")
+            harness.request(server.port, "POST", f"/api/tunings/{job}/cancel")
+            self.assertTrue(harness.wait_until(lambda: state()["status"] == "cancelled", 60), state())
+        finally:
+            server.close()
 
     def test_delete_works_and_health_tells_on_a_full_disk(self):
         server = harness.Server("--access-log", "off", db=os.path.join(self.mnt, "full.db"))

@@ -21,7 +21,9 @@ ERROR_CODES = {
     400: {"malformed_json", "bad_request"}, 401: {"unauthorized"}, 403: {"forbidden"}, 404: {"not_found"},
     405: {"method_not_allowed"}, 408: {"request_timeout"}, 409: {"conflict"}, 411: {"length_required"},
     413: {"payload_too_large"}, 414: {"uri_too_long"}, 415: {"unsupported_media_type"},
-    416: {"range_not_satisfiable"}, 422: {"invalid_field"}, 431: {"header_too_large"}, 503: {"unavailable"},
+    416: {"range_not_satisfiable"}, 422: {"invalid_field"}, 431: {"header_too_large"},
+    # The one 500 a test may expect: a damaged database file (never bad input).
+    500: {"database_corrupt"}, 503: {"unavailable"},
 }
 
 
@@ -163,7 +165,7 @@ class HardeningCase(unittest.TestCase):
         if status is not None:
             self.assertEqual(r.status, status, r.body[:300])
         self.assertGreaterEqual(r.status, 400)
-        if status != 503:  # a limit reached is the one 5xx a test may expect
+        if status not in (500, 503):  # a limit reached or a damaged file: the 5xx a test may ask for
             self.assertLess(r.status, 500, r.body[:300])
         self.assertTrue(r.headers.get("content-type", "").startswith("application/json"), r.headers)
         body = json.loads(r.body.decode("utf-8"))  # strict: invalid UTF-8 raises

@@ -18,3 +18,6 @@ add_test(NAME web.scenarios
          COMMAND ${NODE_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/scenarios.test.mjs
                  $<TARGET_FILE:vesseltune> ${CMAKE_SOURCE_DIR}/web ${CMAKE_CURRENT_BINARY_DIR})
 set_tests_properties(web.scenarios PROPERTIES TIMEOUT 900 LABELS browser)
+
+# The dashboard's CSV export on its own (no browser): formula injection is neutralised.
+add_test(NAME web.csv_export COMMAND ${NODE_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/csv.test.mjs ${CMAKE_SOURCE_DIR}/web)

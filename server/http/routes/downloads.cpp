@@ -9,6 +9,7 @@
 
 #include "db/decimate.h"
 #include "db/series_stream.h"
+#include "server/codec/csv_export.h"
 #include "server/http/errors.h"
 #include "server/http/request.h"
 
@@ -94,7 +95,7 @@ void StreamRunCsv(ApiContext& ctx, int64_t run_id, Response& res) {
   auto header = std::make_shared<bool>(true);
   d->next = [&s, columns, row, header](std::string& out) {
     if (*header) {
-      for (size_t c = 0; c < s.names().size(); ++c) out += (c ? "," : "") + s.names()[c];
+      for (size_t c = 0; c < s.names().size(); ++c) out += (c ? "," : "") + CsvTextCell(s.names()[c]);
       out += '\n';
       *header = false;
     }

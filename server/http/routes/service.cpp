@@ -34,13 +34,16 @@ void HandleHealth(ApiContext& ctx, const Request&, Response& res) {
   // PRAGMA user_version proves the connection and the file answer; a full
   // quick_check would read the whole file on every container health probe.
   // "db" says what a client can act on, never the file's path: ok, read-only,
-  // full (under 1 MiB left beside it) or unavailable (the details are logged).
+  // full (under 1 MiB left beside it), unavailable (the details are logged) or
+  // corrupt (the start's quick_check or a request found the file damaged:
+  // restore a backup, docs/deploy.md).
   json body = {{"status", "ok"}, {"version", EngineVersion()}, {"api_version", ApiVersion()}, {"db", DatabaseDiskState(ctx.options.db_path)}};
   try {
     body["schema_version"] = ctx.db.Get().schema_version();
   } catch (const std::exception& e) {
     body["db"] = "unavailable";
   }
+  if (ctx.db_corrupt) body["db"] = "corrupt";
   if (body["db"] != "ok") body["status"] = "degraded";
   body["uptime_s"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - ctx.started).count();
   body["stopping"] = ctx.stopping.load();

@@ -115,6 +115,38 @@ class Help(unittest.TestCase):
             self.assertEqual(json.loads(p.stderr)["error"]["field"], "ACTION")
         self.assertEqual(run().returncode, 2)
 
+    def test_help_asked_of_help_is_help(self):
+        top = run("--help")
+        for args in (["help", "--help"], ["help", "-h"], ["help"]):
+            p = run(*args)
+            self.assertEqual(p.returncode, 0, (args, p.stderr))
+            self.assertEqual(p.stdout, top.stdout)
+        p = run("help", "serve", "--help")
+        self.assertEqual(p.returncode, 0, p.stderr)
+        self.assertEqual(p.stdout, run("serve", "--help").stdout)
+
+    def test_serve_help_says_how_many_threads_start(self):
+        text = run("serve", "--help").stdout
+        line = [ln for ln in text.splitlines() if ln.lstrip().startswith("--threads")]
+        self.assertEqual(len(line), 1, text)
+        m = re.search(r"(\d+) on this machine", line[0])
+        self.assertIsNotNone(m, line[0])
+        promised = int(m.group(1))
+        self.assertGreaterEqual(promised, 8)
+        with tempfile.TemporaryDirectory() as d:
+            proc = subprocess.Popen([EXE, "serve", "--port", "0", "--db", os.path.join(d, "t.db"), "--access-log",
+                                     "off"], stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+            try:
+                started = proc.stderr.readline()
+            finally:
+                proc.terminate()
+                proc.wait(timeout=30)
+                proc.stdout.close()
+                proc.stderr.close()
+        m = re.search(r", (\d+) threads", started)
+        self.assertIsNotNone(m, started)
+        self.assertEqual(int(m.group(1)), promised, started)
+
 
 class JsonErrors(unittest.TestCase):
     CASES = [
@@ -130,6 +162,11 @@ class JsonErrors(unittest.TestCase):
         (["frobnicate"], "invalid_field", "COMMAND", 2),
         (["tune", "--controller", "pid", "--scenario", "calm", "--server", "http://127.0.0.1:1"], "unavailable",
          "--server", 1),
+        # A typo in a file to read is bad input naming the option, as runs list does.
+        (["db", "backup", "--db", "{dir}/typo.db", "--out", "{dir}/b.db"], "invalid_field", "--db", 2),
+        (["db", "restore", "--from", "{dir}/typo.db", "--db", "{db}"], "invalid_field", "--from", 2),
+        (["db", "check", "--db", "{dir}/typo.db"], "invalid_field", "--db", 2),
+        (["runs", "list", "--db", "{dir}/typo.db"], "invalid_field", "--db", 2),
     ]
 
     def test_each_error_is_the_api_body_on_stderr(self):
@@ -138,7 +175,7 @@ class JsonErrors(unittest.TestCase):
             self.assertEqual(run("simulate", "--scenario", "calm", "--controller", "pid", "--T", "1",
                                  "--db", db).returncode, 0)
             for args, code, field, status in self.CASES:
-                args = [a.replace("{db}", db) for a in args]
+                args = [a.replace("{db}", db).replace("{dir}", d) for a in args]
                 with self.subTest(args=args):
                     p = run(*args, "--json")
                     self.assertEqual(p.returncode, status, p.stderr)
@@ -156,6 +193,17 @@ class JsonErrors(unittest.TestCase):
                     self.assertEqual(p.returncode, status)
                     self.assertEqual(len(p.stderr.splitlines()), 1, p.stderr)
                     self.assertIn("error: " + (field + ": " if field else ""), p.stderr)
+
+    def test_an_unreachable_server_is_explained_in_full(self):
+        p = run("tune", "--controller", "pid", "--scenario", "calm", "--server", "http://127.0.0.1:1", "--json")
+        message = json.loads(p.stderr)["error"]["message"]
+        self.assertTrue(message.startswith("cannot reach the server at http://127.0.0.1:1: "), message)
+        self.assertFalse(message.endswith(": Connection"), message)
+        self.assertIn("connection failed", message)
+        self.assertIn("is the server running", message)
+        p = run("health", "--url", "http://127.0.0.1:1")
+        self.assertEqual(p.returncode, 1)
+        self.assertIn("connection failed", p.stderr)
 
     def test_the_body_is_the_one_the_api_sends(self):
         with tempfile.TemporaryDirectory() as d:
