@@ -31,13 +31,16 @@ class FullDisk(harness.HardeningCase):
 
     def fill(self):
         """Takes whatever space is left on the mount (the file `filler`)."""
-        with open(os.path.join(self.mnt, "filler"), "ab") as f:
-            try:
-                while True:
-                    f.write(b"\0" * 65536)
-                    f.flush()
-            except OSError:
-                pass
+        fd = os.open(os.path.join(self.mnt, "filler"), os.O_WRONLY | os.O_CREAT | os.O_APPEND)
+        try:
+            for size in (65536, 4096, 512):
+                try:
+                    while True:
+                        os.write(fd, b"\0" * size)
+                except OSError:
+                    pass
+        finally:
+            os.close(fd)
 
     def test_a_job_running_when_the_disk_fills_is_interrupted_and_resumes(self):
         server = harness.Server("--access-log", "off", db=os.path.join(self.mnt, "full.db"))
