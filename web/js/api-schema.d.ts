@@ -468,7 +468,7 @@ export interface components {
         Error: {
             error: {
                 /** @enum {string} */
-                code: "malformed_json" | "bad_request" | "unauthorized" | "forbidden" | "not_found" | "method_not_allowed" | "request_timeout" | "conflict" | "length_required" | "payload_too_large" | "uri_too_long" | "unsupported_media_type" | "range_not_satisfiable" | "invalid_field" | "header_too_large" | "internal" | "not_implemented" | "unavailable";
+                code: "malformed_json" | "bad_request" | "unauthorized" | "forbidden" | "not_found" | "method_not_allowed" | "request_timeout" | "conflict" | "length_required" | "payload_too_large" | "uri_too_long" | "unsupported_media_type" | "range_not_satisfiable" | "invalid_field" | "header_too_large" | "internal" | "database_corrupt" | "not_implemented" | "unavailable";
                 message: string;
                 /**
                  * @description the field at fault as the client wrote it (dotted path; query parameter name for 400 bad_request), null when none
@@ -488,10 +488,10 @@ export interface components {
              */
             api_version: string;
             /**
-             * @description full: under 1 MiB left beside the file
+             * @description full: under 1 MiB left beside the file; corrupt: the file is damaged (restore a backup, docs/deploy.md)
              * @enum {string}
              */
-            db: "ok" | "read-only" | "full" | "unavailable";
+            db: "ok" | "read-only" | "full" | "unavailable" | "corrupt";
             /** @description the database's schema version (absent when it does not answer) */
             schema_version?: number;
             uptime_s: number;
@@ -1397,7 +1397,7 @@ export interface operations {
             };
             400: components["responses"]["BadRequest"];
             403: components["responses"]["Forbidden"];
-            /** @description The database does not answer or its disk is read-only or full (status "degraded") */
+            /** @description The database does not answer, is damaged, or its disk is read-only or full (status "degraded") */
             503: {
                 headers: {
                     [name: string]: unknown;
