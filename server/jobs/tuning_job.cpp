@@ -155,30 +155,24 @@ db::JobRow ClaimTuningJobForResume(const db::Writer& store, int64_t job_id) {
 
 TuningJobOutcome RunTuningJob(const db::Writer* store, const TuningJobRun& run) {
   TuningJobOutcome out;
-  const auto set_status = [&](db::JobStatus status, const std::string& error = "") {
-    if (store) store->Write([&](db::Database& d) { d.SetJobStatus(run.id, status, {}, error); });
+  // `alone`: written in a transaction of its own, not in a batch, so that on a
+  // full disk SetJobStatus can free the disk reserve to make room for it.
+  const auto set_status = [&](db::JobStatus status, const std::string& error = "", bool alone = false) {
+    if (store) store->Write([&](db::Database& d) { d.SetJobStatus(run.id, status, {}, error); }, 0, alone);
   };
-  const auto finish = [&](db::JobStatus status, const std::string& error = "") {
+  const auto finish = [&](db::JobStatus status, const std::string& error = "", bool alone = false) {
     out.status = status;
     out.error = error;
-    set_status(status, error);
+    set_status(status, error, alone);
     if (run.observer) run.observer->OnStatus(status, error);
     return out;
   };
   const auto stopped = [&] { return IsSet(run.cancelled) ? db::JobStatus::kCancelled : db::JobStatus::kInterrupted; };
   // Nothing is wrong with a job the full disk stopped: what it stored is kept
-  // and it is resumable once space is freed. Its status is written alone (not
-  // in a batch), so that the disk reserve can make room for it.
+  // and it is resumable once space is freed.
   const auto disk_full = [&](const db::Error& e) {
-    const std::string reason = std::string("the disk is full (SQLITE_FULL: ") + e.what() +
-                               "); free space, then resume the job";
-    out.status = db::JobStatus::kInterrupted;
-    out.error = reason;
-    if (store) {
-      store->Write([&](db::Database& d) { d.SetJobStatus(run.id, db::JobStatus::kInterrupted, {}, reason); }, 0, true);
-    }
-    if (run.observer) run.observer->OnStatus(out.status, reason);
-    return out;
+    return finish(db::JobStatus::kInterrupted,
+                  std::string("the disk is full (SQLITE_FULL: ") + e.what() + "); free space, then resume the job", true);
   };
   if (IsSet(run.stop)) return finish(stopped());  // stopped before its turn came
 
