@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <vector>
 
+#include "db/disk_reserve.h"
+#include "db/errors.h"
 #include "db/series_codec.h"
 
 #include "engine/controller_registry.h"
@@ -153,17 +155,25 @@ db::JobRow ClaimTuningJobForResume(const db::Writer& store, int64_t job_id) {
 
 TuningJobOutcome RunTuningJob(const db::Writer* store, const TuningJobRun& run) {
   TuningJobOutcome out;
-  const auto set_status = [&](db::JobStatus status, const std::string& error = "") {
-    if (store) store->Write([&](db::Database& d) { d.SetJobStatus(run.id, status, {}, error); });
+  // `alone`: written in a transaction of its own, not in a batch, so that on a
+  // full disk SetJobStatus can free the disk reserve to make room for it.
+  const auto set_status = [&](db::JobStatus status, const std::string& error = "", bool alone = false) {
+    if (store) store->Write([&](db::Database& d) { d.SetJobStatus(run.id, status, {}, error); }, 0, alone);
   };
-  const auto finish = [&](db::JobStatus status, const std::string& error = "") {
+  const auto finish = [&](db::JobStatus status, const std::string& error = "", bool alone = false) {
     out.status = status;
     out.error = error;
-    set_status(status, error);
+    set_status(status, error, alone);
     if (run.observer) run.observer->OnStatus(status, error);
     return out;
   };
   const auto stopped = [&] { return IsSet(run.cancelled) ? db::JobStatus::kCancelled : db::JobStatus::kInterrupted; };
+  // Nothing is wrong with a job the full disk stopped: what it stored is kept
+  // and it is resumable once space is freed.
+  const auto disk_full = [&](const db::Error& e) {
+    return finish(db::JobStatus::kInterrupted,
+                  std::string("the disk is full (SQLITE_FULL: ") + e.what() + "); free space, then resume the job", true);
+  };
   if (IsSet(run.stop)) return finish(stopped());  // stopped before its turn came
 
   TuneControl control;
@@ -182,6 +192,9 @@ TuningJobOutcome RunTuningJob(const db::Writer* store, const TuningJobRun& run) 
     out.result = RunTuning(run.tuning, control);
   } catch (const EvaluatorLost& e) {
     return finish(db::JobStatus::kInterrupted, e.what());  // nothing wrong with the job: resumable
+  } catch (const db::Error& e) {
+    if (db::IsDiskFull(e.code())) return disk_full(e);
+    return finish(db::JobStatus::kFailed, e.what());
   } catch (const std::exception& e) {
     return finish(db::JobStatus::kFailed, e.what());
   }
@@ -191,7 +204,12 @@ TuningJobOutcome RunTuningJob(const db::Writer* store, const TuningJobRun& run) 
   out.result_json["best_runs"] = sink.best_runs();
   if (store) {
     const std::string result = out.result_json.dump();
-    store->Write([&](db::Database& d) { d.SetJobResult(run.id, result); }, result.size());
+    try {
+      store->Write([&](db::Database& d) { d.SetJobResult(run.id, result); }, result.size());
+    } catch (const db::Error& e) {
+      if (!db::IsDiskFull(e.code())) throw;
+      return disk_full(e);
+    }
   }
   if (out.result.status == TuningStatus::kDone) return finish(db::JobStatus::kDone);
   return finish(stopped());
