@@ -42,6 +42,8 @@ std::string ServerMetrics::RenderPrometheus() const {
   // Gauges first, outside the lock: the callbacks query the database.
   const long stored = runs_stored ? runs_stored() : 0;
   const std::map<std::string, long> jobs = jobs_by_state ? jobs_by_state() : std::map<std::string, long>{};
+  const long downloads = downloads_in_progress ? downloads_in_progress() : 0;
+  const long streams = event_streams_open ? event_streams_open() : 0;
 
   std::ostringstream out;
   std::lock_guard<std::mutex> lock(mutex_);
@@ -65,6 +67,12 @@ std::string ServerMetrics::RenderPrometheus() const {
       << "vesseltune_runs_stored " << stored << "\n";
   out << "# HELP vesseltune_jobs Tuning jobs by state.\n# TYPE vesseltune_jobs gauge\n";
   for (const auto& [state, count] : jobs) out << "vesseltune_jobs{state=\"" << EscapeLabel(state) << "\"} " << count << "\n";
+  out << "# HELP vesseltune_downloads_in_progress Heavy downloads holding a slot of --max-downloads.\n"
+         "# TYPE vesseltune_downloads_in_progress gauge\n"
+      << "vesseltune_downloads_in_progress " << downloads << "\n"
+      << "# HELP vesseltune_event_streams_open Event streams holding a slot of their cap.\n"
+         "# TYPE vesseltune_event_streams_open gauge\n"
+      << "vesseltune_event_streams_open " << streams << "\n";
   out << "# HELP vesseltune_simulations_total Simulations run by the API (runs and comparisons).\n"
          "# TYPE vesseltune_simulations_total counter\n"
       << "vesseltune_simulations_total " << simulations_ << "\n"

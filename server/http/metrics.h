@@ -2,7 +2,8 @@
 /// The server's own counters for GET /metrics, in the Prometheus text format
 /// (version 0.0.4): requests by route and status, a latency histogram,
 /// simulation steps and their seconds, plus gauges read at scrape time (runs
-/// stored, jobs by state) through callbacks. Thread-safe; one mutex, held only
+/// stored, jobs by state, heavy downloads and event streams open) through
+/// callbacks. Thread-safe; one mutex, held only
 /// to bump a counter.
 #include <array>
 #include <cstdint>
@@ -28,6 +29,10 @@ class ServerMetrics {
   /// Gauges computed when /metrics is scraped.
   std::function<long()> runs_stored;
   std::function<std::map<std::string, long>()> jobs_by_state;
+  /// Heavy downloads and event streams holding a slot of their cap: a client
+  /// (or a test) sees here when a finished response has given its slot back.
+  std::function<long()> downloads_in_progress;
+  std::function<long()> event_streams_open;
 
   std::string RenderPrometheus() const;
 

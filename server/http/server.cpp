@@ -168,6 +168,8 @@ ApiContext::ApiContext(ServerOptions o)
     for (const auto& [state, n] : db.Get().CountJobsByStatus()) out[state] = static_cast<long>(n);
     return out;
   };
+  metrics.downloads_in_progress = [this] { return static_cast<long>(downloads.open()); };
+  metrics.event_streams_open = [this] { return static_cast<long>(streams.open()); };
 }
 
 ApiServer::ApiServer(ServerOptions options, RouteTable routes)

@@ -4,7 +4,8 @@ find_package(Python3 REQUIRED COMPONENTS Interpreter)
 foreach(suite errors bombs connections origin kill disk heavy_work)
   add_test(NAME hardening.${suite}
            COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/${suite}_test.py $<TARGET_FILE:vesseltune>)
-  set_tests_properties(hardening.${suite} PROPERTIES TIMEOUT 300)
+  # 77: every test of the suite skipped (harness.main), e.g. no tmpfs mount for the disk test.
+  set_tests_properties(hardening.${suite} PROPERTIES TIMEOUT 300 SKIP_RETURN_CODE 77)
   # Under AddressSanitizer, resident memory says nothing about the server (freed
   # blocks wait in a 256 MB quarantine, every allocation has shadow memory): the
   # memory bounds are asserted by the release build's run of the same tests.

@@ -8,7 +8,6 @@ import os
 import socket
 import sys
 import time
-import unittest
 import zlib
 
 sys.path.insert(0, os.path.dirname(__file__))
@@ -99,4 +98,4 @@ class TokenBeforeBody(harness.HardeningCase):
 
 
 if __name__ == "__main__":
-    unittest.main()
+    harness.main()

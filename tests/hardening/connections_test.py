@@ -10,7 +10,6 @@ import subprocess
 import sys
 import threading
 import time
-import unittest
 
 sys.path.insert(0, os.path.dirname(__file__))
 import harness  # noqa: E402
@@ -121,13 +120,11 @@ class Limits(harness.HardeningCase):
             self.assertLess(time.monotonic() - t0, 2.5)
 
             held = [socket.create_connection(("127.0.0.1", server.port)) for _ in range(8)]
-            time.sleep(0.2)
-            r = harness.request(server.port, "GET", "/api/health")
-            self.assertErrorBody(r, 503)
+            # Refused once the server has taken the 8 connections in (however slow it is).
+            self.assertErrorBody(harness.wait_for_status(server.port, "/api/health", 503), 503)
             for s in held:
                 s.close()
-            self.assertTrue(harness.wait_until(
-                lambda: harness.request(server.port, "GET", "/api/health").status == 200, 3))
+            self.assertEqual(harness.wait_for_status(server.port, "/api/health", 200).status, 200)
 
             ss = subprocess.run(["ss", "-ltnH", f"sport = :{server.port}"], capture_output=True, text=True)
             if ss.returncode == 0 and ss.stdout.strip():
@@ -138,4 +135,4 @@ class Limits(harness.HardeningCase):
 
 
 if __name__ == "__main__":
-    unittest.main()
+    harness.main()

@@ -8,7 +8,6 @@ import os
 import socket
 import sys
 import time
-import unittest
 
 sys.path.insert(0, os.path.dirname(__file__))
 import harness  # noqa: E402
@@ -127,7 +126,9 @@ class HostileRequests(harness.HardeningCase):
     def test_a_newline_in_the_path_does_not_forge_a_log_line(self):
         harness.request(self.server.port, "GET", b"/x%0A{\"forged\":1}%0D%0Ay")
         harness.request(self.server.port, "DELETE", b"/x%0A{\"forged\":2}")
-        time.sleep(0.2)
+        # Checked once the access log holds the second request's line.
+        self.assertTrue(harness.wait_until(lambda: '"method":"DELETE"' in self.server.stderr(), harness.STATE_TIMEOUT_S),
+                        self.server.stderr()[-2000:])
         for line in self.server.stderr().splitlines():
             if line.startswith("{"):
                 entry = json.loads(line)
@@ -152,4 +153,4 @@ class TokenScheme(harness.HardeningCase):
 
 
 if __name__ == "__main__":
-    unittest.main()
+    harness.main()

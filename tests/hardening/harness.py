@@ -231,6 +231,36 @@ def wait_until(pred, timeout):
     return pred()
 
 
+def metric(port, name):
+    """The value of the unlabelled sample `name` in the server's GET /metrics."""
+    r = request(port, "GET", "/metrics")
+    assert r.status == 200, r.body[:300]
+    for line in r.body.decode().splitlines():
+        if line.startswith(name + " "):
+            return float(line.split()[1])
+    raise AssertionError(name + " not in /metrics")
+
+
+# How long a test waits for the server to reach a state it needs (a slot given
+# back, a job's status): generous, since a sanitizer build is many times slower.
+STATE_TIMEOUT_S = 120
+
+
+def wait_for_status(port, path, status, timeout=STATE_TIMEOUT_S):
+    """GETs `path` until the answer has `status` or `timeout` passed; returns the last answer."""
+    deadline = time.monotonic() + timeout
+    while True:
+        r = request(port, "GET", path)
+        if r.status == status or time.monotonic() > deadline:
+            return r
+        time.sleep(0.02)
+
+
+def wait_for_metric(port, name, value, timeout=STATE_TIMEOUT_S):
+    """Waits until the gauge `name` reads `value`; true if it did within `timeout`."""
+    return wait_until(lambda: metric(port, name) == value, timeout)
+
+
 class Download:
     """A response body counted as it arrives, not kept: its size, newlines,
     first and last bytes (for bodies of hundreds of MB)."""
@@ -298,3 +328,17 @@ def finish_download(s, f, status, headers):
 
 def download(port, path, headers=None):
     return finish_download(*start_download(port, path, headers))
+
+
+# The exit status ctest reads as "skipped" (SKIP_RETURN_CODE in CMakeLists.txt).
+SKIPPED_EXIT = 77
+
+
+def main():
+    """unittest.main for a suite: exits 1 on a failure, SKIPPED_EXIT when every
+    test of the run was skipped (so ctest shows the suite as skipped, not passed),
+    0 otherwise."""
+    result = unittest.main(exit=False).result
+    if not result.wasSuccessful():
+        sys.exit(1)
+    sys.exit(SKIPPED_EXIT if result.testsRun and len(result.skipped) == result.testsRun else 0)

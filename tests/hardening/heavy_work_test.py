@@ -10,18 +10,22 @@ import os
 import signal
 import sys
 import time
-import unittest
 
 sys.path.insert(0, os.path.dirname(__file__))
 import harness  # noqa: E402
+
+sys.path.insert(0, os.path.join(os.path.dirname(__file__), ".."))
+from scale import SCALE, scaled  # noqa: E402
 
 if len(sys.argv) > 1:
     harness.EXE = os.path.abspath(sys.argv.pop(1))
 
 STOP_S = 1.0
-# 200,000 steps: 65 MB stored, a 157 MB series answer and an 84 MB CSV.
-BIG_T = 2000
-SAMPLES = 200_001
+# 200,000 steps at full scale: 65 MB stored, a 157 MB series answer and an 84
+# MB CSV. At least 100,000 (VESSELTUNE_TEST_SCALE < 1): the series must stay a
+# heavy download (more than kHeavySeriesValues values) for the cap to apply.
+BIG_T = scaled(2000, least=1000)
+SAMPLES = BIG_T * 100 + 1
 
 
 class Downloads(harness.PeakMemoryCase):
@@ -37,6 +41,14 @@ class Downloads(harness.PeakMemoryCase):
     def tearDownClass(cls):
         cls.server.close()
 
+    def setUp(self):
+        # A download the previous case finished (or abandoned) gives its slot back
+        # once the server has closed its response, which a slow server does after
+        # the client has seen the last byte: wait for the server's own gauge.
+        self.assertTrue(harness.wait_for_metric(self.server.port, "vesseltune_downloads_in_progress", 0),
+                        "a download slot is still held")
+        super().setUp()
+
     def test_full_csv_and_series_stream_in_bounded_memory(self):
         csv = harness.download(self.server.port, f"/api/runs/{self.run_id}.csv")
         self.assertEqual(csv.status, 200)
@@ -47,7 +59,9 @@ class Downloads(harness.PeakMemoryCase):
         self.assertTrue(series.head.startswith(b'{"run_id":%d,"source_samples":%d,"decimated":false,'
                                                % (self.run_id, SAMPLES)), series.head)
         self.assertTrue(series.tail.endswith(b"]}]}"), series.tail)
-        self.assertGreater(series.size, 100 << 20)  # the whole series, far more than the bound
+        self.assertGreater(series.size, SAMPLES * 100)  # every channel of every sample
+        if SCALE == 1:
+            self.assertGreater(series.size, 100 << 20)  # the whole series, far more than the bound
         # Decimated to just under the sample count: every channel reduced on its own.
         part = harness.download(self.server.port, f"/api/runs/{self.run_id}/series?max_points={SAMPLES - 1000}")
         self.assertEqual(part.status, 200)
@@ -82,10 +96,13 @@ class Downloads(harness.PeakMemoryCase):
             for s, f, _, _ in held:
                 f.close()
                 s.close()
-        # The slots come back once the server sees the clients gone.
-        self.assertTrue(harness.wait_until(lambda: harness.request(
-            self.server.port, "GET", f"/api/runs/{self.run_id}/series?channels=t",
-            timeout=60).status == 200, 15))
+        # The slots come back once the server sees the clients gone, and a heavy
+        # download is served again.
+        self.assertTrue(harness.wait_for_metric(self.server.port, "vesseltune_downloads_in_progress", 0))
+        s, f, status, _ = harness.start_download(self.server.port, f"/api/runs/{self.run_id}.csv")
+        f.close()
+        s.close()
+        self.assertEqual(status, 200)
         self.assertPeakBounded()
 
 
@@ -114,8 +131,9 @@ class TuningBudget(harness.HardeningCase):
 
 
 class StopALongEvaluation(harness.HardeningCase):
-    # One evaluation is one 10 M-step simulation (~9 s on this machine when idle).
-    LONG = spec([{"base": "calm", "T": 100_000}], evals=2)
+    # One evaluation is one 10 M-step simulation (~9 s on this machine when idle);
+    # a tenth of it under a sanitizer build is still many seconds.
+    LONG = spec([{"base": "calm", "T": scaled(100_000, least=10_000)}], evals=2)
 
     def start_job(self, server):
         r = harness.request(server.port, "POST", "/api/tunings", body=self.LONG)
@@ -162,4 +180,4 @@ class StopALongEvaluation(harness.HardeningCase):
 
 
 if __name__ == "__main__":
-    unittest.main()
+    harness.main()

@@ -12,7 +12,6 @@ import sys
 import tempfile
 import threading
 import time
-import unittest
 
 sys.path.insert(0, os.path.dirname(__file__))
 import harness  # noqa: E402
@@ -112,4 +111,4 @@ class KillNine(harness.HardeningCase):
 
 
 if __name__ == "__main__":
-    unittest.main()
+    harness.main()

@@ -5,7 +5,6 @@ names of --allowed-hosts are served as Host, and with a token the CORS
 preflight is refused explicitly. Usage: origin_test.py PATH/TO/vesseltune"""
 import os
 import sys
-import unittest
 
 sys.path.insert(0, os.path.dirname(__file__))
 import harness  # noqa: E402
@@ -76,4 +75,4 @@ class WithToken(harness.HardeningCase):
 
 
 if __name__ == "__main__":
-    unittest.main()
+    harness.main()

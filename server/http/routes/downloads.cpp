@@ -2,10 +2,13 @@
 
 #include <algorithm>
 #include <charconv>
+#include <chrono>
 #include <cmath>
+#include <cstdlib>
 #include <functional>
 #include <iostream>
 #include <memory>
+#include <thread>
 
 #include "db/decimate.h"
 #include "db/series_stream.h"
@@ -52,6 +55,18 @@ struct Download {
   std::function<bool(std::string& out)> next;
 };
 
+/// VESSELTUNE_DEBUG_SLOT_RELEASE_DELAY_MS (a debugging aid, unset in use): a
+/// finished download keeps its slot this much longer, as on a server slowed by
+/// a sanitizer or a loaded machine, so tests can show that they wait for the
+/// vesseltune_downloads_in_progress gauge rather than for time to pass.
+std::chrono::milliseconds SlotReleaseDelay() {
+  static const std::chrono::milliseconds delay = [] {
+    const char* v = std::getenv("VESSELTUNE_DEBUG_SLOT_RELEASE_DELAY_MS");
+    return std::chrono::milliseconds(v ? std::clamp(std::atol(v), 0L, 10'000L) : 0L);
+  }();
+  return delay;
+}
+
 /// Streams `download` chunked; errors end the response (the connection closes
 /// and the client sees a truncated body), never the process.
 void Provide(Response& res, const char* content_type, std::shared_ptr<Download> download) {
@@ -74,6 +89,7 @@ void Provide(Response& res, const char* content_type, std::shared_ptr<Download> 
       [download](bool) {
         download->next = nullptr;
         download->series.reset();
+        if (download->slot && SlotReleaseDelay().count() > 0) std::this_thread::sleep_for(SlotReleaseDelay());
         download->slot.reset();
       });
 }
