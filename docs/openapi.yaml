@@ -66,7 +66,9 @@ paths:
         (histogram), vesseltune_runs_stored (gauge), vesseltune_jobs{state}
         (gauge), vesseltune_simulations_total, vesseltune_simulation_steps_total,
         vesseltune_simulation_seconds_total (counters of the API's simulations),
-        vesseltune_simulation_steps_per_second (gauge: steps over seconds so far).
+        vesseltune_simulation_steps_per_second (gauge: steps over seconds so far),
+        vesseltune_downloads_in_progress and vesseltune_event_streams_open (gauges:
+        slots of --max-downloads and --max-streams held).
         `promtool check metrics` passes on it.
       security: []
       responses:

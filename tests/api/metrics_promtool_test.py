@@ -16,7 +16,8 @@ from serve import Server
 
 FAMILIES = ["vesseltune_http_requests_total", "vesseltune_http_request_duration_seconds", "vesseltune_runs_stored",
             "vesseltune_jobs", "vesseltune_simulations_total", "vesseltune_simulation_steps_total",
-            "vesseltune_simulation_seconds_total", "vesseltune_simulation_steps_per_second"]
+            "vesseltune_simulation_seconds_total", "vesseltune_simulation_steps_per_second",
+            "vesseltune_downloads_in_progress", "vesseltune_event_streams_open"]
 
 
 def main():
@@ -28,10 +29,9 @@ def main():
         server.post("/api/compare", {"scenario": "calm", "controllers": ["pid", "tlc"], "overrides": {"T": 10}})
         job = server.post("/api/tunings", {"controller": "pid", "scenarios": [{"base": "paper-case1", "T": 10}],
                                            "max_evals": 3, "seed": 1})
-        for _ in range(300):
-            if json.loads(server.get(f"/api/tunings/{job['id']}"))["status"] == "done":
-                break
-            time.sleep(0.1)
+        deadline = time.monotonic() + 600  # bounded, generous for a sanitizer build
+        while json.loads(server.get(f"/api/tunings/{job['id']}"))["status"] != "done" and time.monotonic() < deadline:
+            time.sleep(0.05)
         try:
             server.get("/api/runs/999")
         except urllib.error.HTTPError:
