@@ -3,6 +3,7 @@ CLI tests that compare a command with the API or run it against a server."""
 import json
 import re
 import subprocess
+import time
 import urllib.error
 import urllib.request
 
@@ -24,6 +25,17 @@ class Server:
     def get(self, path):
         with urllib.request.urlopen(self.url + path, timeout=30) as r:
             return json.loads(r.read())
+
+    def wait_for(self, path, pred, timeout=600):
+        """GET `path` until pred(answer) holds; returns the last answer. The
+        deadline is generous (a sanitizer build is many times slower): the
+        caller asserts the state it needs on what comes back."""
+        deadline = time.monotonic() + timeout
+        while True:
+            answer = self.get(path)
+            if pred(answer) or time.monotonic() > deadline:
+                return answer
+            time.sleep(0.05)
 
     def post(self, path, body):
         req = urllib.request.Request(self.url + path, data=json.dumps(body).encode(), method="POST",

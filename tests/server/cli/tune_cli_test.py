@@ -167,9 +167,9 @@ class Tune(unittest.TestCase):
                                    "--max-evals", "100000", "--server", self.server.url, "--label", "to-cancel",
                                    "--json"],
                                   stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
-        deadline = time.time() + 60
+        deadline = time.monotonic() + 600  # bounded, generous for a sanitizer build
         job = None
-        while time.time() < deadline and job is None:
+        while time.monotonic() < deadline and job is None:
             items = self.server.get("/api/tunings?label=to-cancel")["items"]
             if items and items[0]["status"] == "running":
                 job = items[0]["id"]

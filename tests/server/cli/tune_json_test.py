@@ -16,16 +16,21 @@ import sqlite3
 import subprocess
 import sys
 import tempfile
-import time
 import unittest
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", ".."))
+from scale import scaled  # noqa: E402
 from serve_helper import Server  # noqa: E402
 
 EXE = os.path.abspath(sys.argv.pop(1) if len(sys.argv) > 1 else "build/server/vesseltune")
 
-SHORT = [{"base": "paper-case1", "T": 10}, {"base": "paper-case2", "T": 10}]
-ENSEMBLE = {"base": {"base": "paper-case2", "T": 10}, "samples": 6, "seed": 7, "aggregate": "cvar", "alpha": 0.5,
+# Horizons (s) and evaluation counts shrink with VESSELTUNE_TEST_SCALE (tests/scale.py).
+T_SHORT = scaled(10, least=2)
+SHORT = [{"base": "paper-case1", "T": T_SHORT}, {"base": "paper-case2", "T": T_SHORT}]
+# The resumed and interrupted jobs: paper-case1's 300 s horizon at full scale.
+T_LONG = scaled(300, least=20)
+ENSEMBLE = {"base": {"base": "paper-case2", "T": T_SHORT}, "samples": 6, "seed": 7, "aggregate": "cvar", "alpha": 0.5,
             "vary": {"vessel.m11": {"rel_uniform": 0.2}, "vessel.d22": {"rel_normal": 0.1},
                      "disturbance.phase": {"uniform": [0, 6.283185307179586]}}}
 
@@ -95,8 +100,10 @@ class TuneJson(unittest.TestCase):
 
     def test_pagmo_job_killed_and_resumed_finishes_on_the_uninterrupted_path(self):
         db = self.path("resume.db")
-        spec = self.write("pagmo.json", {"controller": "pid", "scenarios": ["paper-case1"], "algorithm": "pagmo:cmaes",
-                                         "seed": 11, "max_evals": 400, "threads": 2})
+        evals = scaled(400, least=40)
+        kill_at = evals * 3 // 20
+        spec = self.write("pagmo.json", {"controller": "pid", "scenarios": [{"base": "paper-case1", "T": T_LONG}],
+                                         "algorithm": "pagmo:cmaes", "seed": 11, "max_evals": evals, "threads": 2})
         whole = json.loads(run("tune", "--spec", spec, "--json").stdout)
         p = subprocess.Popen([EXE, "tune", "--spec", spec, "--db", db, "--json"], stdout=subprocess.PIPE,
                              stderr=subprocess.PIPE, text=True)
@@ -105,32 +112,34 @@ class TuneJson(unittest.TestCase):
             m = re.match(r"tune: job (\d+)", line)
             if m:
                 job = m.group(1)
-            m = re.match(r"tune: (\d+)/400 evaluations", line)
-            if m and int(m.group(1)) >= 60:
+            m = re.match(r"tune: (\d+)/%d evaluations" % evals, line)
+            if m and int(m.group(1)) >= kill_at:
                 done = int(m.group(1))
                 break
         p.send_signal(signal.SIGKILL)
         p.wait()
         p.stdout.close()
         p.stderr.close()
-        self.assertTrue(job is not None and 60 <= done < 400, (job, done))
+        self.assertTrue(job is not None and kill_at <= done < evals, (job, done))
         r = run("tune", "--resume", job, "--db", db, "--json")
         self.assertEqual(r.returncode, 0, r.stderr[-800:])
         resumed = json.loads(r.stdout)
-        self.assertEqual(resumed["evaluations"], 400)
+        self.assertEqual(resumed["evaluations"], evals)
         self.assertEqual(resumed["best"], whole["best"])
         with sqlite3.connect(db) as c:
             rows = [i for (i,) in c.execute("SELECT idx FROM evaluations WHERE job_id = ? ORDER BY idx", (int(job),))]
-        self.assertEqual(rows, list(range(400)), "every evaluation stored once, by index")
+        self.assertEqual(rows, list(range(evals)), "every evaluation stored once, by index")
 
     def test_pagmo_job_interrupted_with_sigint_is_resumable(self):
         db = self.path("sigint.db")
-        spec = self.write("sigint.json", {"controller": "pid", "scenarios": ["paper-case1"], "algorithm": "pagmo:pso",
-                                          "seed": 2, "max_evals": 300})
+        evals = scaled(300, least=30)
+        spec = self.write("sigint.json", {"controller": "pid", "scenarios": [{"base": "paper-case1", "T": T_LONG}],
+                                          "algorithm": "pagmo:pso", "seed": 2, "max_evals": evals})
         p = subprocess.Popen([EXE, "tune", "--spec", spec, "--db", db], stdout=subprocess.PIPE,
                              stderr=subprocess.PIPE, text=True)
         for line in p.stderr:
-            if re.match(r"tune: (\d+)/300 evaluations", line) and int(line.split()[1].split("/")[0]) >= 30:
+            m = re.match(r"tune: (\d+)/%d evaluations" % evals, line)
+            if m and int(m.group(1)) >= evals // 10:
                 break
         p.send_signal(signal.SIGINT)
         _, err = p.communicate(timeout=120)
@@ -139,14 +148,14 @@ class TuneJson(unittest.TestCase):
         self.assertEqual(shown["status"], "interrupted")
         r = run("tune", "--resume", "1", "--db", db, "--json")
         self.assertEqual(r.returncode, 0, r.stderr[-800:])
-        self.assertEqual(json.loads(r.stdout)["evaluations"], 300)
+        self.assertEqual(json.loads(r.stdout)["evaluations"], evals)
         whole = json.loads(run("tune", "--spec", spec, "--json").stdout)
         self.assertEqual(json.loads(r.stdout)["best"], whole["best"])
 
     # --- ensembles: reports and samples drawn alone ---------------------------------------------------
 
     def test_ensemble_reports_and_the_worst_sample_run_alone(self):
-        spec = {"controller": "tlc", "scenarios": [{"base": "calm", "T": 10}, {"ensemble": ENSEMBLE}],
+        spec = {"controller": "tlc", "scenarios": [{"base": "calm", "T": T_SHORT}, {"ensemble": ENSEMBLE}],
                 "algorithm": "pagmo:xnes", "seed": 4, "max_evals": 20, "threads": 2}
         out = self.tune_json(spec, "--save-params", self.path("best.json"))
         self.assertEqual(len(out["ensembles"]), 1)
@@ -200,11 +209,7 @@ class TuneJson(unittest.TestCase):
                     "max_evals": 10, "label": "robust"}
             status, job = server.post("/api/tunings", spec)
             self.assertEqual(status, 202, job)
-            for _ in range(600):
-                job = server.get("/api/tunings/%d" % job["id"])
-                if job["status"] in ("done", "failed"):
-                    break
-                time.sleep(0.1)
+            job = server.wait_for("/api/tunings/%d" % job["id"], lambda j: j["status"] in ("done", "failed"))
             self.assertEqual(job["status"], "done", job.get("error"))
             self.assertEqual(job["ensembles"], job["result"]["ensembles"])
             self.assertEqual(len(job["ensembles"]), 1)
@@ -236,22 +241,15 @@ class TuneJson(unittest.TestCase):
         server = Server(EXE, self.path("cancel.db"))
         try:
             spec = {"controller": "pid", "algorithm": "pagmo:sade", "max_evals": 5000, "threads": 2,
-                    "scenarios": [{"ensemble": {"base": {"base": "paper-case1", "T": 20}, "samples": 4,
+                    "scenarios": [{"ensemble": {"base": {"base": "paper-case1", "T": scaled(20, least=4)}, "samples": 4,
                                                 "vary": {"theta": {"rel_uniform": 0.3}}}}]}
             status, job = server.post("/api/tunings", spec)
             self.assertEqual(status, 202, job)
             url = "/api/tunings/%d" % job["id"]
-            for _ in range(600):
-                if server.get(url)["evaluations"] >= 20:
-                    break
-                time.sleep(0.1)
+            server.wait_for(url, lambda j: j["evaluations"] >= 20)
             status, answer = server.post(url + "/cancel", {})
             self.assertEqual(status, 202, answer)
-            for _ in range(600):
-                job = server.get(url)
-                if job["status"] not in ("queued", "running"):
-                    break
-                time.sleep(0.1)
+            job = server.wait_for(url, lambda j: j["status"] not in ("queued", "running"))
             self.assertEqual(job["status"], "cancelled")
             n = job["evaluations"]
             self.assertTrue(20 <= n < 5000, n)
