@@ -9,9 +9,18 @@ import subprocess
 import sys
 import tempfile
 
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."))
+from scale import scaled  # noqa: E402
+
 BIN = sys.argv[1]
 failures = []
 passed = []
+# paper-case1, its 300 s horizon shortened by VESSELTUNE_TEST_SCALE (tests/scale.py);
+# at least 100 s, where 40 evaluations still improve on the defaults (at 60 s they do not).
+SCRATCH = tempfile.TemporaryDirectory()
+PAPER1 = os.path.join(SCRATCH.name, "paper-case1.json")
+with open(PAPER1, "w") as f:
+    json.dump({"base": "paper-case1", "T": scaled(300, least=100)}, f)
 
 
 def check(cond, what, detail=""):
@@ -24,7 +33,7 @@ def run(*args):
 
 
 # 1. paper-case1, pid, 40 evaluations: improves on the defaults (as measured).
-r = run("--controller", "pid", "--scenario", "paper-case1", "--max-evals", "40", "--json")
+r = run("--controller", "pid", "--scenario", PAPER1, "--max-evals", "40", "--json")
 check(r.returncode == 0, "tune exits 0", r.stderr[-500:])
 out = json.loads(r.stdout)
 # The original keys, plus those the stored result (and so tune --server --json) has: stop_reason, best_runs,
@@ -41,7 +50,7 @@ check(out["best"]["objective"] < out["baseline"]["objective"], "best improves on
 check(re.search(r"tune: 40/40 evaluations, best", r.stderr) is not None, "progress on stderr")
 
 # 2. exit statuses a nightly job relies on.
-r = run("--controller", "pid", "--scenario", "paper-case1", "--max-evals", "5", "--fail-if-worse-than", "1e-9")
+r = run("--controller", "pid", "--scenario", PAPER1, "--max-evals", "5", "--fail-if-worse-than", "1e-9")
 check(r.returncode == 4 and "worse than" in r.stderr, "--fail-if-worse-than exits 4")
 r = run("--controller", "pid", "--scenario", "paper-case1", "--algorithm", "GD_MAGIC")
 check(r.returncode == 2 and "--algorithm" in r.stderr, "bad --algorithm exits 2 naming it")
@@ -54,7 +63,7 @@ with tempfile.TemporaryDirectory() as tmp:
 
     # 3. kill -9 in the middle, resume from the database.
     db = os.path.join(tmp, "t.db")
-    common = ["--controller", "pid", "--scenario", "paper-case1", "--algorithm", "GN_CRS2_LM", "--seed", "3",
+    common = ["--controller", "pid", "--scenario", PAPER1, "--algorithm", "GN_CRS2_LM", "--seed", "3",
               "--max-evals", "140"]
     whole = json.loads(run(*common, "--json").stdout)
     p = subprocess.Popen([BIN, "tune", *common, "--db", db, "--json"], stdout=subprocess.PIPE,
