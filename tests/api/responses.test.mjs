@@ -33,13 +33,15 @@ function record(method, path, status, res) {
 
 const write = (method, path, status, body, extra = {}) => call(method, path, status, { body, headers: { ...auth, ...extra } });
 
-async function waitForStatus(id, wanted) {
-  for (let i = 0; i < 600; i++) {
+// A bounded wait for a job's state, generous for a sanitizer build.
+async function waitForStatus(id, wanted, ms = 600000) {
+  const until = Date.now() + ms;
+  for (;;) {
     const job = (await call('GET', `/api/tunings/${id}`, 200)).json;
     if (wanted.includes(job.status)) return job;
-    await new Promise((r) => setTimeout(r, 100));
+    if (Date.now() > until) throw new Error(`job ${id} never reached ${wanted} within ${ms} ms`);
+    await new Promise((r) => setTimeout(r, 50));
   }
-  throw new Error(`job ${id} never reached ${wanted}`);
 }
 
 async function service() {

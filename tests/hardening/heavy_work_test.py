@@ -132,8 +132,8 @@ class TuningBudget(harness.HardeningCase):
 
 class StopALongEvaluation(harness.HardeningCase):
     # One evaluation is one 10 M-step simulation (~9 s on this machine when idle);
-    # a tenth of it under a sanitizer build is still many seconds.
-    LONG = spec([{"base": "calm", "T": scaled(100_000, least=10_000)}], evals=2)
+    # not scaled: it is cut in the middle, so its length costs no time.
+    LONG = spec([{"base": "calm", "T": 100_000}], evals=2)
 
     def start_job(self, server):
         r = harness.request(server.port, "POST", "/api/tunings", body=self.LONG)

@@ -378,9 +378,11 @@ TEST(Api, MetricsCountRequestsByRouteAndStoredRuns) {
   ASSERT_EQ(client->Get("/api/runs/1")->status, 200);
   ASSERT_EQ(client->Get("/api/runs/999")->status, 404);
   // The count is taken after the response is written, so it can trail the
-  // client by a moment: read until the last request shows (or 2 s pass).
+  // client by a moment: read until the last request shows (or a minute passes).
   std::string text, content_type;
-  for (int i = 0; i < 200 && text.find("status=\"404\"") == std::string::npos; ++i) {
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::minutes(1);
+  for (int i = 0; text.find("status=\"404\"") == std::string::npos && std::chrono::steady_clock::now() < deadline;
+       ++i) {
     if (i > 0) std::this_thread::sleep_for(std::chrono::milliseconds(10));
     auto r = client->Get("/metrics");
     ASSERT_TRUE(r);

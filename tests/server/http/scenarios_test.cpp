@@ -168,13 +168,15 @@ TEST(Scenarios, AModifiedScenarioIsStoredAndFilteredUnderItsOwnName) {
   EXPECT_EQ(Body(client->Get("/api/runs?scenario=calm"))["items"].size(), 1u);
 }
 
-/// Waits for a tuning job to finish by polling it.
+/// Waits for a tuning job to finish by polling it (a bounded wait, generous for
+/// a sanitizer build); {} when it did not.
 json WaitForJob(httplib::Client& client, const std::string& self) {
-  for (int i = 0; i < 600; ++i) {
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::minutes(10);
+  while (std::chrono::steady_clock::now() < deadline) {
     const json job = Body(client.Get(self.c_str()));
     const std::string status = job.value("status", "");
     if (status != "queued" && status != "running") return job;
-    std::this_thread::sleep_for(std::chrono::milliseconds(100));
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
   }
   return {};
 }

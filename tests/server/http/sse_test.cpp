@@ -3,7 +3,9 @@
 // job is a test job on the server's pool (the tuner's jobs use the same path).
 #include <gtest/gtest.h>
 
+#include <atomic>
 #include <chrono>
+#include <string>
 #include <thread>
 
 #include "db/database.h"
@@ -115,13 +117,20 @@ TEST(Sse, HeartbeatsKeepAQuietStreamAliveAndCancelEndsIt) {
   TestServer server(options);
   auto job = SubmitTestJob(server, 1000, std::chrono::milliseconds(300));
   std::string received;
+  // Cancelled once the stream has carried a heartbeat (a comment line), however
+  // long a slow build takes to get there.
+  std::atomic<bool> heartbeat{false};
   std::thread cancel([&] {
-    std::this_thread::sleep_for(std::chrono::milliseconds(1200));
+    const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(120);
+    while (!heartbeat && std::chrono::steady_clock::now() < deadline) {
+      std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    }
     auto r = server.Client()->Post(("/api/tunings/" + std::to_string(job->id()) + "/cancel").c_str(), "", "application/json");
     EXPECT_TRUE(r && r->status == 202);
   });
   auto r = server.Client()->Get(EventsPath(*job).c_str(), [&](const char* data, size_t n) {
     received.append(data, n);
+    if ((!received.empty() && received[0] == ':') || received.find("\n:") != std::string::npos) heartbeat = true;
     return true;
   });
   cancel.join();
@@ -158,14 +167,14 @@ TEST(Sse, StreamsBeyondTheCapAre503AndAStoredJobIsOneEvent) {
   const int64_t stored = database.CreateJob(StoredJob());
   ASSERT_TRUE(database.SetJobStatus(stored, db::JobStatus::kInterrupted));
   // The first stream's slot is given back when the server has closed it, which
-  // may come a moment after its client saw the end: until then this is a 503.
+  // may come a moment after its client saw the end: wait for the slot itself.
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(120);
+  while (server.context().streams.open() > 0 && std::chrono::steady_clock::now() < deadline) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
+  ASSERT_EQ(server.context().streams.open(), 0);
   const std::string path = "/api/tunings/" + std::to_string(stored) + "/events";
   auto r = server.Client()->Get(path.c_str());
-  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(5);
-  while (r && r->status == 503 && std::chrono::steady_clock::now() < deadline) {
-    std::this_thread::sleep_for(std::chrono::milliseconds(10));
-    r = server.Client()->Get(path.c_str());
-  }
   ASSERT_TRUE(r);
   ASSERT_EQ(r->status, 200) << r->body;
   const auto events = ParseSse(r->body);
