@@ -3,6 +3,4 @@ add_executable(tuning_tests ${TUNING_TEST_SOURCES})
 target_link_libraries(tuning_tests PRIVATE vesseltune::tuning vesseltune::server GTest::gtest_main)
 gtest_discover_tests(tuning_tests DISCOVERY_TIMEOUT 60)
 
-find_package(Python3 REQUIRED COMPONENTS Interpreter)
-add_test(NAME tuning.cli_tune
-         COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/cli_tune_test.py $<TARGET_FILE:vesseltune>)
+# `vesseltune tune` end to end: tests/server/cli, beside server/cli/tune.cpp.

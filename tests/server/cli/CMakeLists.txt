@@ -15,6 +15,10 @@ add_test(NAME cli.tune_db_stores_best_runs
          COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/tune_db_test.py $<TARGET_FILE:vesseltune>)
 add_test(NAME cli.conventions
          COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/conventions_test.py $<TARGET_FILE:vesseltune>)
+# The tune end-to-end tests (result shape, exit statuses, kill and resume); its
+# ctest name is older than this folder's tune tests.
+add_test(NAME tuning.cli_tune
+         COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/tune_end_to_end_test.py $<TARGET_FILE:vesseltune>)
 add_test(NAME cli.tune_progress_and_tunings
          COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/tune_cli_test.py $<TARGET_FILE:vesseltune>)
 set_tests_properties(cli.tune_progress_and_tunings PROPERTIES TIMEOUT 600)
