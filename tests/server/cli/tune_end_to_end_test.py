@@ -4,12 +4,13 @@ database and finishes its budget on the uninterrupted path."""
 import json
 import os
 import re
-import signal
 import subprocess
 import sys
 import tempfile
 
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", ".."))
+from kill_tune import kill_after  # noqa: E402
 from scale import scaled  # noqa: E402
 
 BIN = sys.argv[1]
@@ -66,20 +67,7 @@ with tempfile.TemporaryDirectory() as tmp:
     common = ["--controller", "pid", "--scenario", PAPER1, "--algorithm", "GN_CRS2_LM", "--seed", "3",
               "--max-evals", "140"]
     whole = json.loads(run(*common, "--json").stdout)
-    p = subprocess.Popen([BIN, "tune", *common, "--db", db, "--json"], stdout=subprocess.PIPE,
-                         stderr=subprocess.PIPE, text=True)
-    job, done = None, 0
-    for line in p.stderr:
-        m = re.match(r"tune: job (\d+)", line)
-        if m:
-            job = m.group(1)
-        m = re.match(r"tune: (\d+)/140 evaluations", line)
-        if m:
-            done = int(m.group(1))
-            if done >= 42:
-                break
-    p.send_signal(signal.SIGKILL)
-    p.wait()
+    job, done = kill_after(BIN, [*common, "--db", db, "--json"], 140, 42)
     check(job is not None and 42 <= done < 140, "killed job %s after %d evaluations" % (job, done))
     r = run("--resume", job, "--db", db, "--json")
     check(r.returncode == 0, "resume exits 0", r.stderr[-500:])

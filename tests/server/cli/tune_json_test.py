@@ -20,6 +20,7 @@ import unittest
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", ".."))
+from kill_tune import kill_after  # noqa: E402
 from scale import scaled  # noqa: E402
 from serve_helper import Server  # noqa: E402
 
@@ -105,21 +106,7 @@ class TuneJson(unittest.TestCase):
         spec = self.write("pagmo.json", {"controller": "pid", "scenarios": [{"base": "paper-case1", "T": T_LONG}],
                                          "algorithm": "pagmo:cmaes", "seed": 11, "max_evals": evals, "threads": 2})
         whole = json.loads(run("tune", "--spec", spec, "--json").stdout)
-        p = subprocess.Popen([EXE, "tune", "--spec", spec, "--db", db, "--json"], stdout=subprocess.PIPE,
-                             stderr=subprocess.PIPE, text=True)
-        job, done = None, 0
-        for line in p.stderr:
-            m = re.match(r"tune: job (\d+)", line)
-            if m:
-                job = m.group(1)
-            m = re.match(r"tune: (\d+)/%d evaluations" % evals, line)
-            if m and int(m.group(1)) >= kill_at:
-                done = int(m.group(1))
-                break
-        p.send_signal(signal.SIGKILL)
-        p.wait()
-        p.stdout.close()
-        p.stderr.close()
+        job, done = kill_after(EXE, ["--spec", spec, "--db", db, "--json"], evals, kill_at)
         self.assertTrue(job is not None and kill_at <= done < evals, (job, done))
         r = run("tune", "--resume", job, "--db", db, "--json")
         self.assertEqual(r.returncode, 0, r.stderr[-800:])
