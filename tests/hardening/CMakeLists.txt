@@ -4,7 +4,9 @@ find_package(Python3 REQUIRED COMPONENTS Interpreter)
 foreach(suite errors bombs connections origin kill disk heavy_work smuggling csv_injection corrupt)
   add_test(NAME hardening.${suite}
            COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/${suite}_test.py $<TARGET_FILE:vesseltune>)
-  set_tests_properties(hardening.${suite} PROPERTIES TIMEOUT 300 LABELS hardening)
+  # 77: every test of the suite skipped (harness.main), e.g. no tmpfs mount for
+  # the disk test or no nginx for the smuggling suite: ctest shows it skipped.
+  set_tests_properties(hardening.${suite} PROPERTIES TIMEOUT 300 LABELS hardening SKIP_RETURN_CODE 77)
   # Under AddressSanitizer, resident memory says nothing about the server (freed
   # blocks wait in a 256 MB quarantine, every allocation has shadow memory): the
   # memory bounds are asserted by the release build's run of the same tests.
@@ -12,10 +14,5 @@ foreach(suite errors bombs connections origin kill disk heavy_work smuggling csv
     set_tests_properties(hardening.${suite} PROPERTIES ENVIRONMENT VESSELTUNE_SANITIZED=1)
   endif()
 endforeach()
-# Without permission to mount a tmpfs the full-disk test exits 77: shown as skipped.
-set_tests_properties(hardening.disk PROPERTIES SKIP_RETURN_CODE 77)
 # The connection tests measure latency: alone, not beside the rest of the suite.
 set_tests_properties(hardening.connections PROPERTIES RUN_SERIAL TRUE)
-# The smuggling suite runs the proxy's nginx.conf in a real nginx: skipped
-# (exit 77) where nginx is not installed.
-set_tests_properties(hardening.smuggling PROPERTIES SKIP_RETURN_CODE 77)

@@ -8,7 +8,6 @@ import os
 import subprocess
 import sys
 import tempfile
-import unittest
 
 sys.path.insert(0, os.path.dirname(__file__))
 import harness  # noqa: E402
@@ -106,8 +105,4 @@ class FullDisk(harness.HardeningCase):
 
 
 if __name__ == "__main__":
-    result = unittest.main(exit=False).result
-    if not result.wasSuccessful():
-        sys.exit(1)
-    # 77 is this test's SKIP_RETURN_CODE: ctest shows a skip as skipped, not passed.
-    sys.exit(77 if result.skipped else 0)
+    harness.main()
