@@ -44,6 +44,8 @@ class RecordStager {
       slot_ = 0;
     }
   }
+  /// Writes from `first` on again (a chunk that was handed on is reused); nothing may be staged.
+  void Restart(double* first) { next_ = first; }
   /// Writes what is staged of a last, partial line.
   void Finish() {
     for (int c = 0; c < kChannelCount; ++c) {

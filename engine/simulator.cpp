@@ -5,8 +5,8 @@
 
 #include "config_error.h"
 #include "heading_rotation.h"
-#include "record_stager.h"
 #include "rk4.h"
+#include "step_recorder.h"
 
 namespace vt {
 
@@ -19,6 +19,47 @@ Vec3 Saturate(const Vec3& tau_o, const Vec3& tau_min, const Vec3& tau_max, std::
   }
   return tau;
 }
+
+namespace {
+
+const Vec3& AtStage(const StageDisturbance& b, Rk4Stage stage) {
+  switch (stage) {
+    case Rk4Stage::kStart: return b.start;
+    case Rk4Stage::kMid1:
+    case Rk4Stage::kMid2: return b.mid;
+    case Rk4Stage::kEnd: break;
+  }
+  return b.end;
+}
+
+/// The recorded quantities of step k (b_start: the disturbance at t_k).
+StepSample Sample(const Plant& plant, const Mat3& m_inv, bool has_current, const ControllerInput& in,
+                  const ControllerTelemetry& tel, const Vec3& tau_o, const Vec3& tau, const Vec3& b_start) {
+  StepSample s;
+  s.t = in.t;
+  s.eta = in.eta;
+  s.eta_d = in.ref.eta;
+  s.eta_d_filtered = tel.eta_d_filtered;
+  s.nu = in.nu;
+  s.nu_command = tel.nu_command;
+  s.tau_o = tau_o;
+  s.tau = tau;
+  // The true lumped disturbance the controller faces: M^-1 b, plus the current's effect when there is one.
+  if (has_current) {
+    s.disturbance = m_inv * b_start + CurrentAcceleration(plant, in.eta(2), in.nu);
+  } else {
+    s.disturbance = m_inv * b_start;
+  }
+  s.disturbance_estimate = tel.disturbance_estimate;
+  s.unmodeled = UnmodeledDynamics(plant, in.nu);
+  s.unmodeled_estimate = tel.unmodeled_estimate;
+  s.zeta = tel.zeta;
+  s.phi_hat = tel.phi_hat;
+  s.omega_hat = tel.omega_hat;
+  return s;
+}
+
+}  // namespace
 
 void ValidateSimOptions(const SimOptions& options) {
   if (options.record_every < 1 || options.record_every > 1'000'000) {
@@ -40,10 +81,7 @@ SimResult Simulate(const Scenario& scenario, Controller& controller, const SimOp
   const bool paper_plant = HasPaperPlant(plant);
 
   SimResult result;
-  const size_t every = static_cast<size_t>(options.record_every);
-  if (options.record) result.record.Allocate(static_cast<size_t>(n_steps) / every + 1);
-  double* const record_base = result.record.Mutable(kT).data();
-  const size_t record_stride = result.record.stride();
+  StepRecorder recorder(result.record, options.record, n_steps, options.record_every, options.sink);
 
   PlantState x;
   x << scenario.eta0, scenario.nu0;
@@ -61,8 +99,6 @@ SimResult Simulate(const Scenario& scenario, Controller& controller, const SimOp
   const ReferenceGenerator reference(scenario.reference);
   DisturbanceGenerator disturbance(scenario.disturbance, h, scenario.T);
   MetricsAccumulator acc(scenario.settle_time);
-  size_t recorded = 0;
-  RecordStager w(record_base, record_stride);
 
   for (long k = 0; k <= n_steps; ++k) {
     if (options.stop != nullptr && k % kStopCheckSteps == 0 && options.stop->load(std::memory_order_relaxed)) {
@@ -84,44 +120,20 @@ SimResult Simulate(const Scenario& scenario, Controller& controller, const SimOp
     const ControllerTelemetry& tel = controller.Telemetry();
     acc.AddSample(t, TrackingError(in.ref.eta, in.eta), TrackingError(tel.eta_d_filtered, in.eta));
 
-    if (options.record && static_cast<size_t>(k) % every == 0) {
-      w.Put(kT, t);
-      w.Put(kX, in.eta);
-      w.Put(kXd, in.ref.eta);
-      w.Put(kXf, tel.eta_d_filtered);
-      w.Put(kU, in.nu);
-      w.Put(kUc, tel.nu_command);
-      w.Put(kTauO1, tau_o);
-      w.Put(kTau1, tau);
-      // The true lumped disturbance the controller faces: M^-1 b, plus the current's effect when there is one.
-      if (has_current) {
-        w.Put(kD1, m_inv * b.start + CurrentAcceleration(plant, in.eta(2), in.nu));
-      } else {
-        w.Put(kD1, m_inv * b.start);
-      }
-      w.Put(kDhat1, tel.disturbance_estimate);
-      w.Put(kXi1, UnmodeledDynamics(plant, in.nu));
-      w.Put(kXihat1, tel.unmodeled_estimate);
-      w.Put(kZeta1, tel.zeta);
-      w.Put(kPhiHat, tel.phi_hat);
-      w.Put(kOmegaHat1, tel.omega_hat);
-      w.EndSample();
-      ++recorded;
-    }
+    if (recorder.Due(k)) recorder.Put(Sample(plant, m_inv, has_current, in, tel, tau_o, tau, b.start));
 
     controller.Advance(in, tau);
     if (k == n_steps) break;
     acc.AddInput(tau, saturated, h);
 
-    // Rk4Step asks for the stage times t, t + h/2, t + h computed exactly as here.
+    // The plant's inputs at each stage: tau held, b sampled at the stage's time.
     // One sincos of psi for the four stages: each stage's heading is psi plus a
     // small angle (h/2 r or h r), rotated to (heading_rotation.h).
-    const double t_mid = t + 0.5 * h;
     const double psi = x(2);
     const CosSin at_psi{std::cos(psi), std::sin(psi)};
-    x = Rk4Step(
-        [&](double ts, const PlantState& xs) {
-          const Vec3& bs = ts == t ? b.start : (ts == t_mid ? b.mid : b.end);
+    x = Rk4StepByStage(
+        [&](Rk4Stage stage, double, const PlantState& xs) {
+          const Vec3& bs = AtStage(b, stage);
           const CosSin cs = RotateHeading(at_psi, psi, xs(2));
           return paper_plant ? PaperPlantDerivatives(plant, xs, cs.c, cs.s, tau, bs)
                              : CalcDerivatives(plant, xs, cs.c, cs.s, tau, bs);
@@ -138,10 +150,7 @@ SimResult Simulate(const Scenario& scenario, Controller& controller, const SimOp
   }
 
   acc.Finish();
-  if (options.record) {
-    w.Finish();
-    result.record.Truncate(recorded);
-  }
+  recorder.Finish();
   result.final_state = x;
   result.metrics = acc.metrics();
   result.metrics.wall_ms =

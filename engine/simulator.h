@@ -8,13 +8,14 @@
 ///   5. controller.Advance(..., tau)           (states to k+1)
 ///   6. one RK4 step of the plant over [t_k, t_k + h] with tau held and
 ///      b(t) evaluated at the stage times
-/// Deterministic and allocation-free inside the loop (the record is sized first).
+/// Deterministic and allocation-free inside the loop (the record, or its chunk, is sized first).
 #include <atomic>
 
 #include "controller.h"
 #include "metrics.h"
 #include "plant.h"
 #include "record.h"
+#include "record_sink.h"
 #include "scenario.h"
 
 namespace vt {
@@ -26,6 +27,9 @@ struct SimOptions {
   /// Polled every kStopCheckSteps steps: once true the run ends early with
   /// SimResult::stopped set (a cancelled job must not wait for a long run).
   const std::atomic<bool>* stop{nullptr};
+  /// Non-null (with record): the record goes to the sink a chunk at a time and
+  /// SimResult::record stays empty, so the run holds one chunk, not its length.
+  RecordSink* sink{nullptr};
 };
 
 /// Steps between two polls of SimOptions::stop: a relaxed atomic load per

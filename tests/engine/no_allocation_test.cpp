@@ -55,6 +55,40 @@ long AllocationsInStepLoop(const std::string& controller, const std::string& sce
   return AllocationsInStepLoop(controller, FindScenario(scenario));
 }
 
+// A sink that keeps only a checksum: whatever it is given, nothing is allocated per chunk.
+class SummingSink : public RecordSink {
+ public:
+  void Write(const Record& chunk, size_t samples) override {
+    for (size_t i = 0; i < samples; ++i) sum += chunk[kX][i];
+    ++chunks;
+  }
+  double sum{0.0};
+  long chunks{0};
+};
+
+TEST(NoAllocation, RecordingThroughASinkAllocatesNothingPerStepOrChunk) {
+  Scenario s = FindScenario("paper-case2");
+  s.T = 3.0 * kRecordChunkSamples * s.h;
+  auto ctl = MakeController({"tlc", {}, {}});
+  SummingSink sink;
+  SimOptions options;
+  options.sink = &sink;
+  Simulate(s, *ctl, options);  // warm-up (the record pool keeps the chunk's block)
+  testing::ArmAllocationCounter(true);
+  const long before = testing::AllocationCount();
+  Simulate(s, *ctl, options);
+  const long short_run = testing::AllocationCount() - before;
+  Scenario longer = s;
+  longer.T = 2 * s.T;
+  const long before2 = testing::AllocationCount();
+  const long chunks_before = sink.chunks;
+  Simulate(longer, *ctl, options);
+  const long long_run = testing::AllocationCount() - before2;
+  testing::ArmAllocationCounter(false);
+  EXPECT_GE(sink.chunks - chunks_before, 6);
+  EXPECT_EQ(long_run - short_run, 0);
+}
+
 TEST(NoAllocation, PidStepLoopAllocatesNothing) { EXPECT_EQ(AllocationsInStepLoop("pid", "paper-case2"), 0); }
 
 TEST(NoAllocation, EveryControllerStepLoopAllocatesNothing) {
