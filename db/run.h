@@ -31,6 +31,8 @@ struct RunRow {
   int64_t channels{0};              ///< number of channels in the series
 };
 
+class SeriesSpool;
+
 /// A read-only view of series data to store: the caller keeps the arrays alive
 /// for the call (a vt::Record is stored without copying it).
 struct SeriesView {
@@ -79,6 +81,9 @@ struct NewRun {
   /// The series already encoded with EncodeSeries (so that a writer thread
   /// only writes); null: encoded by InsertRun.
   const EncodedSeries* encoded{nullptr};
+  /// The series encoded block by block as it was simulated (series_spool.h),
+  /// in place of `series`; its blobs are written from its spill file.
+  const SeriesSpool* spooled{nullptr};
 };
 
 /// One channel reduced for plotting, with its own time stamps because the

@@ -12,6 +12,7 @@
 #include "decimate.h"
 #include "run_text.h"
 #include "series_codec.h"
+#include "series_spool.h"
 
 namespace db {
 namespace {
@@ -216,6 +217,40 @@ std::optional<RunRow> ReadRunRow(Connection& c, int64_t id) {
   return row;
 }
 
+namespace {
+
+// Each channel's row with a zero blob of its size, then its bytes written
+// into it a block at a time (SQLite writes a zeroblob's pages as they are
+// filled: nothing of the size of the blob is held in memory).
+void InsertSpooledSeries(Connection& c, int64_t run_id, const SeriesSpool& spool) {
+  for (size_t ch = 0; ch < spool.names().size(); ++ch) {
+    int64_t rowid;
+    {
+      auto q = c.Prepare(
+          "INSERT INTO run_series (run_id, channel, name, samples, data, encoding) VALUES (?, ?, ?, ?, zeroblob(?), ?)");
+      q->Bind(1, run_id);
+      q->Bind(2, static_cast<int64_t>(ch));
+      q->Bind(3, spool.names()[ch]);
+      q->Bind(4, static_cast<int64_t>(spool.samples()));
+      q->Bind(5, static_cast<int64_t>(spool.blob_bytes(ch)));
+      q->Bind(6, static_cast<int64_t>(spool.encoding(ch)));
+      q->Run();
+      rowid = c.LastInsertId();
+    }
+    sqlite3_blob* blob = nullptr;
+    Check(c.handle(), sqlite3_blob_open(c.handle(), "main", "run_series", "data", rowid, 1, &blob), "write series");
+    try {
+      spool.WriteBlob(ch, blob);
+    } catch (...) {
+      sqlite3_blob_close(blob);
+      throw;
+    }
+    Check(c.handle(), sqlite3_blob_close(blob), "write series");
+  }
+}
+
+}  // namespace
+
 int64_t Database::InsertRun(const NewRun& run) {
   Transaction tx(conn_);
   const int64_t id = InsertRunLocked(run);
@@ -224,8 +259,12 @@ int64_t Database::InsertRun(const NewRun& run) {
 }
 
 int64_t Database::InsertRunLocked(const NewRun& run) {
-  ValidateSeries(run.series);
-  const int64_t samples = run.series.channels.empty() ? 0 : static_cast<int64_t>(run.series.channels[0].size());
+  if (run.spooled && !run.series.channels.empty()) throw FieldError("series", "both spooled and given");
+  ValidateSeries(run.spooled ? SeriesView{} : run.series);
+  const size_t channels = run.spooled ? run.spooled->names().size() : run.series.channels.size();
+  const int64_t samples = run.spooled ? static_cast<int64_t>(run.spooled->samples())
+                          : run.series.channels.empty() ? 0
+                                                        : static_cast<int64_t>(run.series.channels[0].size());
   // A diverged run's ITAE covers only the time before it diverged (0 when that
   // was the first step): it sorts last whatever its value.
   const bool diverged = run.status == "diverged";
@@ -252,7 +291,7 @@ int64_t Database::InsertRunLocked(const NewRun& run) {
     q->Bind(13, SortableItae(itae[0] + itae[1] + itae[2]));
     q->Bind(14, std::isfinite(run.wall_ms) ? run.wall_ms : 0.0);
     q->Bind(15, samples);
-    q->Bind(16, static_cast<int64_t>(run.series.channels.size()));
+    q->Bind(16, static_cast<int64_t>(channels));
     q->Run();
     id = conn_.LastInsertId();
   }
@@ -264,6 +303,10 @@ int64_t Database::InsertRunLocked(const NewRun& run) {
   }
   // From the row as stored (the sort keys as they were clamped), like a read would format it.
   StoreRunTexts(conn_, id);
+  if (run.spooled) {
+    InsertSpooledSeries(conn_, id, *run.spooled);
+    return id;
+  }
   std::vector<uint64_t> scratch;
   EncodedSeries encoded_here;
   const EncodedSeries* encoded = run.encoded;

@@ -139,39 +139,57 @@ std::vector<uint8_t> EncodeChannel(std::span<const double> values, SeriesEncodin
     for (size_t i = 0; i < values.size(); ++i) PutU64(&out[i * 8], std::bit_cast<uint64_t>(values[i]));
     return out;
   }
-  const size_t width = Width(encoding);
   const size_t n = values.size();
   const size_t blocks = (n + kBlockSamples - 1) / kBlockSamples;
+  std::vector<uint32_t> sizes(blocks);
   std::vector<uint8_t> out(kHeaderBytes + 4 * blocks);
-  std::memcpy(out.data(), "VTZ1", 4);
-  out[4] = static_cast<uint8_t>(width);
-  PutU64(&out[8], n);
-  PutU32(&out[16], kBlockSamples);
-  PutU32(&out[20], static_cast<uint32_t>(blocks));
+  out.reserve(out.size() + n * Width(encoding) / 2);  // about what a record's channels take (2x)
+  for (size_t b = 0; b < blocks; ++b) {
+    const size_t first = b * kBlockSamples, count = std::min<size_t>(kBlockSamples, n - first);
+    sizes[b] = static_cast<uint32_t>(AppendBlock(values.subspan(first, count), encoding, out));
+  }
+  const std::vector<uint8_t> header = ChannelHeader(n, encoding, sizes);
+  std::copy(header.begin(), header.end(), out.begin());
+  return out;
+}
+
+size_t AppendBlock(std::span<const double> values, SeriesEncoding encoding, std::vector<uint8_t>& out) {
+  const size_t width = Width(encoding);
   // Scratch of the thread, reused from call to call: the planes of one block
   // and zstd's output for it (the blob grows by what it wrote, nothing is
   // zero-filled first).
   thread_local std::vector<uint8_t> planes, packed;
   planes.resize(kBlockSamples * width);
   packed.resize(ZSTD_compressBound(planes.size()));
-  out.reserve(out.size() + n * width / 2);  // about what a record's channels take (2x)
-  for (size_t b = 0; b < blocks; ++b) {
-    const size_t first = b * kBlockSamples, count = std::min<size_t>(kBlockSamples, n - first);
-    ShuffleBlock(values.data() + first, count, width, planes.data());
-    const size_t written = ZSTD_compressCCtx(ThreadCCtx(), packed.data(), packed.size(), planes.data(),
-                                             count * width, kZstdLevel);
-    if (ZSTD_isError(written)) throw Error(SQLITE_ERROR, std::string("zstd: ") + ZSTD_getErrorName(written));
-    out.insert(out.end(), packed.begin(), packed.begin() + static_cast<ptrdiff_t>(written));
-    PutU32(&out[kHeaderBytes + 4 * b], static_cast<uint32_t>(written));
-  }
+  const size_t count = values.size();
+  if (count > kBlockSamples) throw Error(SQLITE_MISUSE, "a series block of more than kBlockSamples samples");
+  ShuffleBlock(values.data(), count, width, planes.data());
+  const size_t written =
+      ZSTD_compressCCtx(ThreadCCtx(), packed.data(), packed.size(), planes.data(), count * width, kZstdLevel);
+  if (ZSTD_isError(written)) throw Error(SQLITE_ERROR, std::string("zstd: ") + ZSTD_getErrorName(written));
+  out.insert(out.end(), packed.begin(), packed.begin() + static_cast<ptrdiff_t>(written));
+  return written;
+}
+
+std::vector<uint8_t> ChannelHeader(size_t samples, SeriesEncoding encoding, std::span<const uint32_t> block_sizes) {
+  std::vector<uint8_t> out(kHeaderBytes + 4 * block_sizes.size());
+  std::memcpy(out.data(), "VTZ1", 4);
+  out[4] = static_cast<uint8_t>(Width(encoding));
+  PutU64(&out[8], samples);
+  PutU32(&out[16], kBlockSamples);
+  PutU32(&out[20], static_cast<uint32_t>(block_sizes.size()));
+  for (size_t b = 0; b < block_sizes.size(); ++b) PutU32(&out[kHeaderBytes + 4 * b], block_sizes[b]);
   return out;
+}
+
+SeriesEncoding ChannelEncoding(std::string_view name, SeriesEncoding series) {
+  return series == SeriesEncoding::kZstdFloat32 && name == "t" ? SeriesEncoding::kZstdFloat64 : series;
 }
 
 EncodedSeries EncodeSeries(const SeriesView& series, SeriesEncoding encoding) {
   EncodedSeries out;
   for (size_t c = 0; c < series.channels.size(); ++c) {
-    const bool time = c < series.names.size() && series.names[c] == "t";
-    const SeriesEncoding e = encoding == SeriesEncoding::kZstdFloat32 && time ? SeriesEncoding::kZstdFloat64 : encoding;
+    const SeriesEncoding e = ChannelEncoding(c < series.names.size() ? series.names[c] : "", encoding);
     out.encodings.push_back(e);
     out.blobs.push_back(EncodeChannel(series.channels[c], e));
   }

@@ -23,6 +23,7 @@
 #include <cstdint>
 #include <span>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "run.h"
@@ -34,6 +35,17 @@ inline constexpr uint32_t kBlockSamples = 8192;
 
 /// The stored bytes of a channel (kRawFloat64 included, for tests and tools).
 std::vector<uint8_t> EncodeChannel(std::span<const double> values, SeriesEncoding encoding);
+
+/// The pieces of a compressed channel, for a series encoded block by block
+/// as it is produced (db/series_spool.h): one block of at most kBlockSamples
+/// values appended to `out` (returns its size), and the header with the block
+/// table. EncodeChannel is the header followed by every block.
+size_t AppendBlock(std::span<const double> values, SeriesEncoding encoding, std::vector<uint8_t>& out);
+std::vector<uint8_t> ChannelHeader(size_t samples, SeriesEncoding encoding, std::span<const uint32_t> block_sizes);
+
+/// The encoding channel `name` of a series stored as `series` gets: float32
+/// except "t", which stays lossless.
+SeriesEncoding ChannelEncoding(std::string_view name, SeriesEncoding series);
 
 /// Every channel of a series encoded as it will be stored: `encoding` for
 /// each, except that a kZstdFloat32 series keeps its "t" channel lossless (time
