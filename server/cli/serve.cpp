@@ -17,6 +17,7 @@
 #include "db/database.h"
 #include "engine/config_error.h"
 #include "server/http/admission.h"
+#include "server/http/memory_budget.h"
 #include "server/http/routes/routes.h"
 #include "server/http/server.h"
 #include "server/codec/json_io.h"
@@ -42,6 +43,9 @@ std::vector<OptionSpec> ServeOptions() {
       {"max-streams", true, false, "concurrent event streams, each on a thread of its own, 503 beyond", "8"},
       {"max-downloads", true, false,
        "CSV and large series downloads streaming at once, each on a request thread, 503 beyond", "4"},
+      {"max-memory", true, false,
+       "memory budget of simulations in progress, bytes or 512M/2G; a run or comparison beyond it is 503",
+       "half the cgroup's memory.max if set, else half the RAM"},
       {"job-workers", true, false, "tuning jobs run at once", "1"},
       {"keep-alive", true, false, "seconds an idle keep-alive connection stays open", "3"},
       {"request-timeout", true, false, "seconds for a request's headers and body to arrive, else 408", "10"},
@@ -69,6 +73,7 @@ ServerOptions ServerOptionsFromArgs(const Args& args) {
   o.max_steps = args.GetInteger("max-steps", o.max_steps);
   o.max_streams = static_cast<int>(args.GetInteger("max-streams", o.max_streams));
   o.max_downloads = static_cast<int>(args.GetInteger("max-downloads", o.max_downloads));
+  if (args.Has("max-memory")) o.max_memory = ParseByteSize(args.Get("max-memory"), "--max-memory");
   o.job_workers = static_cast<int>(args.GetInteger("job-workers", o.job_workers));
   o.keep_alive_seconds = static_cast<int>(args.GetInteger("keep-alive", o.keep_alive_seconds));
   if (o.keep_alive_seconds < 1 || o.keep_alive_seconds > 60) throw ConfigError("--keep-alive", "must be in [1, 60]");

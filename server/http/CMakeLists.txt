@@ -6,6 +6,7 @@ add_library(vesseltune_http STATIC
   connections.cpp connections.h
   context.h
   errors.cpp errors.h
+  memory_budget.cpp memory_budget.h
   http_lib.h
   metrics.cpp metrics.h
   openapi_embed.h

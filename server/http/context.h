@@ -13,6 +13,7 @@
 #include "server/http/http_lib.h"
 
 #include "db/database.h"
+#include "server/http/memory_budget.h"
 #include "server/http/metrics.h"
 #include "server/http/sse.h"
 #include "server/http/access_log.h"
@@ -35,6 +36,7 @@ struct ServerOptions {
   size_t body_limit{1 << 20};         ///< bytes; larger bodies are 413
   long max_steps{1'000'000};          ///< step budget (T / h) of one POST /api/runs simulation
   int max_streams{8};                 ///< concurrent SSE streams (503 beyond), each on a thread of its own
+  size_t max_memory{0};              ///< bytes of simulations in progress (503 beyond); 0: DefaultMemoryBudget()
   int max_downloads{4};               ///< heavy downloads (CSV, large series) streaming at once (503 beyond)
   int job_workers{1};                 ///< tuning jobs run at once
   int max_queued_jobs{16};            ///< jobs waiting beyond that are 503
@@ -54,6 +56,7 @@ struct ApiContext {
   JobPool jobs;
   StreamSlots streams;
   StreamSlots downloads;              ///< heavy downloads in progress (each holds a request thread)
+  MemoryBudget memory;                ///< simulations in progress, by predicted size
   std::unique_ptr<StaticFiles> web;   ///< null without --web
   AccessLog access_log;
   std::atomic<bool> stopping{false};

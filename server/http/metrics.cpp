@@ -42,6 +42,7 @@ std::string ServerMetrics::RenderPrometheus() const {
   // Gauges first, outside the lock: the callbacks query the database.
   const long stored = runs_stored ? runs_stored() : 0;
   const std::map<std::string, long> jobs = jobs_by_state ? jobs_by_state() : std::map<std::string, long>{};
+  const auto [memory_in_use, memory_limit] = memory ? memory() : std::pair<size_t, size_t>{};
 
   std::ostringstream out;
   std::lock_guard<std::mutex> lock(mutex_);
@@ -65,6 +66,12 @@ std::string ServerMetrics::RenderPrometheus() const {
       << "vesseltune_runs_stored " << stored << "\n";
   out << "# HELP vesseltune_jobs Tuning jobs by state.\n# TYPE vesseltune_jobs gauge\n";
   for (const auto& [state, count] : jobs) out << "vesseltune_jobs{state=\"" << EscapeLabel(state) << "\"} " << count << "\n";
+  out << "# HELP vesseltune_memory_reserved_bytes Memory budget (--max-memory) held by simulations in progress.\n"
+         "# TYPE vesseltune_memory_reserved_bytes gauge\n"
+      << "vesseltune_memory_reserved_bytes " << memory_in_use << "\n"
+      << "# HELP vesseltune_memory_budget_bytes The memory budget of simulations (--max-memory).\n"
+         "# TYPE vesseltune_memory_budget_bytes gauge\n"
+      << "vesseltune_memory_budget_bytes " << memory_limit << "\n";
   out << "# HELP vesseltune_simulations_total Simulations run by the API (runs and comparisons).\n"
          "# TYPE vesseltune_simulations_total counter\n"
       << "vesseltune_simulations_total " << simulations_ << "\n"

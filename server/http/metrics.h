@@ -11,6 +11,7 @@
 #include <mutex>
 #include <string>
 #include <tuple>
+#include <utility>
 
 namespace vt {
 
@@ -28,6 +29,8 @@ class ServerMetrics {
   /// Gauges computed when /metrics is scraped.
   std::function<long()> runs_stored;
   std::function<std::map<std::string, long>()> jobs_by_state;
+  /// Bytes of the memory budget held by simulations in progress, and the budget.
+  std::function<std::pair<size_t, size_t>()> memory;
 
   std::string RenderPrometheus() const;
 

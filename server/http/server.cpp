@@ -148,6 +148,7 @@ ApiContext::ApiContext(ServerOptions o)
       jobs(options.job_workers, options.max_queued_jobs),
       streams(options.max_streams),
       downloads(options.max_downloads),
+      memory(options.max_memory != 0 ? options.max_memory : DefaultMemoryBudget()),
       access_log(options.access_log) {
   if (!options.web_dir.empty()) web = std::make_unique<StaticFiles>(options.web_dir);
   // Opens this thread's connection: the migration runs and a bad file fails here, before binding.
@@ -162,6 +163,7 @@ ApiContext::ApiContext(ServerOptions o)
   for (const db::JobRow& job : database.ListJobs(queued).items) {
     database.SetJobStatus(job.id, db::JobStatus::kInterrupted, from);
   }
+  metrics.memory = [this] { return std::pair<size_t, size_t>(memory.in_use(), memory.limit()); };
   metrics.runs_stored = [this] { return static_cast<long>(db.Get().CountRuns()); };
   metrics.jobs_by_state = [this] {
     std::map<std::string, long> out;
