@@ -1,6 +1,7 @@
 # Engine, tuning and study results <-> database rows.
 add_library(vesseltune_store STATIC
   run_storage.cpp run_storage.h
+  spooled_record.cpp spooled_record.h
   scenario_storage.cpp scenario_storage.h
   study_storage.cpp study_storage.h
   tuning_job_json.cpp tuning_job_json.h

@@ -3,6 +3,7 @@
 #include <cstdio>
 
 #include "db/series_codec.h"
+#include "db/series_spool.h"
 #include "db/sqlite.h"
 #include "server/codec/json_io.h"
 #include "server/store/run_storage.h"
@@ -12,7 +13,8 @@ namespace vt {
 namespace {
 
 PreparedStudy Prepare(const std::vector<StudyRun>& runs, const std::string& label,
-                      const std::vector<std::string>& tags, const json& spec, db::SeriesEncoding encoding) {
+                      const std::vector<std::string>& tags, const json& spec, db::SeriesEncoding encoding,
+                      const std::vector<const db::SeriesSpool*>& spooled = {}) {
   PreparedStudy out;
   out.label = label;
   out.spec_json = spec.dump();
@@ -22,6 +24,11 @@ PreparedStudy Prepare(const std::vector<StudyRun>& runs, const std::string& labe
     const StudyRun& r = runs[i];
     out.rows.push_back(MakeNewRun(r.scenario, r.config, r.result, tags, label));
     out.rows[i].series_encoding = encoding;
+    if (i < spooled.size() && spooled[i] != nullptr) {
+      out.rows[i].spooled = spooled[i];
+      out.bytes += spooled[i]->bytes();
+      continue;
+    }
     out.encoded[i] = db::EncodeSeries(out.rows[i].series, encoding);
     out.rows[i].encoded = &out.encoded[i];
     out.bytes += out.encoded[i].bytes();
@@ -32,8 +39,9 @@ PreparedStudy Prepare(const std::vector<StudyRun>& runs, const std::string& labe
 }  // namespace
 
 PreparedStudy PrepareComparison(const std::vector<StudyRun>& runs, const std::string& label,
-                                const std::vector<std::string>& tags, db::SeriesEncoding encoding) {
-  return Prepare(runs, label, tags, ComparisonSpecJson(runs), encoding);
+                                const std::vector<std::string>& tags, db::SeriesEncoding encoding,
+                                const std::vector<const db::SeriesSpool*>& spooled) {
+  return Prepare(runs, label, tags, ComparisonSpecJson(runs), encoding, spooled);
 }
 
 StoredStudy StorePrepared(db::Database& database, const PreparedStudy& study) {

@@ -34,10 +34,12 @@ struct PreparedStudy {
   size_t bytes{0};  ///< the encoded series, for the writer's batching
 };
 
-/// The rows of a comparison (what StoreComparison stores).
+/// The rows of a comparison (what StoreComparison stores). With `spooled`
+/// (one per run), each run's series is the record that was spooled as it ran.
 PreparedStudy PrepareComparison(const std::vector<StudyRun>& runs, const std::string& label,
                                 const std::vector<std::string>& tags,
-                                db::SeriesEncoding encoding = db::SeriesEncoding::kZstdFloat64);
+                                db::SeriesEncoding encoding = db::SeriesEncoding::kZstdFloat64,
+                                const std::vector<const db::SeriesSpool*>& spooled = {});
 
 /// Writes the prepared runs and their comparison row in one transaction (a
 /// savepoint when the caller, e.g. the writer queue, has one open).

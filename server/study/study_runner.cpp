@@ -30,7 +30,9 @@ std::vector<StudyRun> RunStudy(const std::vector<StudyJob>& jobs, const SimOptio
   auto work = [&] {
     for (size_t i = next++; i < jobs.size(); i = next++) {
       try {
-        runs[i].result = Simulate(runs[i].scenario, *controllers[i], options);
+        SimOptions own = options;
+        own.sink = jobs[i].sink;
+        runs[i].result = Simulate(runs[i].scenario, *controllers[i], own);
       } catch (...) {
         const std::lock_guard<std::mutex> lock(failure_mutex);
         if (!failure) failure = std::current_exception();

@@ -14,6 +14,7 @@ namespace vt {
 struct StudyJob {
   Scenario scenario;
   ControllerConfig config;
+  RecordSink* sink{nullptr};  ///< non-null: this run's record goes there (SimOptions::sink)
 };
 
 struct StudyRun {

@@ -3,6 +3,7 @@
 // stores nothing; the controllers then run in parallel (the study runner) and
 // the runs and the comparison are stored in one transaction (the store), on
 // the server's one writer thread.
+#include <memory>
 #include <set>
 
 #include "engine/config_error.h"
@@ -11,6 +12,7 @@
 #include "server/http/errors.h"
 #include "server/http/request.h"
 #include "server/http/routes/routes.h"
+#include "server/store/spooled_record.h"
 #include "server/store/study_storage.h"
 #include "server/study/comparison.h"
 #include "server/study/study_runner.h"
@@ -109,14 +111,25 @@ void HandleCompare(ApiContext& ctx, const Request& req, Response& res) {
   const std::vector<std::string> tags = TagsFromJson(body.value("tags", json()), "tags");
   const std::string label = LabelFromJson(body.value("label", json()), "label");
 
+  const MemoryBudget::Lease lease =
+      ctx.memory.Admit(jobs.size() * PredictedSimulationBytes(scenario, sim), "this comparison");
+  // Every run's record is compressed block by block as it is simulated, into
+  // a spill file of its own: a run holds one chunk of samples, not its length.
+  std::vector<std::unique_ptr<SpooledRecord>> records;
+  std::vector<const db::SeriesSpool*> spools;
+  for (StudyJob& job : jobs) {
+    records.push_back(std::make_unique<SpooledRecord>(ctx.options.db_path, db::SeriesEncoding::kZstdFloat64));
+    job.sink = records.back().get();
+    spools.push_back(&records.back()->spool());
+  }
   // On this thread and at most one more per core (never more than the
   // controllers): the request's own bounded parallel map, not the job pool,
   // whose workers belong to tuning jobs that run for minutes.
   const std::vector<StudyRun> runs = RunStudy(jobs, sim);
   for (const StudyRun& r : runs) ctx.metrics.CountSimulation(r.result.metrics.steps, r.result.metrics.wall_ms / 1e3);
-  // Encoded here; the writer queue (shared with every other write of the
-  // server) writes the runs and the comparison in one transaction.
-  const PreparedStudy prepared = PrepareComparison(runs, label, tags);
+  // The writer queue (shared with every other write of the server) writes the
+  // runs and the comparison in one transaction, the series from the spools.
+  const PreparedStudy prepared = PrepareComparison(runs, label, tags, db::SeriesEncoding::kZstdFloat64, spools);
   StoredStudy stored;
   ctx.db.Write([&](db::Database& writer) { stored = StorePrepared(writer, prepared); }, prepared.bytes);
   db::Database& database = ctx.db.Get();

@@ -8,6 +8,7 @@
 #include <memory>
 
 #include "db/decimate.h"
+#include "db/series_codec.h"
 #include "db/series_stream.h"
 #include "server/http/errors.h"
 #include "server/http/request.h"
@@ -215,6 +216,14 @@ class SeriesWriter {
 
 }  // namespace
 
+SeriesCost SeriesRequestCost(size_t first, size_t last, size_t points, size_t channels, size_t block) {
+  SeriesCost cost;
+  cost.sent = points * channels;  // values (each goes with its time stamp)
+  const size_t blocks = last > first ? (last - 1) / block - first / block + 1 : 0;
+  cost.decoded = blocks * block * (channels + 1);  // the channels and "t"
+  return cost;
+}
+
 void StreamRunSeries(ApiContext& ctx, int64_t run_id, const SeriesQuery& query, Response& res) {
   auto d = std::make_shared<Download>();
   d->series = db::SeriesStream::Open(ctx.db.Get(), run_id, query.channels);
@@ -224,7 +233,9 @@ void StreamRunSeries(ApiContext& ctx, int64_t run_id, const SeriesQuery& query, 
   if (query.window) std::tie(first, last) = s.Window(*query.window);
   const bool decimated = last - first > std::max<size_t>(query.max_points, 2);
   const size_t points = decimated ? query.max_points : last - first;
-  if (points * s.names().size() > kHeavySeriesValues) d->slot = std::make_unique<DownloadSlot>(ctx.downloads);
+  if (SeriesRequestCost(first, last, points, s.names().size(), db::kBlockSamples).heavy()) {
+    d->slot = std::make_unique<DownloadSlot>(ctx.downloads);
+  }
   auto writer = std::make_shared<SeriesWriter>(s, run_id, first, last, decimated, query.max_points);
   d->next = [writer](std::string& out) { return writer->Next(out); };
   Provide(res, "application/json", d);

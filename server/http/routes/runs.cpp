@@ -1,8 +1,10 @@
-// Runs: create (simulate on the request thread under the step budget, then
-// store with its whole record in one transaction), list, get, series
+// Runs: create (admitted by the memory budget, simulated on the request
+// thread under the step budget with the record spooled as it is made, then
+// stored with its whole record in one transaction), list, get, series
 // (decimated for plots) and CSV streamed from the database, retag, delete.
 #include <cmath>
 #include <limits>
+#include <set>
 #include <sstream>
 
 #include "db/errors.h"
@@ -15,6 +17,7 @@
 #include "server/http/request.h"
 #include "server/codec/run_request.h"
 #include "server/store/run_storage.h"
+#include "server/store/spooled_record.h"
 
 namespace vt {
 namespace {
@@ -32,14 +35,18 @@ void SendJsonText(Response& res, std::string&& body) {
   res.set_header("Content-Type", "application/json");
 }
 
+// The channels asked for, each once, in the order first named: a name given
+// twice is sent once (a list can name at most the run's channels, which the
+// stream checks: an unknown one is 422 "channels").
 std::vector<std::string> ChannelList(const Request& req) {
   std::vector<std::string> names;
   if (!req.has_param("channels")) return names;
   std::stringstream list(req.get_param_value("channels"));
+  std::set<std::string> seen;
   std::string name;
   while (std::getline(list, name, ',')) {
     if (name.empty()) throw ApiError(ErrorCode::kBadRequest, "an empty channel name in the list", "channels");
-    names.push_back(name);
+    if (seen.insert(name).second) names.push_back(name);
   }
   if (names.empty()) throw ApiError(ErrorCode::kBadRequest, "an empty channel list", "channels");
   return names;
@@ -48,18 +55,23 @@ std::vector<std::string> ChannelList(const Request& req) {
 }  // namespace
 
 void HandleCreateRun(ApiContext& ctx, const Request& req, Response& res) {
-  const RunRequest run = ParseRunRequest(ParseJsonObjectBody(req), ctx.options.max_steps);
+  RunRequest run = ParseRunRequest(ParseJsonObjectBody(req), ctx.options.max_steps);
   auto controller = MakeController(run.controller, run.scenario);
+  const MemoryBudget::Lease lease = ctx.memory.Admit(PredictedSimulationBytes(run.scenario, run.sim), "this run");
+  // The record is compressed block by block as it is simulated, into a spill
+  // file beside the database: the run holds one chunk of samples, and the one
+  // writer thread (queued, batched with concurrent POSTs) only copies blocks.
+  const db::SeriesEncoding encoding =
+      run.series_float32 ? db::SeriesEncoding::kZstdFloat32 : db::SeriesEncoding::kZstdFloat64;
+  SpooledRecord spooled(ctx.options.db_path, encoding);
+  run.sim.sink = &spooled;
   const SimResult result = Simulate(run.scenario, *controller, run.sim);
   ctx.metrics.CountSimulation(result.metrics.steps, result.metrics.wall_ms / 1e3);
   db::NewRun row = MakeNewRun(run.scenario, run.controller, result, run.tags, run.label);
-  // Compressed here, on the request's thread, so that the one writer thread
-  // (queued, batched with concurrent POSTs) only writes.
-  row.series_encoding = run.series_float32 ? db::SeriesEncoding::kZstdFloat32 : db::SeriesEncoding::kZstdFloat64;
-  const db::EncodedSeries encoded = db::EncodeSeries(row.series, row.series_encoding);
-  row.encoded = &encoded;
+  row.series_encoding = encoding;
+  if (run.sim.record) row.spooled = &spooled.spool();
   int64_t id = 0;
-  ctx.db.Write([&](db::Database& writer) { id = writer.InsertRun(row); }, encoded.bytes());
+  ctx.db.Write([&](db::Database& writer) { id = writer.InsertRun(row); }, spooled.spool().bytes());
   res.set_header("Location", "/api/runs/" + std::to_string(id));
   SendStoredRun(res, ctx.db.Get(), id, false, 201);
 }
