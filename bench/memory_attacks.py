@@ -76,22 +76,24 @@ def series():
         server.close()
 
 
-def runs():
+def on_a_server(what, work):
+    """measure(what, work(server)) on a fresh server."""
     server = harness.Server("--access-log", "off")
     try:
-        post = lambda i: harness.request(server.port, "POST", "/api/runs", body=LONG, timeout=900).status  # noqa: E731
-        measure(server, "4 concurrent 1 M-step runs", lambda: harness.parallel(4, post))
+        measure(server, what, lambda: work(server))
     finally:
         server.close()
+
+
+def runs():
+    post = lambda server, i: harness.request(  # noqa: E731
+        server.port, "POST", "/api/runs", body=LONG, timeout=900).status
+    on_a_server("4 concurrent 1 M-step runs", lambda server: harness.parallel(4, lambda i: post(server, i)))
 
 
 def compare():
-    server = harness.Server("--access-log", "off")
-    try:
-        measure(server, "compare 5 controllers, 1 M steps",
-                lambda: [harness.request(server.port, "POST", "/api/compare", body=COMPARE, timeout=900).status])
-    finally:
-        server.close()
+    on_a_server("compare 5 controllers, 1 M steps", lambda server: [harness.request(
+        server.port, "POST", "/api/compare", body=COMPARE, timeout=900).status])
 
 
 for name in WHAT:

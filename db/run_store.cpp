@@ -260,7 +260,7 @@ int64_t Database::InsertRun(const NewRun& run) {
 
 int64_t Database::InsertRunLocked(const NewRun& run) {
   if (run.spooled && !run.series.channels.empty()) throw FieldError("series", "both spooled and given");
-  ValidateSeries(run.spooled ? SeriesView{} : run.series);
+  if (!run.spooled) ValidateSeries(run.series);
   const size_t channels = run.spooled ? run.spooled->names().size() : run.series.channels.size();
   const int64_t samples = run.spooled ? static_cast<int64_t>(run.spooled->samples())
                           : run.series.channels.empty() ? 0

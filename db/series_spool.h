@@ -33,9 +33,10 @@ class SeriesSpool {
   const std::vector<std::string>& names() const { return names_; }
   size_t samples() const { return samples_; }
   SeriesEncoding encoding(size_t channel) const { return encodings_[channel]; }
-  /// Stored size of a channel's blob, and of all of them.
+  /// Stored size of a channel's blob.
   size_t blob_bytes(size_t channel) const;
-  size_t bytes() const { return spilled_ + names_.size() * 64; }
+  /// The compressed blocks spilled so far (about what storing it writes).
+  size_t bytes() const { return spilled_; }
   /// Writes channel c's blob into `blob` (opened on a row of blob_bytes(c) bytes).
   void WriteBlob(size_t channel, sqlite3_blob* blob) const;
 

@@ -419,7 +419,7 @@ paths:
       security: []
       parameters:
         - {$ref: "#/components/parameters/Id"}
-        - {name: channels, in: query, schema: {type: string}, example: "x,y,tau1", description: "comma-separated channel names (default all): t, x, y, psi, x_d, y_d, psi_d, x_f, y_f, psi_f, u, v, r, u_c, v_c, r_c, tau_o1..3, tau1..3, d1..3, d_hat1..3, xi1..3, xi_hat1..3, zeta1..3, phi_hat, omega_hat1..3 (GET /api/runs/{id} has the stored names)"}
+        - {name: channels, in: query, schema: {type: string}, example: "x,y,tau1", description: "comma-separated channel names (default all): t, x, y, psi, x_d, y_d, psi_d, x_f, y_f, psi_f, u, v, r, u_c, v_c, r_c, tau_o1..3, tau1..3, d1..3, d_hat1..3, xi1..3, xi_hat1..3, zeta1..3, phi_hat, omega_hat1..3 (GET /api/runs/{id} has the stored names); a name given twice is sent once, an unknown one is 422"}
         - {name: max_points, in: query, schema: {type: integer, minimum: 2, maximum: 100000000}}
         - {name: t_from, in: query, description: "only samples with t >= t_from (s), decimated within the window", schema: {type: number}}
         - {name: t_to, in: query, description: "only samples with t <= t_to (s); 400 when below t_from", schema: {type: number}}
@@ -432,6 +432,7 @@ paths:
         "400": {$ref: "#/components/responses/BadRequest"}
         "403": {$ref: "#/components/responses/Forbidden"}
         "404": {$ref: "#/components/responses/NotFound"}
+        "422": {$ref: "#/components/responses/InvalidField"}
         "503": {$ref: "#/components/responses/Unavailable"}
   /api/runs/{id}.csv:
     get:

@@ -25,8 +25,10 @@ std::string SpoolDirectory(const std::string& db_path) {
   return parent.empty() ? "." : parent.string();
 }
 
-/// Measured: the controller, zstd's compression context and block scratch,
-/// the request's JSON and the row texts stay under this for every controller.
+/// The controller, zstd's compression context and block scratch, the
+/// request's JSON and the row texts. Generous: four concurrent 1 M-step runs
+/// rise about 11 MB above idle in all, their chunks included
+/// (tests/hardening/memory_test.py, bench/memory_attacks.py).
 constexpr size_t kSimulationAllowanceBytes = size_t{4} << 20;
 
 }  // namespace

@@ -31,12 +31,17 @@ long AllocationCount() { return g_count.load(); }
 namespace vt {
 namespace {
 
-// Steps a controller with the simulator's own order and counts allocations
-// after the first sample (initialisation may allocate).
-long AllocationsInStepLoop(const std::string& controller, const Scenario& s) {
-  auto ctl = MakeController({controller, {}, {}});
+SimOptions MetricsOnly() {
   SimOptions options;
   options.record = false;
+  return options;
+}
+
+// Steps a controller with the simulator's own order and counts allocations
+// after the first sample (initialisation may allocate).
+long AllocationsInStepLoop(const std::string& controller, const Scenario& s,
+                           const SimOptions& options = MetricsOnly()) {
+  auto ctl = MakeController({controller, {}, {}});
   Simulate(s, *ctl, options);  // warm-up: reaches every branch once
   // Now count a whole run: only Simulate's set-up may allocate, nothing per step.
   testing::ArmAllocationCounter(true);
@@ -69,24 +74,11 @@ class SummingSink : public RecordSink {
 TEST(NoAllocation, RecordingThroughASinkAllocatesNothingPerStepOrChunk) {
   Scenario s = FindScenario("paper-case2");
   s.T = 3.0 * kRecordChunkSamples * s.h;
-  auto ctl = MakeController({"tlc", {}, {}});
   SummingSink sink;
   SimOptions options;
   options.sink = &sink;
-  Simulate(s, *ctl, options);  // warm-up (the record pool keeps the chunk's block)
-  testing::ArmAllocationCounter(true);
-  const long before = testing::AllocationCount();
-  Simulate(s, *ctl, options);
-  const long short_run = testing::AllocationCount() - before;
-  Scenario longer = s;
-  longer.T = 2 * s.T;
-  const long before2 = testing::AllocationCount();
-  const long chunks_before = sink.chunks;
-  Simulate(longer, *ctl, options);
-  const long long_run = testing::AllocationCount() - before2;
-  testing::ArmAllocationCounter(false);
-  EXPECT_GE(sink.chunks - chunks_before, 6);
-  EXPECT_EQ(long_run - short_run, 0);
+  EXPECT_EQ(AllocationsInStepLoop("tlc", s, options), 0);
+  EXPECT_GE(sink.chunks, 3 + 3 + 6);  // the warm-up, the run and the longer run
 }
 
 TEST(NoAllocation, PidStepLoopAllocatesNothing) { EXPECT_EQ(AllocationsInStepLoop("pid", "paper-case2"), 0); }

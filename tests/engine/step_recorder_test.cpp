@@ -7,6 +7,7 @@
 
 #include "engine/controller_registry.h"
 #include "engine/simulator.h"
+#include "engine/step_recorder.h"
 
 namespace vt {
 namespace {
@@ -34,7 +35,7 @@ void ExpectSameRecord(const Record& whole, const CollectingSink& sink) {
   }
 }
 
-SimResult Run(const std::string& controller, const Scenario& s, SimOptions options) {
+SimResult SimulateWith(const std::string& controller, const Scenario& s, const SimOptions& options) {
   auto ctl = MakeController({controller, {}, {}});
   return Simulate(s, *ctl, options);
 }
@@ -46,11 +47,11 @@ TEST(StepRecorder, ChunksToASinkAreTheWholeRecordBitForBit) {
     for (const int every : {1, 3}) {
       SimOptions whole;
       whole.record_every = every;
-      const SimResult kept = Run(controller, s, whole);
+      const SimResult kept = SimulateWith(controller, s, whole);
       CollectingSink sink;
       SimOptions streamed = whole;
       streamed.sink = &sink;
-      const SimResult spooled = Run(controller, s, streamed);
+      const SimResult spooled = SimulateWith(controller, s, streamed);
       EXPECT_EQ(spooled.record.samples, 0u) << "the sink has the record";
       ExpectSameRecord(kept.record, sink);
       EXPECT_EQ(std::memcmp(&spooled.metrics.itae, &kept.metrics.itae, sizeof kept.metrics.itae), 0) << controller;
@@ -67,14 +68,14 @@ TEST(StepRecorder, AShortRunIsOneChunkAndARunWithoutRecordWritesNothing) {
   CollectingSink sink;
   SimOptions options;
   options.sink = &sink;
-  const SimResult kept = Run("pid", s, {});
-  Run("pid", s, options);
+  const SimResult kept = SimulateWith("pid", s, SimOptions{});
+  SimulateWith("pid", s, options);
   EXPECT_EQ(sink.sizes, std::vector<size_t>{kept.record.samples});
   ExpectSameRecord(kept.record, sink);
   CollectingSink none;
   options.sink = &none;
   options.record = false;
-  Run("pid", s, options);
+  SimulateWith("pid", s, options);
   EXPECT_TRUE(none.sizes.empty());
 }
 

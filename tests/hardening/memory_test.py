@@ -19,7 +19,9 @@ import os
 import re
 import signal
 import sqlite3
+import subprocess
 import sys
+import tempfile
 import threading
 import unittest
 
@@ -170,9 +172,12 @@ class MemoryBudget(harness.HardeningCase):
             server.close()
 
     def test_a_bad_max_memory_is_refused_at_start(self):
-        for value in ("lots", "12Q", "0", "-5M"):
-            with self.assertRaises(RuntimeError, msg=value):
-                harness.Server("--max-memory", value).close()
+        with tempfile.TemporaryDirectory() as folder:
+            for value in ("lots", "12Q", "0", "-5M", "99999999999999999T"):
+                p = subprocess.run([harness.EXE, "serve", "--port", "0", "--db", os.path.join(folder, "x.db"),
+                                    "--max-memory", value], capture_output=True, timeout=60)
+                self.assertNotEqual(p.returncode, 0, value)
+                self.assertIn(b"--max-memory", p.stderr, value)
 
 
 class KillDuringASpooledRun(harness.HardeningCase):

@@ -8,6 +8,7 @@
 #include <memory>
 
 #include "db/decimate.h"
+#include "db/errors.h"
 #include "db/series_codec.h"
 #include "db/series_stream.h"
 #include "server/http/errors.h"
@@ -226,7 +227,12 @@ SeriesCost SeriesRequestCost(size_t first, size_t last, size_t points, size_t ch
 
 void StreamRunSeries(ApiContext& ctx, int64_t run_id, const SeriesQuery& query, Response& res) {
   auto d = std::make_shared<Download>();
-  d->series = db::SeriesStream::Open(ctx.db.Get(), run_id, query.channels);
+  try {
+    d->series = db::SeriesStream::Open(ctx.db.Get(), run_id, query.channels);
+  } catch (const db::FieldError& e) {
+    // A well-formed list naming a channel the run does not have: an invalid value, not a malformed query.
+    throw ApiError(ErrorCode::kInvalidField, e.message(), e.field());
+  }
   if (!d->series) throw ApiError(ErrorCode::kNotFound, NotFound(run_id));
   db::SeriesStream& s = *d->series;
   size_t first = 0, last = s.samples();
