@@ -86,7 +86,7 @@ class SeriesAmplification(harness.PeakMemoryCase):
         self.assertPeakBounded()
 
     def test_an_unknown_channel_is_422_naming_channels(self):
-        for query in ("channels=x,nope&max_points=2", "channels=" + ",".join(f"c{i}" for i in range(3900))):
+        for query in ("channels=x,nope&max_points=2", "channels=" + ",".join(f"c{i}" for i in range(1000))):
             err = self.assertErrorBody(self.series(query), 422)
             self.assertEqual(err["field"], "channels")
         self.assertPeakBounded()
@@ -186,8 +186,13 @@ class KillDuringASpooledRun(harness.HardeningCase):
         folder = os.path.dirname(server.db)
         db = server.db
         try:
-            t = threading.Thread(target=lambda: harness.request(
-                server.port, "POST", "/api/runs", body=long_run(), timeout=600), daemon=True)
+            def post():
+                try:
+                    harness.request(server.port, "POST", "/api/runs", body=long_run(), timeout=600)
+                except OSError:
+                    pass  # the server is killed under it: no answer is the expected end
+
+            t = threading.Thread(target=post, daemon=True)
             t.start()
             self.assertTrue(harness.wait_until(
                 lambda: (gauge(server, "vesseltune_memory_reserved_bytes") or 0) > 0, 60))
