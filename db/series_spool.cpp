@@ -34,27 +34,21 @@ int OpenSpillFile(const std::string& directory) {
   return named;
 }
 
-void WriteAll(int fd, const uint8_t* data, size_t n, uint64_t offset) {
+// All n bytes through pwrite or pread: a short transfer continues, EINTR retries.
+template <typename Byte, typename Io>
+void Whole(Io io, const char* what, int fd, Byte* data, size_t n, uint64_t offset) {
   while (n > 0) {
-    const ssize_t w = pwrite(fd, data, n, static_cast<off_t>(offset));
-    if (w < 0 && errno == EINTR) continue;
-    if (w <= 0) IoError("write");
-    data += w;
-    n -= static_cast<size_t>(w);
-    offset += static_cast<uint64_t>(w);
+    const ssize_t done = io(fd, data, n, static_cast<off_t>(offset));
+    if (done < 0 && errno == EINTR) continue;
+    if (done <= 0) IoError(what);
+    data += done;
+    n -= static_cast<size_t>(done);
+    offset += static_cast<uint64_t>(done);
   }
 }
 
-void ReadAll(int fd, uint8_t* data, size_t n, uint64_t offset) {
-  while (n > 0) {
-    const ssize_t r = pread(fd, data, n, static_cast<off_t>(offset));
-    if (r < 0 && errno == EINTR) continue;
-    if (r <= 0) IoError("read");
-    data += r;
-    n -= static_cast<size_t>(r);
-    offset += static_cast<uint64_t>(r);
-  }
-}
+void WriteAll(int fd, const uint8_t* data, size_t n, uint64_t offset) { Whole(pwrite, "write", fd, data, n, offset); }
+void ReadAll(int fd, uint8_t* data, size_t n, uint64_t offset) { Whole(pread, "read", fd, data, n, offset); }
 
 void WriteToBlob(sqlite3_blob* blob, const std::vector<uint8_t>& bytes, size_t offset) {
   const int rc = sqlite3_blob_write(blob, bytes.data(), static_cast<int>(bytes.size()), static_cast<int>(offset));
