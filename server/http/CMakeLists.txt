@@ -8,6 +8,7 @@ add_library(vesseltune_http STATIC
   errors.cpp errors.h
   framing.cpp framing.h
   header_block.cpp header_block.h
+  memory_budget.cpp memory_budget.h
   http_lib.h
   metrics.cpp metrics.h
   openapi_embed.h

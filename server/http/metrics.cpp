@@ -44,6 +44,7 @@ std::string ServerMetrics::RenderPrometheus() const {
   const std::map<std::string, long> jobs = jobs_by_state ? jobs_by_state() : std::map<std::string, long>{};
   const long downloads = downloads_in_progress ? downloads_in_progress() : 0;
   const long streams = event_streams_open ? event_streams_open() : 0;
+  const auto [memory_in_use, memory_limit] = memory ? memory() : std::pair<size_t, size_t>{};
 
   std::ostringstream out;
   std::lock_guard<std::mutex> lock(mutex_);
@@ -73,6 +74,12 @@ std::string ServerMetrics::RenderPrometheus() const {
       << "# HELP vesseltune_event_streams_open Event streams holding a slot of their cap.\n"
          "# TYPE vesseltune_event_streams_open gauge\n"
       << "vesseltune_event_streams_open " << streams << "\n";
+  out << "# HELP vesseltune_memory_reserved_bytes Memory budget (--max-memory) held by simulations in progress.\n"
+         "# TYPE vesseltune_memory_reserved_bytes gauge\n"
+      << "vesseltune_memory_reserved_bytes " << memory_in_use << "\n"
+      << "# HELP vesseltune_memory_budget_bytes The memory budget of simulations (--max-memory).\n"
+         "# TYPE vesseltune_memory_budget_bytes gauge\n"
+      << "vesseltune_memory_budget_bytes " << memory_limit << "\n";
   out << "# HELP vesseltune_simulations_total Simulations run by the API (runs and comparisons).\n"
          "# TYPE vesseltune_simulations_total counter\n"
       << "vesseltune_simulations_total " << simulations_ << "\n"

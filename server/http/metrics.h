@@ -12,6 +12,7 @@
 #include <mutex>
 #include <string>
 #include <tuple>
+#include <utility>
 
 namespace vt {
 
@@ -33,6 +34,8 @@ class ServerMetrics {
   /// (or a test) sees here when a finished response has given its slot back.
   std::function<long()> downloads_in_progress;
   std::function<long()> event_streams_open;
+  /// Bytes of the memory budget held by simulations in progress, and the budget.
+  std::function<std::pair<size_t, size_t>()> memory;
 
   std::string RenderPrometheus() const;
 

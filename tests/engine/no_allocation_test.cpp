@@ -31,12 +31,17 @@ long AllocationCount() { return g_count.load(); }
 namespace vt {
 namespace {
 
-// Steps a controller with the simulator's own order and counts allocations
-// after the first sample (initialisation may allocate).
-long AllocationsInStepLoop(const std::string& controller, const Scenario& s) {
-  auto ctl = MakeController({controller, {}, {}});
+SimOptions MetricsOnly() {
   SimOptions options;
   options.record = false;
+  return options;
+}
+
+// Steps a controller with the simulator's own order and counts allocations
+// after the first sample (initialisation may allocate).
+long AllocationsInStepLoop(const std::string& controller, const Scenario& s,
+                           const SimOptions& options = MetricsOnly()) {
+  auto ctl = MakeController({controller, {}, {}});
   Simulate(s, *ctl, options);  // warm-up: reaches every branch once
   // Now count a whole run: only Simulate's set-up may allocate, nothing per step.
   testing::ArmAllocationCounter(true);
@@ -53,6 +58,27 @@ long AllocationsInStepLoop(const std::string& controller, const Scenario& s) {
 }
 long AllocationsInStepLoop(const std::string& controller, const std::string& scenario) {
   return AllocationsInStepLoop(controller, FindScenario(scenario));
+}
+
+// A sink that keeps only a checksum: whatever it is given, nothing is allocated per chunk.
+class SummingSink : public RecordSink {
+ public:
+  void Write(const Record& chunk, size_t samples) override {
+    for (size_t i = 0; i < samples; ++i) sum += chunk[kX][i];
+    ++chunks;
+  }
+  double sum{0.0};
+  long chunks{0};
+};
+
+TEST(NoAllocation, RecordingThroughASinkAllocatesNothingPerStepOrChunk) {
+  Scenario s = FindScenario("paper-case2");
+  s.T = 3.0 * kRecordChunkSamples * s.h;
+  SummingSink sink;
+  SimOptions options;
+  options.sink = &sink;
+  EXPECT_EQ(AllocationsInStepLoop("tlc", s, options), 0);
+  EXPECT_GE(sink.chunks, 3 + 3 + 6);  // the warm-up, the run and the longer run
 }
 
 TEST(NoAllocation, PidStepLoopAllocatesNothing) { EXPECT_EQ(AllocationsInStepLoop("pid", "paper-case2"), 0); }
