@@ -41,7 +41,7 @@ std::string EnableWal(Connection& c, int busy_timeout_ms) {
 }  // namespace
 
 Database::Database(const std::string& path, const OpenOptions& options)
-    : path_(path), conn_(OpenConfigured(path, options)) {
+    : path_(path), conn_(OpenConfigured(path, options)), run_text_(options.run_text) {
   // Refuse a newer file before anything below touches it (even the journal mode).
   if (const int found = schema_version(); found > kSchemaVersion) throw SchemaTooNewError(found, kSchemaVersion);
   // WAL: readers never block the writer nor each other. NORMAL: a commit is
@@ -55,7 +55,7 @@ Database::Database(const std::string& path, const OpenOptions& options)
   conn_.Exec("PRAGMA synchronous = NORMAL; PRAGMA foreign_keys = ON");
   // A WAL that grew under a burst shrinks back to this when it restarts.
   conn_.Exec("PRAGMA journal_size_limit = " + std::to_string(options.wal_limit_bytes));
-  Migrate(conn_);
+  Migrate(conn_, run_text_);
   EnsureDiskReserve(path);
 }
 

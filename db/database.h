@@ -24,6 +24,7 @@
 #include "job.h"
 #include "query.h"
 #include "run.h"
+#include "run_text.h"
 #include "sqlite.h"
 #include "write_queue.h"
 #include "writer.h"
@@ -65,6 +66,10 @@ struct OpenOptions {
   /// How long the writer's TRUNCATE checkpoint (WAL over its limit only) waits
   /// for readers still reading the WAL before it is skipped.
   int wal_truncate_wait_ms{100};
+  /// The API text stored beside each run (run_text.h), given by the program
+  /// that opens the file (the server's store layer: `WithRunText`); nullptr
+  /// stores runs without it.
+  RunTextFormat run_text{nullptr};
 };
 
 class Database {
@@ -161,6 +166,7 @@ class Database {
   int64_t InsertRunLocked(const NewRun& run);
   std::string path_;
   Connection conn_;
+  RunTextFormat run_text_;
 };
 
 /// One Database per thread for a shared file (cpp-httplib runs handlers on a

@@ -263,7 +263,7 @@ int64_t Database::InsertRunLocked(const NewRun& run) {
     q->Run();
   }
   // From the row as stored (the sort keys as they were clamped), like a read would format it.
-  StoreRunTexts(conn_, id);
+  StoreRunTexts(conn_, id, run_text_);
   std::vector<uint64_t> scratch;
   EncodedSeries encoded_here;
   const EncodedSeries* encoded = run.encoded;
@@ -361,8 +361,8 @@ std::string Database::AppendRunTexts(const RunQuery& query, std::string& items) 
     }
   }
   if (!unformatted.empty()) {
-    const RunTextFormat format = InstalledRunTextFormat();
-    if (!format) throw std::logic_error("AppendRunTexts: a run has no stored text and no format is installed");
+    const RunTextFormat format = run_text_;
+    if (!format) throw std::logic_error("AppendRunTexts: a run has no stored text and the file was opened without a format");
     std::string filled;
     size_t copied = start;
     for (const auto& [at, id] : unformatted) {
@@ -386,8 +386,8 @@ std::optional<std::string> Database::GetRunText(int64_t id, bool include_scenari
     std::string text = q->Text(0);
     if (!text.empty()) return text;
   }
-  const RunTextFormat format = InstalledRunTextFormat();
-  if (!format) throw std::logic_error("GetRunText: the run has no stored text and no format is installed");
+  const RunTextFormat format = run_text_;
+  if (!format) throw std::logic_error("GetRunText: the run has no stored text and the file was opened without a format");
   Transaction tx(conn_, Transaction::kRead);
   const std::optional<RunRow> row = ReadRunRow(conn_, id);
   tx.Commit();
@@ -483,7 +483,7 @@ bool Database::SetRunTags(int64_t id, const std::vector<std::string>& tags) {
     q->Bind(2, tag);
     q->Run();
   }
-  StoreRunTexts(conn_, id);
+  StoreRunTexts(conn_, id, run_text_);
   tx.Commit();
   return true;
 }

@@ -1,11 +1,12 @@
 #pragma once
 /// The API's JSON text of a run, stored beside its row: a listing and a run's
 /// page copy the stored text instead of reading every column and formatting it
-/// (docs/performance.md, "Reads"). The format belongs to the server, which
-/// installs it before main (server/store/run_storage.cpp); the storage layer
-/// only calls it when it writes a run (insert, new tags) and to fill rows that
-/// lack the text (the version 6 migration). Without an installed format (a
-/// program that links only db/) rows are stored without their text.
+/// (docs/performance.md, "Reads"). The format belongs to the server's store
+/// layer, which passes it in when it opens the file (OpenOptions::run_text,
+/// server/store/run_storage.h `WithRunText`); the storage layer only calls it
+/// when it writes a run (insert, new tags) and to fill rows that lack the text
+/// (the version 6 migration). Opened without a format, rows are stored without
+/// their text, and a read of such a row answers with an error.
 ///
 /// A row whose text is empty (stored without a format, or changed by hand:
 /// triggers empty the text when another program updates a run's columns or
@@ -23,19 +24,15 @@ namespace db {
 /// run's own page). Must depend on nothing but the row.
 using RunTextFormat = std::string (*)(const RunRow& run, bool include_scenario);
 
-/// Set once, before threads start (a static initializer); nullptr removes it.
-void InstallRunTextFormat(RunTextFormat format);
-RunTextFormat InstalledRunTextFormat();
-
 /// The row as stored, with its tags (ordered by tag); nullopt when it does not exist.
 std::optional<RunRow> ReadRunRow(Connection& c, int64_t id);
 
 /// Writes the run's two texts from its stored row and tags (inside the
-/// caller's transaction). Nothing without an installed format.
-void StoreRunTexts(Connection& c, int64_t id);
+/// caller's transaction). Nothing without a format.
+void StoreRunTexts(Connection& c, int64_t id, RunTextFormat format);
 
 /// Stores the texts of every run without one (the version 6 migration);
-/// returns how many. Nothing without an installed format.
-int64_t FillMissingRunTexts(Connection& c);
+/// returns how many. Nothing without a format.
+int64_t FillMissingRunTexts(Connection& c, RunTextFormat format);
 
 }  // namespace db

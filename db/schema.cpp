@@ -147,7 +147,7 @@ CREATE TRIGGER run_tags_removed_text_stale AFTER DELETE ON run_tags
 
 }  // namespace
 
-void Migrate(Connection& c) {
+void Migrate(Connection& c, RunTextFormat run_text) {
   const int seen = static_cast<int>(c.QueryInt("PRAGMA user_version"));
   if (seen > kSchemaVersion) throw SchemaTooNewError(seen, kSchemaVersion);
   if (seen == kSchemaVersion) return;  // the common case: no write lock taken
@@ -172,7 +172,7 @@ void Migrate(Connection& c) {
       [[fallthrough]];
     case 5:
       c.Exec(kMigrationV6);
-      FillMissingRunTexts(c);
+      FillMissingRunTexts(c, run_text);
       [[fallthrough]];
     default:
       break;

@@ -9,6 +9,7 @@
 #include "db/database.h"
 #include "engine/config_error.h"
 #include "server/store/scenario_storage.h"
+#include "server/store/run_storage.h"
 
 namespace vt {
 
@@ -72,7 +73,7 @@ ScenarioLookup CliScenarioLookup(const Args& args, std::optional<db::Database>& 
   return [path, &holder](const std::string& name) -> std::optional<Scenario> {
     if (!holder) {
       if (!std::filesystem::exists(path)) return std::nullopt;
-      holder.emplace(path);
+      holder.emplace(path, WithRunText());
     }
     return LoadStoredScenario(*holder, name);
   };

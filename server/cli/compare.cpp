@@ -14,6 +14,7 @@
 #include "server/codec/csv_export.h"
 #include "engine/config_error.h"
 #include "server/store/study_storage.h"
+#include "server/store/run_storage.h"
 
 namespace vt {
 namespace {
@@ -76,7 +77,7 @@ int Run(const Args& args) {
   options.record = args.Has("csv-dir") || args.Has("db");
   if (args.Has("float32") && !args.Has("db")) throw ConfigError("--float32", "only applies to stored runs: add --db PATH");
   std::optional<db::Database> database;  // opened first so a bad path fails before the runs
-  if (args.Has("db")) database.emplace(args.Get("db"));
+  if (args.Has("db")) database.emplace(args.Get("db"), WithRunText());
   const std::vector<StudyRun> runs = RunStudy(jobs, options);
   if (args.Has("csv-dir")) WriteRunRecords(args.Get("csv-dir"), runs, "--csv-dir");
   std::optional<StoredStudy> stored;

@@ -14,6 +14,7 @@
 #include "server/study/paper_figures.h"
 #include "server/study/reproduction.h"
 #include "server/study/stress_ablation.h"
+#include "server/store/run_storage.h"
 
 namespace vt {
 namespace {
@@ -88,7 +89,7 @@ int Run(const Args& args) {
   }
 
   std::optional<db::Database> database;  // opened first so a bad path fails before the runs
-  if (args.Has("db")) database.emplace(args.Get("db"));
+  if (args.Has("db")) database.emplace(args.Get("db"), WithRunText());
   const auto start = std::chrono::steady_clock::now();
   const std::vector<StudyRun> runs = RunStudy(jobs, options);
   const double wall_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();

@@ -124,7 +124,7 @@ int Run(const Args& args) {
   const std::pair<const char*, Action> actions[] = {{"list", List}, {"show", Show}, {"export", Export}, {"delete", Delete}};
   for (const auto& [name, run] : actions) {
     if (action != name) continue;
-    db::Database database(ExistingDatabasePath(args));
+    db::Database database(ExistingDatabasePath(args), WithRunText());
     return run(database, args);
   }
   throw ConfigError("ACTION", "unknown runs action '" + action + "' (use list, show, export or delete)");

@@ -12,6 +12,7 @@
 #include "server/cli/remote_tuning.h"
 #include "server/codec/error_json.h"
 #include "server/store/scenario_storage.h"
+#include "server/store/run_storage.h"
 
 namespace vt {
 namespace {
@@ -43,9 +44,9 @@ class ScenarioSource {
       if (args.Has("db")) throw ConfigError("--db", "not with --server: the server reads its own database");
       server_ = RemoteServer{args.Get("server"), TokenFromArgs(args)};
     } else if (writes) {
-      database_.emplace(DatabasePath(args));
+      database_.emplace(DatabasePath(args), WithRunText());
     } else if (args.Has("db") || std::getenv("VESSELTUNE_DB") != nullptr) {
-      database_.emplace(ExistingDatabasePath(args));
+      database_.emplace(ExistingDatabasePath(args), WithRunText());
     }
   }
 

@@ -53,7 +53,7 @@ int Run(const Args& args) {
   }
   // Opened before the simulation so a bad path fails fast.
   std::optional<db::Database> database;
-  if (args.Has("db")) database.emplace(args.Get("db"));
+  if (args.Has("db")) database.emplace(args.Get("db"), WithRunText());
   const SimResult result = Simulate(scenario, *controller, options);
   std::optional<int64_t> id;
   if (database) {

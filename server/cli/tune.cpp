@@ -23,6 +23,7 @@
 #include "server/cli/tune_progress.h"
 #include "server/cli/tune_spec_flags.h"
 #include "server/mpi/mpi_job.h"
+#include "server/store/run_storage.h"
 
 namespace vt {
 namespace {
@@ -154,7 +155,7 @@ void PrepareResume(const Args& args, std::unique_ptr<db::Database>& database, Tu
                            "weights", "aggregate", "tv-weight", "fixed", "constraint"}) {
     if (args.Has(flag)) throw ConfigError(std::string("--") + flag, "a resumed job keeps its stored spec");
   }
-  database = std::make_unique<db::Database>(ExistingDatabasePath(args));
+  database = std::make_unique<db::Database>(ExistingDatabasePath(args), WithRunText());
   run.id = args.GetInteger("resume", 0);
   run.resume = true;
   database->RecoverInterruptedJobs();  // a killed job still says running; its dead owner makes it interrupted
@@ -180,7 +181,7 @@ void PrepareNew(const Args& args, std::unique_ptr<db::Database>& database, Tunin
   const TuningRequest request = RequestFromArgs(args);
   run.tuning = request.tuning;
   if (!args.Has("db")) return;
-  database = std::make_unique<db::Database>(DatabasePath(args));
+  database = std::make_unique<db::Database>(DatabasePath(args), WithRunText());
   run.id = CreateTuningJob(db::Writer::Direct(*database), run.tuning.spec, request.label);
   progress.Message("tune: job " + std::to_string(run.id));
 }

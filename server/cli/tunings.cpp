@@ -14,6 +14,7 @@
 #include "server/cli/remote_tuning.h"
 #include "server/codec/error_json.h"
 #include "server/store/tuning_job_json.h"
+#include "server/store/run_storage.h"
 
 namespace vt {
 namespace {
@@ -55,7 +56,7 @@ class JobSource {
       if (args.Has("db")) throw ConfigError("--db", "not with --server: the server reads its own database");
       server_ = RemoteServer{args.Get("server"), TokenFromArgs(args)};
     } else {
-      database_.emplace(ExistingDatabasePath(args));
+      database_.emplace(ExistingDatabasePath(args), WithRunText());
     }
   }
 

@@ -21,6 +21,7 @@
 #include "server/http/request.h"
 #include "server/jobs/job_error.h"
 #include "server/store/scenario_storage.h"
+#include "server/store/run_storage.h"
 
 namespace vt {
 namespace {
@@ -144,7 +145,8 @@ ConnectionLimits LimitsOf(const ServerOptions& o) {
 
 ApiContext::ApiContext(ServerOptions o)
     : options(Validated(std::move(o))),
-      db(options.db_path, options.db_options),
+      step_budget(options.max_steps),
+      db(options.db_path, WithRunText(options.db_options)),
       jobs(options.job_workers, options.max_queued_jobs),
       streams(options.max_streams),
       downloads(options.max_downloads),

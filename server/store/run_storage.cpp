@@ -131,13 +131,10 @@ std::string RunApiText(const db::RunRow& run, bool include_scenario) {
   return RunToJsonText(run, include_scenario, {{"links", RunLinks(run.id)}});
 }
 
-namespace {
-
-// Before main: every program that stores runs through this layer (the server,
-// the CLI, the tuner) writes each run's API text beside it.
-[[maybe_unused]] const bool kRunTextInstalled = (db::InstallRunTextFormat(&RunApiText), true);
-
-}  // namespace
+db::OpenOptions WithRunText(db::OpenOptions options) {
+  options.run_text = &RunApiText;
+  return options;
+}
 
 bool ExportRunCsv(db::Database& database, int64_t run_id, std::ostream& out) {
   const std::optional<db::Series> series = database.GetSeries(run_id);

@@ -47,9 +47,12 @@ std::string RunToJsonText(const db::RunRow& run, bool include_scenario, const js
 json RunLinks(int64_t id);
 
 /// The run as the API sends it: RunToJsonText(run, include_scenario) with its
-/// "links". This is the text stored beside each run (db/run_text.h): a
-/// static initializer of this file installs it as the storage layer's format.
+/// "links". This is the text stored beside each run (db/run_text.h).
 std::string RunApiText(const db::RunRow& run, bool include_scenario);
+
+/// `options` with RunApiText as the stored run text: every program that opens
+/// the file to serve or store runs (the server, the CLI) opens it so.
+db::OpenOptions WithRunText(db::OpenOptions options = {});
 
 /// Writes the stored series as CSV (csv_export.h); false when the run does not exist.
 bool ExportRunCsv(db::Database& database, int64_t run_id, std::ostream& out);

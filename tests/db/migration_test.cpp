@@ -1,5 +1,6 @@
 // Schema versions: an empty file and a version-1 file reach the current
-// version with their data; a newer file is refused and left untouched.
+// version with their data; a version-5 file gets the run text its opener
+// passes in; a newer file is refused and left untouched.
 #include <gtest/gtest.h>
 
 #include <atomic>
@@ -157,6 +158,46 @@ TEST(Migration, ANewerFileIsAClearErrorAndIsNotChanged) {
   EXPECT_EQ(raw.QueryInt("PRAGMA user_version"), 99);
   EXPECT_EQ(raw.QueryText("PRAGMA journal_mode"), "delete");
   EXPECT_EQ(Tables(raw), std::vector<std::string>{"from_the_future"});
+}
+
+// A format of this test alone: the version 6 migration stores what the program
+// that opens the file passes in, in a binary that links no server code.
+std::string LabelledText(const db::RunRow& run, bool include_scenario) {
+  return (include_scenario ? "detail " : "item ") + std::to_string(run.id) + " " + run.label + " " +
+         std::to_string(run.tags.size());
+}
+
+std::string TextColumn(db::Database& database, const char* column, int64_t id) {
+  return database.connection().QueryText(std::string("SELECT ") + column + " FROM runs WHERE id = " +
+                                         std::to_string(id));
+}
+
+TEST(Migration, VersionSixStoresTheRunTextTheOpenerPassesInAndNoneWithout) {
+  TempDir dir;
+  for (const std::string name : {"with.db", "without.db"}) {
+    db::Connection raw(dir.File(name), 1000);
+    raw.Exec(ReadFixture("schema_v5.sql"));
+    ASSERT_EQ(raw.QueryInt("PRAGMA user_version"), 5);
+  }
+  db::OpenOptions options;
+  options.run_text = &LabelledText;
+  db::Database with(dir.File("with.db"), options);
+  EXPECT_EQ(TextColumn(with, "api_item_json", 1), "item 1 old-format 2");
+  EXPECT_EQ(TextColumn(with, "api_detail_json", 1), "detail 1 old-format 2");
+  for (int64_t id : {1, 2}) {
+    const auto row = with.GetRun(id);
+    ASSERT_TRUE(row);
+    EXPECT_EQ(with.GetRunText(id, false), LabelledText(*row, false)) << id;
+    EXPECT_EQ(with.GetRunText(id, true), LabelledText(*row, true)) << id;
+  }
+  db::Database without(dir.File("without.db"));
+  EXPECT_EQ(without.schema_version(), db::kSchemaVersion);
+  EXPECT_EQ(TextColumn(without, "api_item_json", 1), "");
+  EXPECT_EQ(TextColumn(without, "api_detail_json", 2), "");
+  EXPECT_THROW(without.GetRunText(1, false), std::logic_error);
+  // The same file opened later with a format reads with it (the row has no text to copy).
+  db::Database later(dir.File("without.db"), options);
+  EXPECT_EQ(later.GetRunText(1, true), LabelledText(*later.GetRun(1), true));
 }
 
 TEST(Migration, ReopeningACurrentFileChangesNothing) {

@@ -26,10 +26,7 @@ class RunText : public ::testing::Test {
     dir_ = std::filesystem::temp_directory_path() / ("vt-run-text-" + std::to_string(std::random_device{}()));
     std::filesystem::create_directories(dir_);
   }
-  void TearDown() override {
-    db::InstallRunTextFormat(&RunApiText);
-    std::filesystem::remove_all(dir_);
-  }
+  void TearDown() override { std::filesystem::remove_all(dir_); }
   std::string File(const std::string& name = "runs.db") const { return (dir_ / name).string(); }
 
   // A real simulation, stored as the server stores it.
@@ -97,7 +94,7 @@ class RunText : public ::testing::Test {
 };
 
 TEST_F(RunText, TheStoredTextsAreTheBytesFormattingTheStoredRowGives) {
-  db::Database database(File());
+  db::Database database(File(), WithRunText());
   std::vector<int64_t> ids = {Simulated(database, "pid", 0.5, {"nightly", "a"}, "baseline"),
                               Simulated(database, "tlc", 0.5, {}, "")};
   for (int i = 0; i < 8; ++i) ids.push_back(Synthetic(database, i));
@@ -118,7 +115,7 @@ TEST_F(RunText, TheStoredTextsAreTheBytesFormattingTheStoredRowGives) {
 }
 
 TEST_F(RunText, EveryPageOfEveryOrderAndFilterIsTheListingFormatted) {
-  db::Database database(File());
+  db::Database database(File(), WithRunText());
   Simulated(database, "pid", 0.3, {"odd"}, "sim");
   for (int i = 0; i < 13; ++i) Synthetic(database, i);
   int pages = 0;
@@ -157,7 +154,7 @@ TEST_F(RunText, EveryPageOfEveryOrderAndFilterIsTheListingFormatted) {
 }
 
 TEST_F(RunText, NewTagsRewriteTheText) {
-  db::Database database(File());
+  db::Database database(File(), WithRunText());
   const int64_t id = Simulated(database, "pid", 0.2, {"old"}, "");
   ASSERT_TRUE(database.SetRunTags(id, {"zeta", "alpha"}));
   EXPECT_EQ(json::parse(Column(database, "api_item_json", id))["tags"], (json{"alpha", "zeta"}));
@@ -166,7 +163,7 @@ TEST_F(RunText, NewTagsRewriteTheText) {
 }
 
 TEST_F(RunText, AnotherWritersChangeEmptiesTheTextAndTheRunIsFormattedWhenRead) {
-  db::Database database(File());
+  db::Database database(File(), WithRunText());
   const int64_t a = Simulated(database, "pid", 0.2, {"x"}, "a");
   const int64_t b = Simulated(database, "pid", 0.2, {}, "b");
   const int64_t c = Simulated(database, "pid", 0.2, {}, "c");
@@ -193,17 +190,16 @@ TEST_F(RunText, AnotherWritersChangeEmptiesTheTextAndTheRunIsFormattedWhenRead) 
 }
 
 TEST_F(RunText, RunsStoredWithoutAFormatAreFormattedWhenReadAndFilledLater) {
-  db::Database database(File());
-  db::InstallRunTextFormat(nullptr);
-  const int64_t id = Simulated(database, "pid", 0.2, {"t"}, "no text");
-  EXPECT_EQ(Column(database, "api_item_json", id), "");
-  EXPECT_THROW(database.GetRunText(id, false), std::logic_error);  // nothing to format with
-  db::InstallRunTextFormat(&RunApiText);
+  db::Database plain(File());  // a program that opens the file without the store layer's format
+  const int64_t id = Simulated(plain, "pid", 0.2, {"t"}, "no text");
+  EXPECT_EQ(Column(plain, "api_item_json", id), "");
+  EXPECT_THROW(plain.GetRunText(id, false), std::logic_error);  // nothing to format with
+  db::Database database(File(), WithRunText());
   ExpectFormatted(database, id);
-  EXPECT_EQ(db::FillMissingRunTexts(database.connection()), 1);
+  EXPECT_EQ(db::FillMissingRunTexts(database.connection(), &RunApiText), 1);
   EXPECT_NE(Column(database, "api_item_json", id), "");
   ExpectFormatted(database, id);
-  EXPECT_EQ(db::FillMissingRunTexts(database.connection()), 0);
+  EXPECT_EQ(db::FillMissingRunTexts(database.connection(), &RunApiText), 0);
 }
 
 TEST_F(RunText, AVersionFiveFileGetsEveryRunsTextWhenOpened) {
@@ -217,7 +213,7 @@ TEST_F(RunText, AVersionFiveFileGetsEveryRunsTextWhenOpened) {
     raw.Exec(sql.str());
     ASSERT_EQ(raw.QueryInt("PRAGMA user_version"), 5);
   }
-  db::Database database(path);
+  db::Database database(path, WithRunText());
   EXPECT_EQ(database.schema_version(), 6);
   EXPECT_EQ(database.QuickCheck(), "ok");
   for (int64_t id : {1, 2}) {
