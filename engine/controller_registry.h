@@ -7,7 +7,7 @@
 #include <vector>
 
 #include "controller.h"
-#include "controllers/bandwidth_rule.h"
+#include "gain_context.h"
 
 namespace vt {
 

@@ -17,9 +17,11 @@
 /// (tau_max / 10 N); tlc's NTD acceleration bound r1 follows the reference's
 /// peak speed and acceleration. For CyberShip II on the paper's circle with
 /// |tau| <= 10 and h = 0.01 s every factor is exactly 1: the paper's defaults.
-#include "../scenario.h"
+/// The context (../gain_context.h) lies below both tlc and the baselines; this
+/// file reads tlc's schema, so engine/controllers includes engine/tlc and never
+/// the other way.
+#include "../gain_context.h"
 #include "../types.h"
-#include "../vessel.h"
 
 namespace vt {
 
@@ -31,26 +33,9 @@ struct StudyBandwidths {
   double k_pd; ///< pseudo-differentiator bandwidth (rad/s)
 };
 
-/// What a controller's default gains are derived from.
-struct GainContext {
-  VesselParams model;            ///< the controller's model (never the plant's)
-  double time_scale{1.0};        ///< sqrt(length / 1.255 m); bandwidths are divided by it
-  double ref_speed{0.05};        ///< peak |(x_d, y_d)'| over the horizon (m/s)
-  double ref_accel{0.001};       ///< peak |(x_d, y_d)''| over the horizon (m/s^2)
-  Vec3 force_scale{Vec3::Ones()};  ///< min(tau_max, -tau_min) / 10 N per axis
-  double h{0.01};                ///< sample period (s)
-};
-
-/// The paper's study: CyberShip II, the 2.5 m circle at 0.02 rad/s, |tau| <= 10, h = 0.01 s.
-const GainContext& StudyGainContext();
-/// The context of a scenario (its controller model, reference, limits and step).
-GainContext GainContextFor(const Scenario& s);
-
 /// tlc's default bandwidths for the study (read from tlc's schema).
 const StudyBandwidths& TlcDefaultBandwidths();
 /// The same divided by the context's time scale.
 StudyBandwidths ScaledBandwidths(const GainContext& ctx);
-/// base * factor, exactly base when factor is 1 (so the study's defaults keep every bit).
-inline double Scaled(double base, double factor) { return factor == 1.0 ? base : base * factor; }
 
 }  // namespace vt

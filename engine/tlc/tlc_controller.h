@@ -25,7 +25,7 @@
 /// both PI loops, on by default), lag_comp / ref_bypass / h1 < h for the NTD's
 /// lag (off: the faithful filter is the default), robust_eps (tanh boundary layer).
 #include "../controller.h"
-#include "../controllers/bandwidth_rule.h"
+#include "../gain_context.h"
 #include "auxiliary_system.h"
 #include "kinematic_loop.h"
 #include "kinetic_loop.h"

@@ -2,7 +2,8 @@
 """The layering check (scripts/check_layers.py): the real tree passes, and a
 copy of the table over a small planted tree fails on each kind of forbidden
 include (an upward edge, a relative include in server/, a server header from
-the engine, a controller's header from tuning/) while the allowed edges pass."""
+the engine, a controller's header from tuning/, tlc including a baseline)
+while the allowed edges pass."""
 import pathlib
 import shutil
 import subprocess
@@ -13,8 +14,9 @@ root = pathlib.Path(sys.argv[1]).resolve()
 checker = root / "scripts" / "check_layers.py"
 
 
-def run(tree):
-    p = subprocess.run([sys.executable, str(checker), "--root", str(tree)], capture_output=True, text=True)
+def run(tree, references=False):
+    flags = [] if references else ["--no-references"]
+    p = subprocess.run([sys.executable, str(checker), "--root", str(tree)] + flags, capture_output=True, text=True)
     return p.returncode, p.stderr
 
 
@@ -24,8 +26,8 @@ def expect(cond, what):
         sys.exit(1)
 
 
-code, err = run(root)
-expect(code == 0, f"the repository's own includes pass the check, got {code}: {err}")
+code, err = run(root, references=True)
+expect(code == 0, f"the repository's own includes and the document's references pass the check, got {code}: {err}")
 
 with tempfile.TemporaryDirectory() as tmp:
     tree = pathlib.Path(tmp)
@@ -85,7 +87,36 @@ with tempfile.TemporaryDirectory() as tmp:
                f"tuning including a controller's header fails: {err}")
     (tree / "tuning/search_space.cpp").unlink()
 
+    # The baselines derive their gains from tlc's defaults: controllers include tlc, never the reverse.
+    write("engine/controllers/bandwidth_rule.cpp", '#include "../tlc/tuning_rules.h"\n')
+    code, err = run(tree)
+    expect(code == 0, f"engine/controllers including engine/tlc passes: {err}")
+    write("engine/tlc/tlc_controller.h", '#pragma once\n#include "../controllers/pid.h"\n')
+    code, err = run(tree)
+    expect(code == 1 and "engine/tlc/tlc_controller.h:2: engine/tlc may not include ../controllers/pid.h "
+           "(engine/controllers)" in err, f"engine/tlc including engine/controllers fails: {err}")
+    (tree / "engine/tlc/tlc_controller.h").unlink()
+    (tree / "engine/controllers/bandwidth_rule.cpp").unlink()
+
     code, err = run(tree)
     expect(code == 0, f"the tree passes again once the planted includes are gone: {err}")
 
-print("layering: the real tree passes; each planted forbidden include fails")
+# The walk-through of docs/architecture.md names files and functions that exist.
+with tempfile.TemporaryDirectory() as tmp:
+    tree = pathlib.Path(tmp)
+    (tree / "docs").mkdir()
+    (tree / "engine").mkdir()
+    (tree / "engine/simulator.cpp").write_text("SimResult Simulate() {}\n")
+    head = "## Allowed includes\n\n| folder | may include |\n| --- | --- |\n| `engine` | |\n\n## One request\n\n"
+    (tree / "docs" / "architecture.md").write_text(head + "1. `engine/simulator.cpp`: `Simulate` steps.\n")
+    code, err = run(tree, references=True)
+    expect(code == 0, f"a reference to a file holding the function passes: {err}")
+    (tree / "docs" / "architecture.md").write_text(head + "1. `engine/simulator.cpp`: `Step` steps.\n")
+    code, err = run(tree, references=True)
+    expect(code == 1 and "names Step in engine/simulator.cpp, which does not hold it" in err,
+           f"a function the named file does not hold fails: {err}")
+    (tree / "docs" / "architecture.md").write_text(head + "1. `engine/stepper.cpp`: `Simulate` steps.\n")
+    code, err = run(tree, references=True)
+    expect(code == 1 and "names engine/stepper.cpp, which does not exist" in err, f"a missing file fails: {err}")
+
+print("layering: the real tree passes; each planted forbidden include and stale reference fails")
