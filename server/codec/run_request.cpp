@@ -25,7 +25,7 @@ void RequireKnownKeys(const json& body, std::initializer_list<const char*> allow
   }
 }
 
-Scenario ScenarioFromRequest(const json& body, long max_steps) {
+Scenario ScenarioFromRequest(const json& body, const StepBudget& budget) {
   if (!body.contains("scenario")) throw ConfigError("scenario", "is required (a scenario name or object)");
   Scenario s = ScenarioFromJson(body["scenario"], "scenario");
   const json overrides = body.contains("overrides") ? body["overrides"] : json::object();
@@ -39,12 +39,7 @@ Scenario ScenarioFromRequest(const json& body, long max_steps) {
   } catch (const ConfigError& e) {
     throw ConfigError(prefix_for(e.field()) + e.field(), e.message());
   }
-  const long steps = StepCount(s);
-  if (steps > max_steps) {
-    throw ConfigError(prefix_for("T") + std::string("T"),
-                      "T / h = " + std::to_string(steps) + " steps is over this server's budget of " +
-                          std::to_string(max_steps) + " steps per run");
-  }
+  budget.CheckRun(s, prefix_for("T") + std::string("T"));
   return s;
 }
 
@@ -95,11 +90,11 @@ bool SeriesFloat32FromJson(const json& j, const std::string& field) {
   throw ConfigError(field + ".series", "must be \"lossless\" or \"float32\"");
 }
 
-RunRequest ParseRunRequest(const json& body, long max_steps) {
+RunRequest ParseRunRequest(const json& body, const StepBudget& budget) {
   RequireKnownKeys(body, {"scenario", "controller", "params", "tau_table", "overrides", "tags", "label", "record_every",
                           "storage"});
   RunRequest r;
-  r.scenario = ScenarioFromRequest(body, max_steps);
+  r.scenario = ScenarioFromRequest(body, budget);
   if (!body.contains("controller")) throw ConfigError("controller", "is required (see GET /api/controllers)");
   if (!body["controller"].is_string()) {
     throw ConfigError("controller", std::string("must be a string, got ") + body["controller"].type_name());

@@ -13,6 +13,7 @@
 #include "server/http/http_lib.h"
 
 #include "db/database.h"
+#include "server/codec/step_budget.h"
 #include "server/http/metrics.h"
 #include "server/http/sse.h"
 #include "server/http/access_log.h"
@@ -33,7 +34,7 @@ struct ServerOptions {
   int threads{DefaultThreads()};      ///< threads answering requests (event streams have their own)
   std::string token;                  ///< non-empty: writes need "Authorization: Bearer TOKEN"
   size_t body_limit{1 << 20};         ///< bytes; larger bodies are 413
-  long max_steps{1'000'000};          ///< step budget (T / h) of one POST /api/runs simulation
+  long max_steps{1'000'000};          ///< step budget (T / h) of one simulation and of one tuning evaluation
   int max_streams{8};                 ///< concurrent SSE streams (503 beyond), each on a thread of its own
   int max_downloads{4};               ///< heavy downloads (CSV, large series) streaming at once (503 beyond)
   int job_workers{1};                 ///< tuning jobs run at once
@@ -49,6 +50,7 @@ struct ServerOptions {
 
 struct ApiContext {
   ServerOptions options;
+  StepBudget step_budget;             ///< options.max_steps, checked by every route that simulates
   db::DatabasePool db;
   ServerMetrics metrics;
   JobPool jobs;

@@ -1,5 +1,6 @@
 # Engine, tuning and study results <-> database rows.
 add_library(vesseltune_store STATIC
+  comparison_answer.cpp comparison_answer.h
   run_storage.cpp run_storage.h
   scenario_storage.cpp scenario_storage.h
   study_storage.cpp study_storage.h

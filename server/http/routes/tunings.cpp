@@ -40,18 +40,7 @@ int PathIndex(const Request& req, size_t n, const std::string& what, long count)
 void HandleCreateTuning(ApiContext& ctx, const Request& req, Response& res) {
   // Checked and resolved here, once: the worker runs what was resolved.
   const TuningRequest request = TuningRequestFromJson(ParseJsonObjectBody(req));
-  const TuningSpec& spec = request.tuning.spec;
-  // One evaluation simulates every scenario and every ensemble sample: together
-  // they obey the step budget of one run, so a spec cannot buy a hundred runs'
-  // worth of work per evaluation by splitting it into scenarios.
-  long steps = 0;
-  for (const Scenario& s : spec.scenarios) steps += StepCount(s);
-  for (const ScenarioEnsemble& e : spec.ensembles) steps += static_cast<long>(e.samples) * StepCount(e.base);
-  if (steps > ctx.options.max_steps) {
-    throw ConfigError("scenarios", "one evaluation simulates " + std::to_string(steps) +
-                                       " steps (T / h summed over the scenarios and ensemble samples), over this "
-                                       "server's budget of " + std::to_string(ctx.options.max_steps) + " steps");
-  }
+  ctx.step_budget.CheckEvaluation(request.tuning.spec);
   const int64_t id = SubmitTuningJob({ctx.db, ctx.jobs}, request.tuning, request.label);
   res.set_header("Location", "/api/tunings/" + std::to_string(id));
   SendJson(res, TuningJobToJson(RequireJob(ctx, id)), 202);
