@@ -7,9 +7,17 @@ resolves against the including file's folder first, then the repository root,
 and its layer is found the same way. A file may include its own layer and the
 layers its row names; anything else is an error. In server/ every include is
 written from the repository root ("server/codec/json_io.h"), so that it reads
-the same wherever it stands. Exits 1 with one line per offending include.
+the same wherever it stands.
 
-Usage: check_layers.py [--root DIR] [--table FILE]
+The same document walks through the code by file and function name: every
+file it names in backticks must exist, and a function named right after its
+file ("`server/http/admission.cpp`: `AdmitRequest`") must occur in that file,
+so that the walk-through cannot quietly go stale (--no-references skips this,
+for a planted tree that holds only the table).
+
+Exits 1 with one line per offending include or reference.
+
+Usage: check_layers.py [--root DIR] [--table FILE] [--no-references]
 """
 import argparse
 import pathlib
@@ -88,18 +96,43 @@ def check(root, table):
     return errors
 
 
+FILE_REF = re.compile(r"`((?:engine|tuning|db|server|web|scripts|tests|docs|bench)/[\w./-]+\.(?:cpp|h|py|js|md))`")
+SYMBOL_AFTER = re.compile(r":? `([A-Z]\w+)`")
+
+
+def check_references(root, table):
+    """Files the document names that do not exist, and functions not in the file named before them."""
+    errors = []
+    for number, line in enumerate(table.read_text(encoding="utf-8").splitlines(), 1):
+        for m in FILE_REF.finditer(line):
+            rel = m.group(1)
+            where = f"{table.name}:{number}"
+            path = root / rel
+            if not path.is_file():
+                errors.append(f"{where}: names {rel}, which does not exist")
+                continue
+            symbol = SYMBOL_AFTER.match(line, m.end())
+            if symbol and symbol.group(1) not in path.read_text(encoding="utf-8", errors="replace"):
+                errors.append(f"{where}: names {symbol.group(1)} in {rel}, which does not hold it")
+    return errors
+
+
 def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--root", default=pathlib.Path(__file__).resolve().parent.parent, type=pathlib.Path)
     parser.add_argument("--table", type=pathlib.Path, help="default: ROOT/docs/architecture.md")
+    parser.add_argument("--no-references", action="store_true", help="check the includes only")
     args = parser.parse_args()
     root = args.root.resolve()
-    errors = check(root, args.table or root / "docs" / "architecture.md")
+    table = args.table or root / "docs" / "architecture.md"
+    errors = check(root, table)
+    if not args.no_references:
+        errors += check_references(root, table)
     for e in errors:
         print(e, file=sys.stderr)
     if errors:
-        print(f"layering: {len(errors)} forbidden include(s); the allowed edges are in docs/architecture.md",
-              file=sys.stderr)
+        print(f"layering: {len(errors)} forbidden include(s) or stale reference(s); the allowed edges are in "
+              "docs/architecture.md", file=sys.stderr)
         return 1
     return 0
 
