@@ -67,16 +67,16 @@ std::string TokenFromArgs(const Args& args) {
   return env != nullptr ? env : "";
 }
 
-ScenarioLookup CliScenarioLookup(const Args& args, std::optional<db::Database>& holder) {
-  if (!args.Declares("db")) return nullptr;
+ScenarioCatalog CliScenarios(const Args& args, std::optional<db::Database>& holder) {
+  if (!args.Declares("db")) return ScenarioCatalog();
   const std::string path = DatabasePath(args);
-  return [path, &holder](const std::string& name) -> std::optional<Scenario> {
+  return ScenarioCatalog([path, &holder](const std::string& name) -> std::optional<Scenario> {
     if (!holder) {
       if (!std::filesystem::exists(path)) return std::nullopt;
       holder.emplace(path, WithRunText());
     }
     return LoadStoredScenario(*holder, name);
-  };
+  });
 }
 
 json ReadJsonFile(const std::string& path, const std::string& field) {
@@ -91,16 +91,16 @@ json ReadJsonFile(const std::string& path, const std::string& field) {
   }
 }
 
-Scenario ScenarioFromValue(const std::string& value, const std::string& field) {
+Scenario ScenarioFromValue(const std::string& value, const ScenarioCatalog& scenarios, const std::string& field) {
   if (value.size() > 5 && value.substr(value.size() - 5) == ".json") {
-    return ScenarioFromJson(ReadJsonFile(value, field), "scenario");
+    return ScenarioFromJson(ReadJsonFile(value, field), scenarios, "scenario");
   }
-  return ResolveScenario(value, field);
+  return scenarios.Resolve(value, field);
 }
 
-Scenario ScenarioFromArgs(const Args& args) {
+Scenario ScenarioFromArgs(const Args& args, const ScenarioCatalog& scenarios) {
   if (!args.Has("scenario")) throw ConfigError("--scenario", "is required (see vesseltune scenarios)");
-  Scenario s = ScenarioFromValue(args.Get("scenario"), "--scenario");
+  Scenario s = ScenarioFromValue(args.Get("scenario"), scenarios, "--scenario");
   if (args.Has("T")) s.T = args.GetNumber("T", s.T);
   if (args.Has("h")) {
     s.h = args.GetNumber("h", s.h);

@@ -12,6 +12,7 @@
 #include "engine/controller.h"
 #include "engine/scenario.h"
 #include "server/codec/json_io.h"
+#include "server/codec/scenario_catalog.h"
 
 namespace vt {
 
@@ -20,9 +21,10 @@ std::vector<OptionSpec> ScenarioOptions();
 /// --param key=value (repeatable), --params FILE.json.
 std::vector<OptionSpec> ParamOptions();
 
-Scenario ScenarioFromArgs(const Args& args);
-/// A built-in scenario name or a scenario JSON file (*.json); errors name `field`.
-Scenario ScenarioFromValue(const std::string& value, const std::string& field);
+/// --scenario (names resolved in `scenarios`) with --T and --h, validated.
+Scenario ScenarioFromArgs(const Args& args, const ScenarioCatalog& scenarios);
+/// A scenario name (resolved in `scenarios`) or a scenario JSON file (*.json); errors name `field`.
+Scenario ScenarioFromValue(const std::string& value, const ScenarioCatalog& scenarios, const std::string& field);
 /// Parameters for `controller`: the --params file, then each --param.
 /// The file may be {"name": value} or {"controller_name": {...}} keyed by controller
 /// (every value an object). A controller a keyed file does not name is an
@@ -33,10 +35,11 @@ ControllerConfig ControllerConfigFromArgs(const Args& args, const std::string& c
 /// The Bearer token: --token, else $VESSELTUNE_TOKEN, else none ("").
 std::string TokenFromArgs(const Args& args);
 
-/// Stored scenario names for a command with --db: a lookup that opens the
-/// command's database file in `holder` when a name is not a built-in (only if
-/// the file exists: a name never creates a database). Null without --db.
-ScenarioLookup CliScenarioLookup(const Args& args, std::optional<db::Database>& holder);
+/// The scenarios a command's names mean: the built-ins, and for a command
+/// with --db the stored ones of its database file, opened in `holder` when a
+/// name is not a built-in (only if the file exists: a name never creates a
+/// database). `holder` must outlive the catalog.
+ScenarioCatalog CliScenarios(const Args& args, std::optional<db::Database>& holder);
 
 /// Reads a whole file as JSON; ConfigError(field) when missing or malformed.
 json ReadJsonFile(const std::string& path, const std::string& field);

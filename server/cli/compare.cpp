@@ -69,7 +69,8 @@ void WriteRunRecords(const std::string& dir, const std::vector<StudyRun>& runs, 
 }
 
 int Run(const Args& args) {
-  const Scenario scenario = ScenarioFromArgs(args);
+  std::optional<db::Database> stored_scenarios;
+  const Scenario scenario = ScenarioFromArgs(args, CliScenarios(args, stored_scenarios));
   std::vector<StudyJob> jobs;
   for (const std::string& name : ControllerNames(args)) jobs.push_back({scenario, ControllerConfigFromArgs(args, name)});
 

@@ -93,9 +93,6 @@ int Run(int argc, char** argv, bool as_json) {
     std::cout << vt::HelpText(*c);
     return 2;
   }
-  // Scenario names resolve to the built-ins, then to the database's stored scenarios.
-  std::optional<db::Database> database;
-  vt::ScopedScenarioLookup scenarios(vt::CliScenarioLookup(args, database));
   return c->run(args);
 }
 

@@ -22,11 +22,11 @@ std::vector<OptionSpec> SampleOptions() {
 
 /// The ensemble of the file: an ensemble ({"ensemble": {...}} or the inner
 /// object) or a tuning spec (--ensemble K of its ensemble entries).
-ScenarioEnsemble EnsembleOfFile(const Args& args, const json& j) {
+ScenarioEnsemble EnsembleOfFile(const Args& args, const ScenarioCatalog& scenarios, const json& j) {
   if (j.is_object() && j.contains("scenarios")) {
     json spec = j;
     spec.erase("label");  // a POST /api/tunings body is a spec file too
-    const TuningSpec s = TuningSpecFromJson(spec);
+    const TuningSpec s = TuningSpecFromJson(spec, scenarios);
     const long k = args.GetInteger("ensemble", 0);
     if (k < 0 || k >= static_cast<long>(s.ensembles.size())) {
       throw ConfigError("--ensemble", "the spec has " + std::to_string(s.ensembles.size()) + " ensembles, got " +
@@ -35,13 +35,14 @@ ScenarioEnsemble EnsembleOfFile(const Args& args, const json& j) {
     return s.ensembles[static_cast<size_t>(k)];
   }
   if (args.Has("ensemble")) throw ConfigError("--ensemble", "only applies to a tuning spec file");
-  return EnsembleFileFromJson(j, "ensemble");
+  return EnsembleFileFromJson(j, scenarios, "ensemble");
 }
 
 int Run(const Args& args) {
   if (args.positional().size() != 1) throw ConfigError("ENSEMBLE", "give one ensemble or tuning spec JSON file");
   if (!args.Has("index")) throw ConfigError("--index", "is required (the sample, 0-based)");
-  ScenarioEnsemble e = EnsembleOfFile(args, ReadJsonFile(args.positional()[0], "ENSEMBLE"));
+  std::optional<db::Database> stored_scenarios;
+  ScenarioEnsemble e = EnsembleOfFile(args, CliScenarios(args, stored_scenarios), ReadJsonFile(args.positional()[0], "ENSEMBLE"));
   if (args.Has("held-out")) e = HeldOut(e);
   const long index = args.GetInteger("index", 0);
   if (index < 0 || index >= e.samples) {

@@ -63,7 +63,7 @@ class ScenarioSource {
     if (IsBuiltinScenario(name)) return ScenarioItemJson(FindScenario(name), true);
     if (database_) {
       if (const auto row = db::GetScenario(database_->connection(), name)) {
-        return ScenarioItemJson(ScenarioFromJson(json::parse(row->spec_json), "scenario"), false, &*row);
+        return ScenarioItemJson(ScenarioFromJson(json::parse(row->spec_json), ScenarioCatalog(), "scenario"), false, &*row);
       }
     }
     throw ApiError(ErrorCode::kNotFound, "no scenario '" + name + "'" + (database_ ? "" : " (without --db only the built-ins)"),
@@ -72,8 +72,8 @@ class ScenarioSource {
 
   json Add(const json& body) {
     if (server_) return Remote([&] { return SendServerJson(*server_, "POST", "/api/scenarios", &body, 201); });
-    ScopedScenarioLookup lookup(StoredScenarioLookup([this]() -> db::Database& { return *database_; }));
-    const Scenario s = StoredScenarioFromBody(body);
+    const ScenarioCatalog stored(StoredScenarioLookup([this]() -> db::Database& { return *database_; }));
+    const Scenario s = StoredScenarioFromBody(body, stored);
     if (!db::InsertScenario(database_->connection(), s.name, ScenarioToJson(s).dump())) {
       throw ApiError(ErrorCode::kConflict, "a scenario '" + s.name + "' exists already in " + database_->path(), "name");
     }

@@ -35,7 +35,8 @@ void PrintAxisRow(const char* label, const Axis3& a) {
 }
 
 int Run(const Args& args) {
-  const Scenario scenario = ScenarioFromArgs(args);
+  std::optional<db::Database> stored_scenarios;
+  const Scenario scenario = ScenarioFromArgs(args, CliScenarios(args, stored_scenarios));
   if (!args.Has("controller")) throw ConfigError("--controller", "is required (see vesseltune controllers)");
   // A keyed --params file (tune --save-params writes one) must name this controller.
   const ControllerConfig config = ControllerConfigFromArgs(args, args.Get("controller"), true);

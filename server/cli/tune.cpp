@@ -67,7 +67,7 @@ std::vector<OptionSpec> TuneOptions() {
 
 /// The request (label and spec) from --spec or the flags, with the flag
 /// overrides applied, parsed as POST /api/tunings parses its body.
-TuningRequest RequestFromArgs(const Args& args) {
+TuningRequest RequestFromArgs(const Args& args, const ScenarioCatalog& scenarios) {
   json j;
   if (args.Has("spec")) {
     for (const char* flag : {"controller", "scenario"}) {
@@ -80,7 +80,7 @@ TuningRequest RequestFromArgs(const Args& args) {
     if (!args.Has("scenario")) throw ConfigError("--scenario", "is required at least once (or --spec FILE.json)");
     j["controller"] = args.Get("controller");
     j["scenarios"] = json::array();
-    for (const std::string& s : args.GetAll("scenario")) j["scenarios"].push_back(ScenarioEntryFromValue(s));
+    for (const std::string& s : args.GetAll("scenario")) j["scenarios"].push_back(ScenarioEntryFromValue(s, scenarios));
   }
   const std::vector<std::pair<std::string, std::string>> numeric = {
       {"max-evals", "max_evals"}, {"max-seconds", "max_seconds"}, {"seed", "seed"}, {"threads", "threads"}};
@@ -93,7 +93,7 @@ TuningRequest RequestFromArgs(const Args& args) {
   const size_t spec_constraints = j.contains("constraints") && j["constraints"].is_array() ? j["constraints"].size() : 0;
   ApplySpecFlags(args, j);
   try {
-    return TuningRequestFromJson(j);
+    return TuningRequestFromJson(j, scenarios);
   } catch (const ConfigError& e) {
     const std::string flag = FlagOf(args, e.field(), spec_constraints);
     if (flag == "--fixed") throw ConfigError(flag, e.field().substr(6) + ": " + e.message());
@@ -133,12 +133,12 @@ std::optional<double> Threshold(const Args& args) {
 }
 
 /// tune --server: the job runs there; this process follows it.
-int RunOnServer(const Args& args, TuneProgress& progress) {
+int RunOnServer(const Args& args, const ScenarioCatalog& scenarios, TuneProgress& progress) {
   for (const char* flag : {"db", "resume"}) {
     if (args.Has(flag)) throw ConfigError(std::string("--") + flag, "not with --server: the server stores the job");
   }
   const RemoteServer server{args.Get("server"), TokenFromArgs(args)};
-  const TuningRequest request = RequestFromArgs(args);  // validated here first: errors name the flag or field
+  const TuningRequest request = RequestFromArgs(args, scenarios);  // validated here first: errors name the flag or field
   const RemoteTuningOutcome outcome = RunRemoteTuning(server, TuningSpecToJson(request.tuning.spec), request.label, progress);
   const int status = ReportRemoteOutcome(outcome, args.Has("json"), Threshold(args));
   if (outcome.status == "done") {
@@ -149,7 +149,8 @@ int RunOnServer(const Args& args, TuneProgress& progress) {
 }
 
 /// tune --resume ID --db PATH: the interrupted job claimed again, with its stored spec.
-void PrepareResume(const Args& args, std::unique_ptr<db::Database>& database, TuningJobRun& run) {
+void PrepareResume(const Args& args, const ScenarioCatalog& scenarios, std::unique_ptr<db::Database>& database,
+                   TuningJobRun& run) {
   if (!args.Has("db")) throw ConfigError("--resume", "needs --db PATH (the database holding the job)");
   for (const char* flag : {"spec", "controller", "scenario", "max-evals", "max-seconds", "algorithm", "seed", "metric",
                            "weights", "aggregate", "tv-weight", "fixed", "constraint"}) {
@@ -168,7 +169,7 @@ void PrepareResume(const Args& args, std::unique_ptr<db::Database>& database, Tu
   json stored = json::parse(job.spec_json);
   if (args.Has("threads")) stored["threads"] = args.GetNumber("threads", 1.0);  // results do not depend on it
   try {
-    run.tuning = ResolvedTuningFromJson(stored);
+    run.tuning = ResolvedTuningFromJson(stored, scenarios);
   } catch (...) {
     database->SetJobStatus(run.id, db::JobStatus::kInterrupted);
     throw;
@@ -176,9 +177,9 @@ void PrepareResume(const Args& args, std::unique_ptr<db::Database>& database, Tu
 }
 
 /// A new job from --spec or the flags; with --db its row is created first.
-void PrepareNew(const Args& args, std::unique_ptr<db::Database>& database, TuningJobRun& run,
-                TuneProgress& progress) {
-  const TuningRequest request = RequestFromArgs(args);
+void PrepareNew(const Args& args, const ScenarioCatalog& scenarios, std::unique_ptr<db::Database>& database,
+                TuningJobRun& run, TuneProgress& progress) {
+  const TuningRequest request = RequestFromArgs(args, scenarios);
   run.tuning = request.tuning;
   if (!args.Has("db")) return;
   database = std::make_unique<db::Database>(DatabasePath(args), WithRunText());
@@ -216,16 +217,18 @@ int Run(const Args& args) {
     mpi.emplace();
     if (!mpi->coordinator()) return mpi->Serve();  // a worker rank: simulates until rank 0 releases it
   }
+  std::optional<db::Database> stored_scenarios;
+  const ScenarioCatalog scenarios = CliScenarios(args, stored_scenarios);
   TuneProgress progress(stderr, TuneProgress::UseBar());
-  if (args.Has("server")) return RunOnServer(args, progress);
+  if (args.Has("server")) return RunOnServer(args, scenarios, progress);
   const std::optional<double> threshold = Threshold(args);
 
   std::unique_ptr<db::Database> database;
   TuningJobRun run;
   if (args.Has("resume")) {
-    PrepareResume(args, database, run);
+    PrepareResume(args, scenarios, database, run);
   } else {
-    PrepareNew(args, database, run, progress);
+    PrepareNew(args, scenarios, database, run, progress);
   }
   if (mpi) run.evaluator = &mpi->Coordinate(run.tuning.spec);
   ProgressObserver observer(run.id, progress);

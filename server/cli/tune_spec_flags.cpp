@@ -88,13 +88,13 @@ std::string FlagOf(const Args& args, const std::string& field, size_t spec_const
 
 /// A --scenario value as a spec entry: a name, a scenario file, or an
 /// ensemble file ({"ensemble": {...}}, passed on for the spec's parser).
-json ScenarioEntryFromValue(const std::string& value) {
+json ScenarioEntryFromValue(const std::string& value, const ScenarioCatalog& scenarios) {
   const bool file = value.size() > 5 && value.compare(value.size() - 5, 5, ".json") == 0;
   if (file) {
     const json j = ReadJsonFile(value, "--scenario");
     if (j.is_object() && j.contains("ensemble")) return j;
   }
-  return ScenarioToJson(ScenarioFromValue(value, "--scenario"));
+  return ScenarioToJson(ScenarioFromValue(value, scenarios, "--scenario"));
 }
 
 /// tune --save-params FILE: the best parameters keyed by the controller, the

@@ -7,6 +7,7 @@
 
 #include "server/cli/args.h"
 #include "server/codec/json_io.h"
+#include "server/codec/scenario_catalog.h"
 
 namespace vt {
 
@@ -22,7 +23,7 @@ void ApplySpecFlags(const Args& args, json& j);
 std::string FlagOf(const Args& args, const std::string& field, size_t spec_constraints);
 /// A --scenario value as a spec entry: a name, a scenario file, or an
 /// ensemble file ({"ensemble": {...}}, passed on for the spec's parser).
-json ScenarioEntryFromValue(const std::string& value);
+json ScenarioEntryFromValue(const std::string& value, const ScenarioCatalog& scenarios);
 /// --save-params FILE: the best parameters keyed by the controller (nothing
 /// without the flag; an error when there are none).
 void SaveParams(const Args& args, const std::string& controller, const json& best_params);

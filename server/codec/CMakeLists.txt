@@ -6,6 +6,7 @@ add_library(vesseltune_codec STATIC
   error_json.cpp error_json.h
   json_io.cpp json_io.h
   run_request.cpp run_request.h
+  scenario_catalog.cpp scenario_catalog.h
   scenario_codec.cpp scenario_codec.h
   scenario_fields.cpp scenario_fields.h
   scenario_schema.cpp scenario_schema.h

@@ -51,10 +51,10 @@ std::vector<ControllerConfig> ControllersFromBody(const json& body, const Scenar
 
 }  // namespace
 
-CompareRequest ParseCompareRequest(const json& body, const StepBudget& budget) {
+CompareRequest ParseCompareRequest(const json& body, const ScenarioCatalog& catalog, const StepBudget& budget) {
   RequireKnownKeys(body, {"scenario", "controllers", "params", "overrides", "tags", "label", "record_every"});
   CompareRequest r;
-  r.scenario = ScenarioFromRequest(body, budget);
+  r.scenario = ScenarioFromRequest(body, catalog, budget);
   r.controllers = ControllersFromBody(body, r.scenario);
   r.sim.record_every = RecordEveryFromJson(body.value("record_every", json()), "record_every");
   r.tags = TagsFromJson(body.value("tags", json()), "tags");

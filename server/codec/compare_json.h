@@ -11,6 +11,7 @@
 #include "engine/scenario.h"
 #include "engine/simulator.h"
 #include "server/codec/json_io.h"
+#include "server/codec/scenario_catalog.h"
 #include "server/codec/step_budget.h"
 
 namespace vt {
@@ -28,7 +29,7 @@ struct CompareRequest {
 /// {"scenario","controllers","params","overrides","tags","label","record_every"},
 /// every controller's configuration validated before anything runs (errors
 /// name the entry: "controllers[1]", "params.pid.kp").
-CompareRequest ParseCompareRequest(const json& body, const StepBudget& budget);
+CompareRequest ParseCompareRequest(const json& body, const ScenarioCatalog& catalog, const StepBudget& budget);
 
 /// One compared run as the answer's table shows it.
 struct ComparedRun {

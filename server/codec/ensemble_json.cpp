@@ -102,7 +102,7 @@ const char* EnsembleAggregateName(EnsembleAggregate a) {
   return "?";
 }
 
-ScenarioEnsemble EnsembleFromJson(const json& j, const std::string& field) {
+ScenarioEnsemble EnsembleFromJson(const json& j, const ScenarioCatalog& catalog, const std::string& field) {
   RequireObject(j, field);
   if (!j.contains("base")) throw ConfigError(field + ".base", "is required (a scenario name or object)");
   ScenarioEnsemble e;
@@ -110,7 +110,7 @@ ScenarioEnsemble EnsembleFromJson(const json& j, const std::string& field) {
     const std::string f = field + "." + key;
     if (key == "base") {
       try {
-        e.base = ScenarioFromJson(value, f);
+        e.base = ScenarioFromJson(value, catalog, f);
       } catch (const ConfigError& err) {
         throw ConfigError(err.field() == "scenario" ? f : err.field(), err.message());
       }
@@ -151,9 +151,9 @@ ScenarioEnsemble EnsembleFromJson(const json& j, const std::string& field) {
   return e;
 }
 
-ScenarioEnsemble EnsembleFileFromJson(const json& j, const std::string& field) {
-  if (j.is_object() && j.size() == 1 && j.contains("ensemble")) return EnsembleFromJson(j["ensemble"], "ensemble");
-  return EnsembleFromJson(j, field);
+ScenarioEnsemble EnsembleFileFromJson(const json& j, const ScenarioCatalog& catalog, const std::string& field) {
+  if (j.is_object() && j.size() == 1 && j.contains("ensemble")) return EnsembleFromJson(j["ensemble"], catalog, "ensemble");
+  return EnsembleFromJson(j, catalog, field);
 }
 
 json EnsembleToJson(const ScenarioEnsemble& e) {

@@ -9,6 +9,7 @@
 /// ConfigError naming the full path under `field`
 /// ("scenarios[2].ensemble.vary.vessel.m11.rel_uniform").
 #include "server/codec/json_io.h"
+#include "server/codec/scenario_catalog.h"
 #include "tuning/ensemble.h"
 #include "tuning/ensemble_report.h"
 
@@ -16,10 +17,10 @@ namespace vt {
 
 /// Parses and validates (every drawn sample runnable). The base is resolved
 /// by name as a plain scenario entry is.
-ScenarioEnsemble EnsembleFromJson(const json& j, const std::string& field);
+ScenarioEnsemble EnsembleFromJson(const json& j, const ScenarioCatalog& catalog, const std::string& field);
 /// An ensemble file of `vesseltune scenarios sample`: {"ensemble": {...}} or
 /// the inner object alone.
-ScenarioEnsemble EnsembleFileFromJson(const json& j, const std::string& field);
+ScenarioEnsemble EnsembleFileFromJson(const json& j, const ScenarioCatalog& catalog, const std::string& field);
 /// The same shape back (the base by name when it is a built-in left unchanged;
 /// held_out_seed the effective one).
 json EnsembleToJson(const ScenarioEnsemble& e);

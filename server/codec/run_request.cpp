@@ -25,9 +25,9 @@ void RequireKnownKeys(const json& body, std::initializer_list<const char*> allow
   }
 }
 
-Scenario ScenarioFromRequest(const json& body, const StepBudget& budget) {
+Scenario ScenarioFromRequest(const json& body, const ScenarioCatalog& catalog, const StepBudget& budget) {
   if (!body.contains("scenario")) throw ConfigError("scenario", "is required (a scenario name or object)");
-  Scenario s = ScenarioFromJson(body["scenario"], "scenario");
+  Scenario s = ScenarioFromJson(body["scenario"], catalog, "scenario");
   const json overrides = body.contains("overrides") ? body["overrides"] : json::object();
   if (!overrides.is_null()) ApplyScenarioOverrides(s, overrides, "overrides");
   // The engine names scenario fields bare ("h"): say where the client wrote them.
@@ -90,11 +90,11 @@ bool SeriesFloat32FromJson(const json& j, const std::string& field) {
   throw ConfigError(field + ".series", "must be \"lossless\" or \"float32\"");
 }
 
-RunRequest ParseRunRequest(const json& body, const StepBudget& budget) {
+RunRequest ParseRunRequest(const json& body, const ScenarioCatalog& catalog, const StepBudget& budget) {
   RequireKnownKeys(body, {"scenario", "controller", "params", "tau_table", "overrides", "tags", "label", "record_every",
                           "storage"});
   RunRequest r;
-  r.scenario = ScenarioFromRequest(body, budget);
+  r.scenario = ScenarioFromRequest(body, catalog, budget);
   if (!body.contains("controller")) throw ConfigError("controller", "is required (see GET /api/controllers)");
   if (!body["controller"].is_string()) {
     throw ConfigError("controller", std::string("must be a string, got ") + body["controller"].type_name());

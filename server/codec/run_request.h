@@ -10,6 +10,7 @@
 #include "engine/scenario.h"
 #include "engine/simulator.h"
 #include "server/codec/json_io.h"
+#include "server/codec/scenario_catalog.h"
 #include "server/codec/step_budget.h"
 
 namespace vt {
@@ -28,7 +29,7 @@ struct RunRequest {
 /// body.scenario (a name or an object) with body.overrides applied, validated,
 /// and within the budget's steps per run (field "overrides.T", or "scenario.T"
 /// when the scenario object set it).
-Scenario ScenarioFromRequest(const json& body, const StepBudget& budget);
+Scenario ScenarioFromRequest(const json& body, const ScenarioCatalog& catalog, const StepBudget& budget);
 /// An array of at most 32 strings of 1..64 characters.
 std::vector<std::string> TagsFromJson(const json& j, const std::string& field);
 /// An optional string of at most 200 characters.
@@ -41,6 +42,6 @@ bool SeriesFloat32FromJson(const json& j, const std::string& field);
 void RequireKnownKeys(const json& body, std::initializer_list<const char*> allowed);
 
 /// {"scenario","controller","params","tau_table","overrides","tags","label","record_every","storage"}.
-RunRequest ParseRunRequest(const json& body, const StepBudget& budget);
+RunRequest ParseRunRequest(const json& body, const ScenarioCatalog& catalog, const StepBudget& budget);
 
 }  // namespace vt

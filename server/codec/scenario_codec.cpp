@@ -13,8 +13,6 @@ namespace {
 using fields::Field;
 using fields::Type;
 
-thread_local ScenarioLookup t_lookup;
-
 std::string Index(const std::string& path, size_t i) { return path + "[" + std::to_string(i) + "]"; }
 
 void RequireObject(const json& j, const std::string& path) {
@@ -331,27 +329,11 @@ void ValidateUnder(const Scenario& s, const std::string& path) {
 
 }  // namespace
 
-ScopedScenarioLookup::ScopedScenarioLookup(ScenarioLookup lookup) : previous_(std::move(t_lookup)) {
-  t_lookup = std::move(lookup);
-}
-ScopedScenarioLookup::~ScopedScenarioLookup() { t_lookup = std::move(previous_); }
-
 bool IsBuiltinScenario(const std::string& name) {
   for (const std::string& n : ScenarioNames()) {
     if (n == name) return true;
   }
   return false;
-}
-
-Scenario ResolveScenario(const std::string& name, const std::string& field) {
-  if (IsBuiltinScenario(name)) return FindScenario(name);
-  if (t_lookup) {
-    if (std::optional<Scenario> s = t_lookup(name)) return *s;
-  }
-  std::string known;
-  for (const std::string& n : ScenarioNames()) known += (known.empty() ? "" : ", ") + n;
-  throw ConfigError(field, "unknown scenario '" + name + "' (built-in: " + known +
-                               (t_lookup ? "; or a stored one, see GET /api/scenarios)" : ")"));
 }
 
 std::string ScenarioRootName(const std::string& name) { return name.substr(0, name.find('~')); }
@@ -394,12 +376,12 @@ void ApplyScenarioOverrides(Scenario& s, const json& j, const std::string& field
   NameIfDerived(s, before, named);
 }
 
-Scenario ScenarioFromJson(const json& j, const std::string& field) {
-  if (j.is_string()) return ResolveScenario(j.get<std::string>(), field);
+Scenario ScenarioFromJson(const json& j, const ScenarioCatalog& catalog, const std::string& field) {
+  if (j.is_string()) return catalog.Resolve(j.get<std::string>(), field);
   RequireObject(j, field);
   Scenario s;
   if (j.contains("base")) {
-    const Scenario base = ResolveScenario(ReadString(j["base"], field + ".base", fields::kMaxNameLength), field + ".base");
+    const Scenario base = catalog.Resolve(ReadString(j["base"], field + ".base", fields::kMaxNameLength), field + ".base");
     s = base;
     const bool named = ReadScenarioFields(s, j, field, false);
     NameIfDerived(s, base, named);

@@ -1,8 +1,7 @@
 #pragma once
 /// Scenario <-> JSON (docs/scenarios.md), driven by the field table of
-/// scenario_fields.h, and the one place that turns a scenario name into a
-/// scenario: built-ins first, then the stored scenarios of this thread's
-/// lookup (the server installs one per request, the CLI one per --db).
+/// scenario_fields.h. A name (or a patch's "base") is resolved by the
+/// ScenarioCatalog the caller passes (scenario_catalog.h).
 ///
 /// A scenario object is either complete (no "base": "name" and every required
 /// field of the table, the rest at its documented default) or a patch ("base"
@@ -11,43 +10,25 @@
 /// named "<base>~<8 hex digits of its content hash>" and written with
 /// "modified": true and "derived_from": "<base>". T, h and settle_time are
 /// how a scenario is run, not what it is: they change neither content nor name.
-#include <functional>
-#include <optional>
 #include <string>
 
 #include <nlohmann/json.hpp>
 
 #include "engine/scenario.h"
+#include "server/codec/scenario_catalog.h"
 
 namespace vt {
 
 using nlohmann::json;
 
-/// A stored scenario by name, or nullopt.
-using ScenarioLookup = std::function<std::optional<Scenario>(const std::string& name)>;
-
-/// Installs a lookup of stored scenarios for the calling thread while it lives
-/// (nested guards restore the previous one).
-class ScopedScenarioLookup {
- public:
-  explicit ScopedScenarioLookup(ScenarioLookup lookup);
-  ~ScopedScenarioLookup();
-  ScopedScenarioLookup(const ScopedScenarioLookup&) = delete;
-  ScopedScenarioLookup& operator=(const ScopedScenarioLookup&) = delete;
-
- private:
-  ScenarioLookup previous_;
-};
-
 bool IsBuiltinScenario(const std::string& name);
-/// The built-in of that name, else the stored one; ConfigError(field) when neither.
-Scenario ResolveScenario(const std::string& name, const std::string& field);
 
 /// Every field of the scenario (the reference only with its kind's fields).
 json ScenarioToJson(const Scenario& s);
-/// A name, a complete object or a patch with "base"; validated (ValidateScenario),
-/// errors named by their full path under `field` ("scenario.vessel.m11").
-Scenario ScenarioFromJson(const json& j, const std::string& field = "scenario");
+/// A name, a complete object or a patch with "base" (names resolved by
+/// `catalog`); validated (ValidateScenario), errors named by their full path
+/// under `field` ("scenario.vessel.m11").
+Scenario ScenarioFromJson(const json& j, const ScenarioCatalog& catalog, const std::string& field = "scenario");
 /// Applies a patch object (any scenario field; "base" ignored) to s, renaming
 /// s as derived when its content changed and the patch gives no name. Not validated.
 void ApplyScenarioOverrides(Scenario& s, const json& overrides, const std::string& field);

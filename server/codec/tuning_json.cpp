@@ -165,7 +165,7 @@ struct EntryPositions {
   std::vector<size_t> scenarios, ensembles;
 };
 
-TuningSpec ParseSpec(const json& j, EntryPositions* positions);
+TuningSpec ParseSpec(const json& j, const ScenarioCatalog& catalog, EntryPositions* positions);
 
 /// "scenarios[i]..." / "ensembles[k]..." of the spec as the JSON entry's path.
 std::string JsonPath(const std::string& field, const EntryPositions& p) {
@@ -184,11 +184,11 @@ std::string JsonPath(const std::string& field, const EntryPositions& p) {
 
 }  // namespace
 
-TuningSpec TuningSpecFromJson(const json& j) { return ParseSpec(j, nullptr); }
+TuningSpec TuningSpecFromJson(const json& j, const ScenarioCatalog& catalog) { return ParseSpec(j, catalog, nullptr); }
 
 namespace {
 
-TuningSpec ParseSpec(const json& j, EntryPositions* positions) {
+TuningSpec ParseSpec(const json& j, const ScenarioCatalog& catalog, EntryPositions* positions) {
   RequireObject(j, "spec");
   TuningSpec spec;
   if (!j.contains("controller")) throw ConfigError("controller", "is required");
@@ -202,13 +202,13 @@ TuningSpec ParseSpec(const json& j, EntryPositions* positions) {
         const std::string f = "scenarios[" + std::to_string(i) + "]";
         if (value[i].is_object() && value[i].contains("ensemble")) {
           if (value[i].size() != 1) throw ConfigError(f, "an ensemble entry has the one field \"ensemble\"");
-          spec.ensembles.push_back(EnsembleFromJson(value[i]["ensemble"], f + ".ensemble"));
+          spec.ensembles.push_back(EnsembleFromJson(value[i]["ensemble"], catalog, f + ".ensemble"));
           if (positions) positions->ensembles.push_back(i);
           continue;
         }
         if (positions) positions->scenarios.push_back(i);
         try {
-          spec.scenarios.push_back(ScenarioFromJson(value[i], f));
+          spec.scenarios.push_back(ScenarioFromJson(value[i], catalog, f));
         } catch (const ConfigError& e) {
           throw ConfigError(e.field() == "scenario" ? f : e.field(), e.message());
         }
@@ -257,9 +257,9 @@ TuningSpec ParseSpec(const json& j, EntryPositions* positions) {
 
 }  // namespace
 
-ResolvedTuning ResolvedTuningFromJson(const json& j) {
+ResolvedTuning ResolvedTuningFromJson(const json& j, const ScenarioCatalog& catalog) {
   EntryPositions positions;
-  TuningSpec spec = ParseSpec(j, &positions);
+  TuningSpec spec = ParseSpec(j, catalog, &positions);
   try {
     return ResolveTuning(std::move(spec));
   } catch (const ConfigError& e) {

@@ -11,6 +11,7 @@
 ///    "threads":P, "keep_runs":"best"|"all"|"none"}
 /// Errors are ConfigError naming the field ("objective.weights", "parameters[2].min").
 #include "server/codec/json_io.h"
+#include "server/codec/scenario_catalog.h"
 #include "tuning/tuner.h"
 
 namespace vt {
@@ -18,9 +19,9 @@ namespace vt {
 /// Parses the JSON (types, ranges, known fields); what the spec means as a
 /// whole (its controller, parameters, constraints) is checked once, by
 /// ResolveTuning, which its caller runs next.
-TuningSpec TuningSpecFromJson(const json& j);
+TuningSpec TuningSpecFromJson(const json& j, const ScenarioCatalog& catalog);
 /// TuningSpecFromJson + ResolveTuning: a spec that parses here will run.
-ResolvedTuning ResolvedTuningFromJson(const json& j);
+ResolvedTuning ResolvedTuningFromJson(const json& j, const ScenarioCatalog& catalog);
 /// The same shape back; built-in scenarios left unchanged are printed by name.
 json TuningSpecToJson(const TuningSpec& spec);
 

@@ -5,6 +5,7 @@
 #include <string>
 
 #include "server/codec/json_io.h"
+#include "server/codec/scenario_catalog.h"
 #include "tuning/tuner.h"
 
 namespace vt {
@@ -15,6 +16,6 @@ struct TuningRequest {
 };
 
 /// Parses, validates and resolves the body; errors are ConfigError naming the field.
-TuningRequest TuningRequestFromJson(json body);
+TuningRequest TuningRequestFromJson(json body, const ScenarioCatalog& catalog);
 
 }  // namespace vt

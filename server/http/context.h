@@ -13,6 +13,7 @@
 #include "server/http/http_lib.h"
 
 #include "db/database.h"
+#include "server/codec/scenario_catalog.h"
 #include "server/codec/step_budget.h"
 #include "server/http/metrics.h"
 #include "server/http/sse.h"
@@ -52,6 +53,9 @@ struct ApiContext {
   ServerOptions options;
   StepBudget step_budget;             ///< options.max_steps, checked by every route that simulates
   db::DatabasePool db;
+  /// The built-ins, then this server's stored scenarios (the calling
+  /// thread's connection, opened only when a name is not a built-in).
+  ScenarioCatalog scenarios;
   ServerMetrics metrics;
   JobPool jobs;
   StreamSlots streams;

@@ -67,9 +67,6 @@ ErrorCode JobErrorCode(JobError::Kind kind) {
 void Dispatch(ApiContext& ctx, const Route& route, const Request& req, Response& res) {
   t_trace.route = route.pattern;
   try {
-    // Scenario names anywhere in the request resolve to built-ins, then to
-    // this server's stored scenarios (opened only when a name needs it).
-    ScopedScenarioLookup scenarios(StoredScenarioLookup([&ctx]() -> db::Database& { return ctx.db.Get(); }));
     route.handler(ctx, req, res);
   } catch (const ApiError& e) {
     SendError(res, e.code(), e.what(), e.field());
@@ -147,6 +144,7 @@ ApiContext::ApiContext(ServerOptions o)
     : options(Validated(std::move(o))),
       step_budget(options.max_steps),
       db(options.db_path, WithRunText(options.db_options)),
+      scenarios(StoredScenarioLookup([this]() -> db::Database& { return db.Get(); })),
       jobs(options.job_workers, options.max_queued_jobs),
       streams(options.max_streams),
       downloads(options.max_downloads),

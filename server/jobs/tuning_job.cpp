@@ -209,11 +209,11 @@ int64_t SubmitTuningJob(TuningJobs jobs, const ResolvedTuning& tuning, const std
   return id;
 }
 
-void ResumeTuningJob(TuningJobs jobs, int64_t job_id) {
+void ResumeTuningJob(TuningJobs jobs, int64_t job_id, const ScenarioCatalog& scenarios) {
   const db::Writer store = db::Writer::Queued(jobs.db);
   const db::JobRow job = ClaimTuningJobForResume(store, job_id);
   try {
-    Submit(jobs, job_id, ResolvedTuningFromJson(json::parse(job.spec_json)), true);
+    Submit(jobs, job_id, ResolvedTuningFromJson(json::parse(job.spec_json), scenarios), true);
   } catch (...) {
     store.Write([&](db::Database& d) { d.SetJobStatus(job_id, db::JobStatus::kInterrupted); });
     throw;

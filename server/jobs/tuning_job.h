@@ -17,6 +17,7 @@
 #include <nlohmann/json.hpp>
 
 #include "db/database.h"
+#include "server/codec/scenario_catalog.h"
 #include "server/jobs/job_error.h"
 #include "server/jobs/job_pool.h"
 #include "tuning/tuner.h"
@@ -81,7 +82,8 @@ struct TuningJobs {
 /// kUnavailable when the pool's queue is full (nothing stays stored then).
 int64_t SubmitTuningJob(TuningJobs jobs, const ResolvedTuning& tuning, const std::string& label);
 /// Queues an interrupted job again (JobError kNotFound, kConflict unless
-/// interrupted, kUnavailable when the queue is full).
-void ResumeTuningJob(TuningJobs jobs, int64_t job_id);
+/// interrupted, kUnavailable when the queue is full). Its stored spec's
+/// scenario names resolve in `scenarios`.
+void ResumeTuningJob(TuningJobs jobs, int64_t job_id, const ScenarioCatalog& scenarios);
 
 }  // namespace vt

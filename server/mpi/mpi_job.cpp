@@ -270,7 +270,9 @@ int MpiJob::Serve() {
     if (length == 0) return 0;  // rank 0 stopped before the job started (and says why)
     std::string text(length, '\0');
     Check(MPI_Bcast(text.data(), static_cast<int>(length), MPI_CHAR, 0, MPI_COMM_WORLD), "MPI_Bcast");
-    const TuningSpec spec = TuningSpecFromJson(nlohmann::json::parse(text));
+    // Rank 0 sends the spec as TuningSpecToJson prints it: only unchanged
+    // built-ins by name, every other scenario complete.
+    const TuningSpec spec = TuningSpecFromJson(nlohmann::json::parse(text), ScenarioCatalog());
     const std::vector<Scenario> scenarios = JobScenarios(spec);
     for (;;) {
       MPI_Status status;

@@ -33,7 +33,7 @@ std::optional<Scenario> LoadStoredScenario(db::Database& database, const std::st
   const std::optional<db::ScenarioRow> row = db::GetScenario(database.connection(), name);
   if (!row) return std::nullopt;
   // Stored complete (ScenarioToJson), so reading it needs no other scenario.
-  return ScenarioFromJson(json::parse(row->spec_json), "scenario");
+  return ScenarioFromJson(json::parse(row->spec_json), ScenarioCatalog(), "scenario");
 }
 
 ScenarioLookup StoredScenarioLookup(std::function<db::Database&()> db) {
@@ -47,7 +47,7 @@ ScenarioLookup StoredScenarioLookup(std::function<db::Database&()> db) {
   };
 }
 
-Scenario StoredScenarioFromBody(const json& body, const std::string& path_name) {
+Scenario StoredScenarioFromBody(const json& body, const ScenarioCatalog& catalog, const std::string& path_name) {
   if (!body.is_object()) throw ConfigError("scenario", std::string("must be an object, got ") + body.type_name());
   json j = body;
   if (!path_name.empty()) {
@@ -59,7 +59,7 @@ Scenario StoredScenarioFromBody(const json& body, const std::string& path_name) 
     throw ConfigError("scenario.name", "is required: a stored scenario needs a name of its own");
   }
   if (j["name"].is_string()) ValidateStoredScenarioName(j["name"].get<std::string>(), "scenario.name");
-  return ScenarioFromJson(j, "scenario");
+  return ScenarioFromJson(j, catalog, "scenario");
 }
 
 json ScenarioItemJson(const Scenario& s, bool builtin, const db::ScenarioRow* row) {
@@ -76,7 +76,7 @@ json ListScenarioItems(db::Database& database) {
   json items = json::array();
   for (const std::string& name : ScenarioNames()) items.push_back(ScenarioItemJson(FindScenario(name), true));
   for (const db::ScenarioRow& row : db::ListScenarios(database.connection())) {
-    items.push_back(ScenarioItemJson(ScenarioFromJson(json::parse(row.spec_json), "scenario"), false, &row));
+    items.push_back(ScenarioItemJson(ScenarioFromJson(json::parse(row.spec_json), ScenarioCatalog(), "scenario"), false, &row));
   }
   return items;
 }

@@ -1,7 +1,8 @@
 #pragma once
 /// User scenarios in the database: names, validation and the lookup that lets
 /// every scenario name (runs, compare, tuning and nightly specs, the CLI)
-/// resolve to a stored scenario after the built-ins (scenario_codec.h).
+/// resolve to a stored scenario after the built-ins (a ScenarioCatalog over it,
+/// server/codec/scenario_catalog.h).
 /// A stored scenario is kept as the complete JSON of ScenarioToJson, so what
 /// it means never depends on the scenario it was based on.
 #include <functional>
@@ -12,6 +13,7 @@
 #include "db/database.h"
 #include "db/scenario_rows.h"
 #include "server/codec/json_io.h"
+#include "server/codec/scenario_catalog.h"
 
 namespace vt {
 
@@ -19,8 +21,9 @@ namespace vt {
 /// and not a built-in's name; ConfigError(field) otherwise.
 void ValidateStoredScenarioName(const std::string& name, const std::string& field);
 
-/// Resolves stored names on the database `db()` returns (called only when a
-/// name is not a built-in, so requests without one never open the database).
+/// Resolves stored names on the database `db()` returns (the catalog calls it
+/// only when a name is not a built-in, so requests without one never open the
+/// database).
 ScenarioLookup StoredScenarioLookup(std::function<db::Database&()> db);
 
 /// A stored scenario by name (nullopt when there is none).
@@ -29,8 +32,8 @@ std::optional<Scenario> LoadStoredScenario(db::Database& database, const std::st
 /// The scenario of a POST/PUT body: parsed (a "base" may be built-in or
 /// stored), validated, named `path_name` when given (the body's name must
 /// then be absent or equal), else by the body's own name, which must be a
-/// valid stored name. Errors are ConfigError under "scenario".
-Scenario StoredScenarioFromBody(const json& body, const std::string& path_name = "");
+/// valid stored name; a "base" resolves in `catalog`. Errors are ConfigError under "scenario".
+Scenario StoredScenarioFromBody(const json& body, const ScenarioCatalog& catalog, const std::string& path_name = "");
 
 /// The API's item: the scenario's JSON with "builtin" and, for stored ones,
 /// "created_at"/"updated_at" (ISO 8601).

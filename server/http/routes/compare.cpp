@@ -14,7 +14,7 @@
 namespace vt {
 
 void HandleCompare(ApiContext& ctx, const Request& req, Response& res) {
-  CompareRequest request = ParseCompareRequest(ParseJsonObjectBody(req), ctx.step_budget);
+  CompareRequest request = ParseCompareRequest(ParseJsonObjectBody(req), ctx.scenarios, ctx.step_budget);
   std::vector<StudyJob> jobs;
   for (ControllerConfig& c : request.controllers) jobs.push_back({request.scenario, std::move(c)});
 

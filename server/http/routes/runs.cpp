@@ -48,7 +48,7 @@ std::vector<std::string> ChannelList(const Request& req) {
 }  // namespace
 
 void HandleCreateRun(ApiContext& ctx, const Request& req, Response& res) {
-  const RunRequest run = ParseRunRequest(ParseJsonObjectBody(req), ctx.step_budget);
+  const RunRequest run = ParseRunRequest(ParseJsonObjectBody(req), ctx.scenarios, ctx.step_budget);
   auto controller = MakeController(run.controller, run.scenario);
   const SimResult result = Simulate(run.scenario, *controller, run.sim);
   ctx.metrics.CountSimulation(result.metrics.steps, result.metrics.wall_ms / 1e3);

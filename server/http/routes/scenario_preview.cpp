@@ -62,7 +62,7 @@ void HandleScenarioPreview(ApiContext& ctx, const Request& req, Response& res) {
   const int points = PointsFromJson(body);
   // The same parsing and step budget as POST /api/runs: a scenario the preview
   // accepts is one a run accepts.
-  const Scenario s = ScenarioFromRequest(body, ctx.step_budget);
+  const Scenario s = ScenarioFromRequest(body, ctx.scenarios, ctx.step_budget);
   const std::vector<long> steps = SampleSteps(StepCount(s), points);
 
   const ReferenceGenerator reference(s.reference);

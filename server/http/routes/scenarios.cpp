@@ -24,7 +24,7 @@ void RefuseBuiltin(const std::string& name, const std::string& method) {
 json StoredItem(db::Database& database, const std::string& name) {
   const auto row = db::GetScenario(database.connection(), name);
   if (!row) throw ApiError(ErrorCode::kNotFound, "no scenario '" + name + "'", "name");
-  return ScenarioItemJson(ScenarioFromJson(json::parse(row->spec_json), "scenario"), false, &*row);
+  return ScenarioItemJson(ScenarioFromJson(json::parse(row->spec_json), ScenarioCatalog(), "scenario"), false, &*row);
 }
 
 }  // namespace
@@ -49,7 +49,7 @@ void HandleGetScenario(ApiContext& ctx, const Request& req, Response& res) {
 
 void HandleCreateScenario(ApiContext& ctx, const Request& req, Response& res) {
   const json body = ParseJsonObjectBody(req);
-  const Scenario s = StoredScenarioFromBody(body);
+  const Scenario s = StoredScenarioFromBody(body, ctx.scenarios);
   const std::string text = ScenarioToJson(s).dump();
   bool inserted = false;
   ctx.db.Write([&](db::Database& writer) { inserted = db::InsertScenario(writer.connection(), s.name, text); });
@@ -68,7 +68,7 @@ void HandleReplaceScenario(ApiContext& ctx, const Request& req, Response& res) {
   if (!db::GetScenario(database.connection(), name)) {
     throw ApiError(ErrorCode::kNotFound, "no scenario '" + name + "' (POST /api/scenarios creates one)", "name");
   }
-  const Scenario s = StoredScenarioFromBody(body, name);
+  const Scenario s = StoredScenarioFromBody(body, ctx.scenarios, name);
   const std::string text = ScenarioToJson(s).dump();
   bool updated = false;
   ctx.db.Write([&](db::Database& writer) { updated = db::UpdateScenario(writer.connection(), name, text); });

@@ -39,7 +39,7 @@ int PathIndex(const Request& req, size_t n, const std::string& what, long count)
 
 void HandleCreateTuning(ApiContext& ctx, const Request& req, Response& res) {
   // Checked and resolved here, once: the worker runs what was resolved.
-  const TuningRequest request = TuningRequestFromJson(ParseJsonObjectBody(req));
+  const TuningRequest request = TuningRequestFromJson(ParseJsonObjectBody(req), ctx.scenarios);
   ctx.step_budget.CheckEvaluation(request.tuning.spec);
   const int64_t id = SubmitTuningJob({ctx.db, ctx.jobs}, request.tuning, request.label);
   res.set_header("Location", "/api/tunings/" + std::to_string(id));
@@ -111,7 +111,7 @@ void HandleCancelTuning(ApiContext& ctx, const Request& req, Response& res) {
 
 void HandleResumeTuning(ApiContext& ctx, const Request& req, Response& res) {
   const int64_t id = PathId(req, "tuning job");
-  ResumeTuningJob({ctx.db, ctx.jobs}, id);
+  ResumeTuningJob({ctx.db, ctx.jobs}, id, ctx.scenarios);
   SendJson(res, TuningJobToJson(RequireJob(ctx, id)), 202);
 }
 
@@ -119,7 +119,7 @@ void HandleGetEnsembleSample(ApiContext& ctx, const Request& req, Response& res)
   RequireKnownParams(req, {"held_out"});
   const db::JobRow job = RequireJob(ctx, PathId(req, "tuning job"));
   // The stored spec is what the job ran: its ensembles draw the same samples.
-  const TuningSpec spec = TuningSpecFromJson(json::parse(job.spec_json));
+  const TuningSpec spec = TuningSpecFromJson(json::parse(job.spec_json), ctx.scenarios);
   const int k = PathIndex(req, 2, "ensemble", static_cast<long>(spec.ensembles.size()));
   ScenarioEnsemble e = spec.ensembles[k];
   const std::string held_out = req.has_param("held_out") ? req.get_param_value("held_out") : "false";

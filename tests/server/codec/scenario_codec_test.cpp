@@ -13,9 +13,11 @@
 namespace vt {
 namespace {
 
+const ScenarioCatalog kBuiltins;  // the built-in scenarios alone
+
 std::string FieldOf(const json& j, const std::string& field = "scenario") {
   try {
-    ScenarioFromJson(j, field);
+    ScenarioFromJson(j, kBuiltins, field);
   } catch (const ConfigError& e) {
     return e.field();
   }
@@ -26,7 +28,7 @@ TEST(ScenarioCodec, EveryBuiltinRoundTrips) {
   for (const std::string& name : ScenarioNames()) {
     const Scenario s = FindScenario(name);
     const json j = ScenarioToJson(s);
-    const Scenario back = ScenarioFromJson(j);
+    const Scenario back = ScenarioFromJson(j, kBuiltins);
     EXPECT_EQ(ScenarioToJson(back), j) << name;
     EXPECT_EQ(back.name, name);
     EXPECT_FALSE(j.contains("base")) << "a built-in is written complete";
@@ -111,7 +113,7 @@ TEST(ScenarioCodec, RandomScenariosRoundTripExactly) {
     const Scenario s = RandomScenario(rng, i);
     const json j = ScenarioToJson(s);
     Scenario back;
-    ASSERT_NO_THROW(back = ScenarioFromJson(json::parse(j.dump()))) << j.dump();
+    ASSERT_NO_THROW(back = ScenarioFromJson(json::parse(j.dump()), kBuiltins)) << j.dump();
     EXPECT_EQ(ScenarioToJson(back), j);
     // Spot checks on the structs themselves, beyond the writer.
     EXPECT_EQ(back.vessel.m23, s.vessel.m23);
@@ -143,34 +145,34 @@ TEST(ScenarioCodec, ACompleteScenarioNeedsItsRequiredFields) {
   // No silent CyberShip II: optional fields of a complete vessel default to 0.
   j = full;
   j["vessel"].erase("d23");
-  EXPECT_EQ(ScenarioFromJson(j).vessel.d23, 0.0);
+  EXPECT_EQ(ScenarioFromJson(j, kBuiltins).vessel.d23, 0.0);
   // Optional top-level fields take the documented defaults, not paper-case1's.
   j = full;
   j.erase("theta");
   j.erase("disturbance");
-  const Scenario s = ScenarioFromJson(j);
+  const Scenario s = ScenarioFromJson(j, kBuiltins);
   EXPECT_EQ(s.theta, Vec3::Zero());
   EXPECT_EQ(s.disturbance.axes[0].harmonics.size(), 0u);
 }
 
 TEST(ScenarioCodec, APatchOverridesItsBaseAndIsNamedAfterIt) {
-  const Scenario same = ScenarioFromJson({{"base", "calm"}, {"T", 10.0}});
+  const Scenario same = ScenarioFromJson({{"base", "calm"}, {"T", 10.0}}, kBuiltins);
   EXPECT_EQ(same.name, "calm") << "T, h and settle_time do not make another scenario";
-  const Scenario changed = ScenarioFromJson({{"base", "calm"}, {"theta", {1.0, 1.0, 1.0}}});
+  const Scenario changed = ScenarioFromJson({{"base", "calm"}, {"theta", {1.0, 1.0, 1.0}}}, kBuiltins);
   EXPECT_EQ(changed.name.substr(0, 5), "calm~");
   EXPECT_EQ(changed.name.size(), 13u);
   const json out = ScenarioToJson(changed);
   EXPECT_EQ(out["modified"], true);
   EXPECT_EQ(out["derived_from"], "calm");
-  EXPECT_EQ(ScenarioFromJson(out).name, changed.name) << "a written derived scenario reads back as itself";
-  const Scenario named = ScenarioFromJson({{"base", "calm"}, {"name", "calm-heavy"}, {"theta", {1.0, 1.0, 1.0}}});
+  EXPECT_EQ(ScenarioFromJson(out, kBuiltins).name, changed.name) << "a written derived scenario reads back as itself";
+  const Scenario named = ScenarioFromJson({{"base", "calm"}, {"name", "calm-heavy"}, {"theta", {1.0, 1.0, 1.0}}}, kBuiltins);
   EXPECT_EQ(named.name, "calm-heavy");
   // A patch's partial vessel keeps the base's other coefficients.
-  const Scenario heavy = ScenarioFromJson({{"base", "calm"}, {"vessel", {{"m11", 40.0}}}});
+  const Scenario heavy = ScenarioFromJson({{"base", "calm"}, {"vessel", {{"m11", 40.0}}}}, kBuiltins);
   EXPECT_EQ(heavy.vessel.m11, 40.0);
   EXPECT_EQ(heavy.vessel.d23, FindScenario("calm").vessel.d23);
   // The same change gives the same name.
-  EXPECT_EQ(ScenarioFromJson({{"base", "calm"}, {"vessel", {{"m11", 40.0}}}}).name, heavy.name);
+  EXPECT_EQ(ScenarioFromJson({{"base", "calm"}, {"vessel", {{"m11", 40.0}}}}, kBuiltins).name, heavy.name);
   EXPECT_NE(heavy.name, changed.name);
 }
 
@@ -185,20 +187,20 @@ TEST(ScenarioCodec, AnOverrideObjectRenamesToo) {
 }
 
 TEST(ScenarioCodec, ControllerVesselStartsFromThePlant) {
-  const Scenario s = ScenarioFromJson({{"base", "calm"}, {"controller_vessel", {{"m11", 25.8 * 1.2}}}});
+  const Scenario s = ScenarioFromJson({{"base", "calm"}, {"controller_vessel", {{"m11", 25.8 * 1.2}}}}, kBuiltins);
   ASSERT_TRUE(s.controller_vessel);
   EXPECT_DOUBLE_EQ(s.controller_vessel->m11, 25.8 * 1.2);
   EXPECT_EQ(s.controller_vessel->m22, s.vessel.m22);
   EXPECT_NE(s.name, "calm");
-  EXPECT_FALSE(ScenarioFromJson({{"base", s.name.empty() ? "calm" : "calm"}, {"controller_vessel", nullptr}}).controller_vessel);
-  EXPECT_EQ(ScenarioFromJson({{"base", "calm"}, {"vessel", "otter"}}).vessel.m11, FindVessel("otter").params.m11);
+  EXPECT_FALSE(ScenarioFromJson({{"base", s.name.empty() ? "calm" : "calm"}, {"controller_vessel", nullptr}}, kBuiltins).controller_vessel);
+  EXPECT_EQ(ScenarioFromJson({{"base", "calm"}, {"vessel", "otter"}}, kBuiltins).vessel.m11, FindVessel("otter").params.m11);
 }
 
 TEST(ScenarioCodec, AnotherReferenceKindIsANewReference) {
   EXPECT_EQ(FieldOf({{"base", "calm"}, {"reference", {{"kind", "waypoints"}, {"speed", 0.1}}}}),
             "scenario.reference.waypoints");
   const Scenario s = ScenarioFromJson(
-      {{"base", "calm"}, {"reference", {{"kind", "line"}, {"speed", 0.1}}}});
+      {{"base", "calm"}, {"reference", {{"kind", "line"}, {"speed", 0.1}}}}, kBuiltins);
   EXPECT_EQ(s.reference.kind, ReferenceSpec::Kind::kLine);
   EXPECT_EQ(FieldOf({{"base", "calm"}, {"reference", {{"speed", 0.1}}}}), "scenario.reference.speed")
       << "speed is not a field of the base's circle";
@@ -231,22 +233,30 @@ TEST(ScenarioCodec, ErrorsNameTheFullPath) {
   EXPECT_EQ(FieldOf(j), "scenario.name") << "a built-in's name with other content";
 }
 
-TEST(ScenarioCodec, StoredNamesResolveThroughTheThreadsLookup) {
+TEST(ScenarioCodec, StoredNamesResolveThroughTheCatalogPassedIn) {
   EXPECT_EQ(FieldOf("mine"), "scenario");
   Scenario stored = FindScenario("calm");
   stored.name = "mine";
   stored.theta = Vec3::Constant(2.0);
-  {
-    ScopedScenarioLookup guard([&](const std::string& n) -> std::optional<Scenario> {
-      if (n == "mine") return stored;
-      return std::nullopt;
-    });
-    EXPECT_EQ(ScenarioFromJson("mine").theta, stored.theta);
-    EXPECT_EQ(ScenarioFromJson("calm").theta, Vec3::Zero()) << "built-ins first";
-    const Scenario patched = ScenarioFromJson({{"base", "mine"}, {"vessel", {{"m11", 30.0}}}});
-    EXPECT_EQ(ScenarioRootName(patched.name), "mine");
+  int asked = 0;
+  const ScenarioCatalog catalog([&](const std::string& n) -> std::optional<Scenario> {
+    ++asked;
+    if (n == "mine") return stored;
+    return std::nullopt;
+  });
+  EXPECT_EQ(ScenarioFromJson("mine", catalog).theta, stored.theta);
+  EXPECT_EQ(ScenarioFromJson("calm", catalog).theta, Vec3::Zero()) << "built-ins first";
+  EXPECT_EQ(asked, 1) << "a built-in's name never reaches the stored scenarios";
+  const Scenario patched = ScenarioFromJson({{"base", "mine"}, {"vessel", {{"m11", 30.0}}}}, catalog);
+  EXPECT_EQ(ScenarioRootName(patched.name), "mine");
+  EXPECT_EQ(FieldOf("mine"), "scenario") << "a catalog of the built-ins alone does not know it";
+  try {
+    ScenarioFromJson("other", catalog, "scenarios[1]");
+    ADD_FAILURE() << "an unknown name is an error";
+  } catch (const ConfigError& e) {
+    EXPECT_EQ(e.field(), "scenarios[1]");
+    EXPECT_NE(e.message().find("or a stored one"), std::string::npos) << e.message();
   }
-  EXPECT_EQ(FieldOf("mine"), "scenario") << "the guard removed the lookup";
 }
 
 TEST(ScenarioSchema, StatesTheTablesBoundsAndUnits) {

@@ -26,7 +26,7 @@ json IssueSpec() {
 }
 
 TEST(TuningJson, ParsesTheIssueShape) {
-  const TuningSpec s = TuningSpecFromJson(IssueSpec());
+  const TuningSpec s = TuningSpecFromJson(IssueSpec(), ScenarioCatalog());
   EXPECT_EQ(s.controller, "tlc");
   ASSERT_EQ(s.scenarios.size(), 2u);
   EXPECT_EQ(s.scenarios[1].T, 50.0);
@@ -47,10 +47,10 @@ TEST(TuningJson, ParsesTheIssueShape) {
 }
 
 TEST(TuningJson, PrintsBackWhatItParsed) {
-  const json printed = TuningSpecToJson(TuningSpecFromJson(IssueSpec()));
+  const json printed = TuningSpecToJson(TuningSpecFromJson(IssueSpec(), ScenarioCatalog()));
   EXPECT_EQ(printed["scenarios"][0], "paper-case1");  // unchanged built-in: by name
   EXPECT_TRUE(printed["scenarios"][1].is_object());
-  EXPECT_EQ(TuningSpecToJson(TuningSpecFromJson(printed)), printed);
+  EXPECT_EQ(TuningSpecToJson(TuningSpecFromJson(printed, ScenarioCatalog())), printed);
 }
 
 std::string FieldOf(const std::string& key, const json& value) {
@@ -60,7 +60,7 @@ std::string FieldOf(const std::string& key, const json& value) {
   else
     j[key] = value;
   try {
-    ResolvedTuningFromJson(j);
+    ResolvedTuningFromJson(j, ScenarioCatalog());
   } catch (const ConfigError& e) {
     return e.field();
   }
@@ -103,10 +103,10 @@ TEST(TuningJson, ParsingLeavesTheMeaningToTheOneResolve) {
   // the parser takes it, the resolver (run once, by the caller) refuses it.
   json j = IssueSpec();
   j["fixed"] = {{"nope", 1}};
-  EXPECT_EQ(TuningSpecFromJson(j).fixed.at("nope"), 1.0);
-  EXPECT_THROW(ResolveTuning(TuningSpecFromJson(j)), ConfigError);
+  EXPECT_EQ(TuningSpecFromJson(j, ScenarioCatalog()).fixed.at("nope"), 1.0);
+  EXPECT_THROW(ResolveTuning(TuningSpecFromJson(j, ScenarioCatalog())), ConfigError);
   // The resolved form carries the search space with tlc's named rule expanded.
-  const ResolvedTuning resolved = ResolvedTuningFromJson(IssueSpec());
+  const ResolvedTuning resolved = ResolvedTuningFromJson(IssueSpec(), ScenarioCatalog());
   EXPECT_EQ(resolved.spec.controller, "tlc");
   ASSERT_EQ(resolved.problem.space.constraints().size(), 3u);
   EXPECT_EQ(resolved.problem.space.constraints()[0].numerator, "omega_21");
@@ -165,7 +165,7 @@ json RobustSpec() {
 }
 
 TEST(TuningJson, ParsesEnsemblesObjectivesAndTheObjectiveTerms) {
-  const TuningSpec s = TuningSpecFromJson(RobustSpec());
+  const TuningSpec s = TuningSpecFromJson(RobustSpec(), ScenarioCatalog());
   ASSERT_EQ(s.scenarios.size(), 2u);
   ASSERT_EQ(s.ensembles.size(), 1u);
   const ScenarioEnsemble& e = s.ensembles[0];
@@ -185,11 +185,11 @@ TEST(TuningJson, ParsesEnsemblesObjectivesAndTheObjectiveTerms) {
   EXPECT_EQ(s.objectives[2].metric, "saturation");
   EXPECT_EQ(s.objectives[2].weights[2], 2.0);
   EXPECT_EQ(s.algorithm, Algorithm::kPagmoNsga2);
-  EXPECT_NO_THROW(ResolvedTuningFromJson(RobustSpec()));
+  EXPECT_NO_THROW(ResolvedTuningFromJson(RobustSpec(), ScenarioCatalog()));
 }
 
 TEST(TuningJson, PrintsEnsemblesBackAfterThePlainScenarios) {
-  const json printed = TuningSpecToJson(TuningSpecFromJson(RobustSpec()));
+  const json printed = TuningSpecToJson(TuningSpecFromJson(RobustSpec(), ScenarioCatalog()));
   ASSERT_EQ(printed["scenarios"].size(), 3u);
   const json& e = printed["scenarios"][2]["ensemble"];
   EXPECT_EQ(e["base"], "paper-case2");
@@ -197,9 +197,9 @@ TEST(TuningJson, PrintsEnsemblesBackAfterThePlainScenarios) {
   EXPECT_EQ(e["vary"]["disturbance.phase"], json::parse(R"({"uniform": [0, 6.28]})"));
   EXPECT_EQ(printed["objective"]["tv_weight"], 0.01);
   EXPECT_EQ(printed["objectives"][1], json::parse(R"({"metric": "effort", "weights": [1, 1, 1]})"));
-  EXPECT_EQ(TuningSpecToJson(TuningSpecFromJson(printed)), printed);
+  EXPECT_EQ(TuningSpecToJson(TuningSpecFromJson(printed, ScenarioCatalog())), printed);
   // The same samples after the round trip, as a resumed job needs.
-  const TuningSpec a = TuningSpecFromJson(RobustSpec()), b = TuningSpecFromJson(printed);
+  const TuningSpec a = TuningSpecFromJson(RobustSpec(), ScenarioCatalog()), b = TuningSpecFromJson(printed, ScenarioCatalog());
   for (int i = 0; i < 5; ++i) {
     EXPECT_EQ(ScenarioToJson(DrawSample(a.ensembles[0], i)), ScenarioToJson(DrawSample(b.ensembles[0], i)));
   }
@@ -209,7 +209,7 @@ std::string RobustFieldOf(const std::function<void(json&)>& change) {
   json j = RobustSpec();
   change(j);
   try {
-    ResolvedTuningFromJson(j);
+    ResolvedTuningFromJson(j, ScenarioCatalog());
   } catch (const ConfigError& e) {
     return e.field();
   }

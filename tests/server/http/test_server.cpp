@@ -200,7 +200,7 @@ db::NewJob StoredJob(const std::string& label) {
   db::NewJob job;
   job.label = label;
   job.spec_json =
-      TuningSpecToJson(TuningSpecFromJson({{"controller", "pid"}, {"scenarios", {"paper-case1"}}, {"max_evals", 3}}))
+      TuningSpecToJson(TuningSpecFromJson({{"controller", "pid"}, {"scenarios", {"paper-case1"}}, {"max_evals", 3}}, ScenarioCatalog()))
           .dump();
   job.status = db::JobStatus::kQueued;
   return job;
