@@ -14,6 +14,7 @@
 #include "server/codec/csv_export.h"
 #include "engine/config_error.h"
 #include "server/store/study_storage.h"
+#include "server/store/run_storage.h"
 
 namespace vt {
 namespace {
@@ -68,7 +69,8 @@ void WriteRunRecords(const std::string& dir, const std::vector<StudyRun>& runs, 
 }
 
 int Run(const Args& args) {
-  const Scenario scenario = ScenarioFromArgs(args);
+  std::optional<db::Database> stored_scenarios;
+  const Scenario scenario = ScenarioFromArgs(args, CliScenarios(args, stored_scenarios));
   std::vector<StudyJob> jobs;
   for (const std::string& name : ControllerNames(args)) jobs.push_back({scenario, ControllerConfigFromArgs(args, name)});
 
@@ -76,7 +78,7 @@ int Run(const Args& args) {
   options.record = args.Has("csv-dir") || args.Has("db");
   if (args.Has("float32") && !args.Has("db")) throw ConfigError("--float32", "only applies to stored runs: add --db PATH");
   std::optional<db::Database> database;  // opened first so a bad path fails before the runs
-  if (args.Has("db")) database.emplace(args.Get("db"));
+  if (args.Has("db")) database.emplace(args.Get("db"), WithRunText());
   const std::vector<StudyRun> runs = RunStudy(jobs, options);
   if (args.Has("csv-dir")) WriteRunRecords(args.Get("csv-dir"), runs, "--csv-dir");
   std::optional<StoredStudy> stored;

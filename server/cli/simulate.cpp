@@ -35,7 +35,8 @@ void PrintAxisRow(const char* label, const Axis3& a) {
 }
 
 int Run(const Args& args) {
-  const Scenario scenario = ScenarioFromArgs(args);
+  std::optional<db::Database> stored_scenarios;
+  const Scenario scenario = ScenarioFromArgs(args, CliScenarios(args, stored_scenarios));
   if (!args.Has("controller")) throw ConfigError("--controller", "is required (see vesseltune controllers)");
   // A keyed --params file (tune --save-params writes one) must name this controller.
   const ControllerConfig config = ControllerConfigFromArgs(args, args.Get("controller"), true);
@@ -53,7 +54,7 @@ int Run(const Args& args) {
   }
   // Opened before the simulation so a bad path fails fast.
   std::optional<db::Database> database;
-  if (args.Has("db")) database.emplace(args.Get("db"));
+  if (args.Has("db")) database.emplace(args.Get("db"), WithRunText());
   const SimResult result = Simulate(scenario, *controller, options);
   std::optional<int64_t> id;
   if (database) {

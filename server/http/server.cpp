@@ -23,6 +23,7 @@
 #include "server/http/request.h"
 #include "server/jobs/job_error.h"
 #include "server/store/scenario_storage.h"
+#include "server/store/run_storage.h"
 
 namespace vt {
 namespace {
@@ -68,9 +69,6 @@ ErrorCode JobErrorCode(JobError::Kind kind) {
 void Dispatch(ApiContext& ctx, const Route& route, const Request& req, Response& res) {
   t_trace.route = route.pattern;
   try {
-    // Scenario names anywhere in the request resolve to built-ins, then to
-    // this server's stored scenarios (opened only when a name needs it).
-    ScopedScenarioLookup scenarios(StoredScenarioLookup([&ctx]() -> db::Database& { return ctx.db.Get(); }));
     route.handler(ctx, req, res);
   } catch (const ApiError& e) {
     SendError(res, e.code(), e.what(), e.field());
@@ -152,7 +150,9 @@ ConnectionLimits LimitsOf(const ServerOptions& o) {
 
 ApiContext::ApiContext(ServerOptions o)
     : options(Validated(std::move(o))),
-      db(options.db_path, options.db_options),
+      step_budget(options.max_steps),
+      db(options.db_path, WithRunText(options.db_options)),
+      scenarios(StoredScenarioLookup([this]() -> db::Database& { return db.Get(); })),
       jobs(options.job_workers, options.max_queued_jobs),
       streams(options.max_streams),
       downloads(options.max_downloads),

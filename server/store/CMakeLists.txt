@@ -1,5 +1,6 @@
 # Engine, tuning and study results <-> database rows.
 add_library(vesseltune_store STATIC
+  comparison_answer.cpp comparison_answer.h
   run_storage.cpp run_storage.h
   spooled_record.cpp spooled_record.h
   scenario_storage.cpp scenario_storage.h

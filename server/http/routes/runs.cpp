@@ -55,7 +55,7 @@ std::vector<std::string> ChannelList(const Request& req) {
 }  // namespace
 
 void HandleCreateRun(ApiContext& ctx, const Request& req, Response& res) {
-  RunRequest run = ParseRunRequest(ParseJsonObjectBody(req), ctx.options.max_steps);
+  RunRequest run = ParseRunRequest(ParseJsonObjectBody(req), ctx.scenarios, ctx.step_budget);
   auto controller = MakeController(run.controller, run.scenario);
   const MemoryBudget::Lease lease = ctx.memory.Admit(PredictedSimulationBytes(run.scenario, run.sim), "this run");
   // The record is compressed block by block as it is simulated, into a spill
