@@ -35,7 +35,9 @@ export interface paths {
          *     (histogram), vesseltune_runs_stored (gauge), vesseltune_jobs{state}
          *     (gauge), vesseltune_simulations_total, vesseltune_simulation_steps_total,
          *     vesseltune_simulation_seconds_total (counters of the API's simulations),
-         *     vesseltune_simulation_steps_per_second (gauge: steps over seconds so far).
+         *     vesseltune_simulation_steps_per_second (gauge: steps over seconds so far),
+         *     vesseltune_downloads_in_progress and vesseltune_event_streams_open (gauges:
+         *     slots of --max-downloads and --max-streams held).
          *     `promtool check metrics` passes on it.
          */
         get: operations["getMetrics"];
@@ -1892,7 +1894,7 @@ export interface operations {
         parameters: {
             query?: {
                 /**
-                 * @description comma-separated channel names (default all): t, x, y, psi, x_d, y_d, psi_d, x_f, y_f, psi_f, u, v, r, u_c, v_c, r_c, tau_o1..3, tau1..3, d1..3, d_hat1..3, xi1..3, xi_hat1..3, zeta1..3, phi_hat, omega_hat1..3 (GET /api/runs/{id} has the stored names)
+                 * @description comma-separated channel names (default all): t, x, y, psi, x_d, y_d, psi_d, x_f, y_f, psi_f, u, v, r, u_c, v_c, r_c, tau_o1..3, tau1..3, d1..3, d_hat1..3, xi1..3, xi_hat1..3, zeta1..3, phi_hat, omega_hat1..3 (GET /api/runs/{id} has the stored names); a name given twice is sent once, an unknown one is 422
                  * @example x,y,tau1
                  */
                 channels?: string;
@@ -1923,6 +1925,7 @@ export interface operations {
             400: components["responses"]["BadRequest"];
             403: components["responses"]["Forbidden"];
             404: components["responses"]["NotFound"];
+            422: components["responses"]["InvalidField"];
             503: components["responses"]["Unavailable"];
         };
     };
