@@ -1,7 +1,7 @@
 openapi: 3.0.3
 info:
   title: vesseltune API
-  version: "1.1.0"
+  version: "1.2.0"
   license:
     name: No license granted (the repository has no LICENSE file)
     url: https://choosealicense.com/no-permission/
@@ -799,7 +799,7 @@ components:
       properties:
         status: {type: string, enum: [ok, degraded]}
         version: {type: string, description: git describe of the build}
-        api_version: {type: string, description: "info.version of this document, as compiled into the server", example: "1.1.0"}
+        api_version: {type: string, description: "info.version of this document, as compiled into the server", example: "1.2.0"}
         db: {type: string, enum: [ok, read-only, full, unavailable, corrupt], description: "full: under 1 MiB left beside the file; corrupt: the file is damaged (restore a backup, docs/deploy.md)"}
         schema_version: {type: integer, description: the database's schema version (absent when it does not answer)}
         uptime_s: {type: number}

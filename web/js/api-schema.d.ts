@@ -486,7 +486,7 @@ export interface components {
             version: string;
             /**
              * @description info.version of this document, as compiled into the server
-             * @example 1.1.0
+             * @example 1.2.0
              */
             api_version: string;
             /**
