@@ -38,6 +38,16 @@ void ServerMetrics::CountSimulation(long steps, double seconds) {
   ++simulations_;
 }
 
+namespace {
+
+/// One metric without labels: its HELP and TYPE lines and its one sample.
+template <typename Value>
+void Sample(std::ostream& out, const char* name, const char* type, const char* help, Value value) {
+  out << "# HELP " << name << ' ' << help << "\n# TYPE " << name << ' ' << type << "\n" << name << ' ' << value << "\n";
+}
+
+}  // namespace
+
 std::string ServerMetrics::RenderPrometheus() const {
   // Gauges first, outside the lock: the callbacks query the database.
   const long stored = runs_stored ? runs_stored() : 0;
@@ -64,35 +74,24 @@ std::string ServerMetrics::RenderPrometheus() const {
   out << "vesseltune_http_request_duration_seconds_bucket{le=\"+Inf\"} " << latency_count_ << "\n"
       << "vesseltune_http_request_duration_seconds_sum " << latency_sum_ << "\n"
       << "vesseltune_http_request_duration_seconds_count " << latency_count_ << "\n";
-  out << "# HELP vesseltune_runs_stored Runs in the database.\n# TYPE vesseltune_runs_stored gauge\n"
-      << "vesseltune_runs_stored " << stored << "\n";
+  Sample(out, "vesseltune_runs_stored", "gauge", "Runs in the database.", stored);
   out << "# HELP vesseltune_jobs Tuning jobs by state.\n# TYPE vesseltune_jobs gauge\n";
   for (const auto& [state, count] : jobs) out << "vesseltune_jobs{state=\"" << EscapeLabel(state) << "\"} " << count << "\n";
-  out << "# HELP vesseltune_downloads_in_progress Heavy downloads holding a slot of --max-downloads.\n"
-         "# TYPE vesseltune_downloads_in_progress gauge\n"
-      << "vesseltune_downloads_in_progress " << downloads << "\n"
-      << "# HELP vesseltune_event_streams_open Event streams holding a slot of their cap.\n"
-         "# TYPE vesseltune_event_streams_open gauge\n"
-      << "vesseltune_event_streams_open " << streams << "\n";
-  out << "# HELP vesseltune_memory_reserved_bytes Memory budget (--max-memory) held by simulations in progress.\n"
-         "# TYPE vesseltune_memory_reserved_bytes gauge\n"
-      << "vesseltune_memory_reserved_bytes " << memory_in_use << "\n"
-      << "# HELP vesseltune_memory_budget_bytes The memory budget of simulations (--max-memory).\n"
-         "# TYPE vesseltune_memory_budget_bytes gauge\n"
-      << "vesseltune_memory_budget_bytes " << memory_limit << "\n";
-  out << "# HELP vesseltune_simulations_total Simulations run by the API (runs and comparisons).\n"
-         "# TYPE vesseltune_simulations_total counter\n"
-      << "vesseltune_simulations_total " << simulations_ << "\n"
-      << "# HELP vesseltune_simulation_steps_total Plant steps simulated by the API.\n"
-         "# TYPE vesseltune_simulation_steps_total counter\n"
-      << "vesseltune_simulation_steps_total " << simulation_steps_ << "\n"
-      << "# HELP vesseltune_simulation_seconds_total Wall-clock seconds the API spent simulating.\n"
-         "# TYPE vesseltune_simulation_seconds_total counter\n"
-      << "vesseltune_simulation_seconds_total " << simulation_seconds_ << "\n"
-      << "# HELP vesseltune_simulation_steps_per_second Plant steps per wall-clock second over every simulation so far.\n"
-         "# TYPE vesseltune_simulation_steps_per_second gauge\n"
-      << "vesseltune_simulation_steps_per_second "
-      << (simulation_seconds_ > 0 ? static_cast<double>(simulation_steps_) / simulation_seconds_ : 0.0) << "\n";
+  Sample(out, "vesseltune_downloads_in_progress", "gauge", "Heavy downloads holding a slot of --max-downloads.",
+         downloads);
+  Sample(out, "vesseltune_event_streams_open", "gauge", "Event streams holding a slot of their cap.", streams);
+  Sample(out, "vesseltune_memory_reserved_bytes", "gauge",
+         "Memory budget (--max-memory) held by simulations in progress.", memory_in_use);
+  Sample(out, "vesseltune_memory_budget_bytes", "gauge", "The memory budget of simulations (--max-memory).",
+         memory_limit);
+  Sample(out, "vesseltune_simulations_total", "counter", "Simulations run by the API (runs and comparisons).",
+         simulations_);
+  Sample(out, "vesseltune_simulation_steps_total", "counter", "Plant steps simulated by the API.", simulation_steps_);
+  Sample(out, "vesseltune_simulation_seconds_total", "counter", "Wall-clock seconds the API spent simulating.",
+         simulation_seconds_);
+  Sample(out, "vesseltune_simulation_steps_per_second", "gauge",
+         "Plant steps per wall-clock second over every simulation so far.",
+         simulation_seconds_ > 0 ? static_cast<double>(simulation_steps_) / simulation_seconds_ : 0.0);
   return out.str();
 }
 
