@@ -7,6 +7,8 @@
 /// is made again on the next open, delete or status change that finds the space.
 #include <string>
 
+#include "errors.h"
+
 namespace db {
 
 /// Makes the reserve if it is missing and the space is there; never throws.
@@ -17,5 +19,20 @@ bool ReleaseDiskReserve(const std::string& db_path);
 
 /// SQLITE_FULL (any extended form): the disk or the file's quota is full.
 bool IsDiskFull(int sqlite_code);
+
+/// Runs `write`; when it fails on a full disk, releases the reserve, runs it
+/// once more and makes the reserve again: for the writes that must work on a
+/// full disk (a delete, which frees space; a job's status).
+template <typename Write>
+auto WithDiskReserve(const std::string& db_path, Write write) -> decltype(write()) {
+  try {
+    return write();
+  } catch (const Error& e) {
+    if (!IsDiskFull(e.code()) || !ReleaseDiskReserve(db_path)) throw;
+  }
+  auto result = write();
+  EnsureDiskReserve(db_path);
+  return result;
+}
 
 }  // namespace db

@@ -130,16 +130,9 @@ Page<JobRow> Database::ListJobs(const JobQuery& query) {
 
 bool Database::SetJobStatus(int64_t job_id, JobStatus status, std::span<const JobStatus> only_from,
                             const std::string& error) {
-  try {
-    return SetJobStatusOnce(job_id, status, only_from, error);
-  } catch (const Error& e) {
-    // A full disk: a job stopped by it must still be able to say so (and
-    // become resumable), as a delete must be able to free space.
-    if (!IsDiskFull(e.code()) || !ReleaseDiskReserve(path_)) throw;
-  }
-  const bool set = SetJobStatusOnce(job_id, status, only_from, error);
-  EnsureDiskReserve(path_);
-  return set;
+  // A full disk: a job stopped by it must still be able to say so (and
+  // become resumable), as a delete must be able to free space.
+  return WithDiskReserve(path_, [&] { return SetJobStatusOnce(job_id, status, only_from, error); });
 }
 
 bool Database::SetJobStatusOnce(int64_t job_id, JobStatus status, std::span<const JobStatus> only_from,

@@ -538,15 +538,8 @@ bool Database::DeleteRun(int64_t id) {
     tx.Commit();
     return deleted;
   };
-  try {
-    return once();
-  } catch (const Error& e) {
-    // A full disk: deleting is how space comes back, so it must work then.
-    if ((e.code() & 0xff) != SQLITE_FULL || !ReleaseDiskReserve(path_)) throw;
-  }
-  const bool deleted = once();
-  EnsureDiskReserve(path_);
-  return deleted;
+  // A full disk: deleting is how space comes back, so it must work then.
+  return WithDiskReserve(path_, once);
 }
 
 int64_t Database::InsertComparison(const std::string& label, const std::string& spec_json,
